@@ -160,47 +160,219 @@ fn check_interval(t0: f64, t1: f64) -> Result<(), OdeError> {
     Ok(())
 }
 
-// Dormand–Prince 5(4) tableau (Hairer, Nørsett & Wanner, "Solving ODEs I", table 5.2).
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-// 5th-order weights (= row 7, which makes the method FSAL)
-const B1: f64 = 35.0 / 384.0;
-const B3: f64 = 500.0 / 1113.0;
-const B4: f64 = 125.0 / 192.0;
-const B5: f64 = -2187.0 / 6784.0;
-const B6: f64 = 11.0 / 84.0;
-// error weights: 5th-order minus embedded 4th-order solution
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
+/// One attempted step of an embedded Runge–Kutta pair.
+#[derive(Debug, Clone, Copy)]
+pub struct Attempt<const N: usize> {
+    /// the new state (the higher-order solution, local extrapolation)
+    pub y: [f64; N],
+    /// the derivative at the new state (the last stage: first same as last); unused (zero)
+    /// for a pair without that property
+    pub k_last: [f64; N],
+    /// the error estimate, higher- minus lower-order solution, in the units of the state
+    pub err: [f64; N],
+    /// whether every stage derivative computed in the attempt is finite
+    pub derivatives_finite: bool,
+}
+
+/// An embedded explicit Runge–Kutta pair with the first-same-as-last property: the
+/// method half of [`Adaptive`] (the controller is shared).
+pub trait EmbeddedPair {
+    /// Order of the local error estimate (the lower order + 1): the controller's exponent
+    /// is its inverse.
+    const ERROR_ORDER: i32;
+    /// Derivative evaluations per attempt (the first stage comes from the previous one).
+    const EVALUATIONS: u32;
+    /// Whether the last stage is the derivative at the new state (first same as last): then
+    /// it is the next step's first stage; otherwise that is evaluated afresh.
+    const FSAL: bool = true;
+    /// One step of size `hs` from (t, y) with k1 = f(t, y); the last stage is evaluated at
+    /// `t_new` (t + hs, or the interval's end exactly).
+    fn attempt<const N: usize, S: OdeSystem<N>>(
+        sys: &S,
+        t: f64,
+        hs: f64,
+        t_new: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+    ) -> Attempt<N>;
+}
+
+/// Dormand–Prince 5(4) (Hairer, Nørsett & Wanner, *Solving ODEs I*, table 5.2): 6
+/// evaluations per step, 7 when the inputs changed since the last call.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DormandPrince54;
+
+impl EmbeddedPair for DormandPrince54 {
+    const ERROR_ORDER: i32 = 5;
+    const EVALUATIONS: u32 = 6;
+
+    #[inline(always)]
+    fn attempt<const N: usize, S: OdeSystem<N>>(
+        sys: &S,
+        t: f64,
+        hs: f64,
+        t_new: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+    ) -> Attempt<N> {
+        const C2: f64 = 1.0 / 5.0;
+        const C3: f64 = 3.0 / 10.0;
+        const C4: f64 = 4.0 / 5.0;
+        const C5: f64 = 8.0 / 9.0;
+        const A21: f64 = 1.0 / 5.0;
+        const A31: f64 = 3.0 / 40.0;
+        const A32: f64 = 9.0 / 40.0;
+        const A41: f64 = 44.0 / 45.0;
+        const A42: f64 = -56.0 / 15.0;
+        const A43: f64 = 32.0 / 9.0;
+        const A51: f64 = 19372.0 / 6561.0;
+        const A52: f64 = -25360.0 / 2187.0;
+        const A53: f64 = 64448.0 / 6561.0;
+        const A54: f64 = -212.0 / 729.0;
+        const A61: f64 = 9017.0 / 3168.0;
+        const A62: f64 = -355.0 / 33.0;
+        const A63: f64 = 46732.0 / 5247.0;
+        const A64: f64 = 49.0 / 176.0;
+        const A65: f64 = -5103.0 / 18656.0;
+        // 5th-order weights (= row 7, which makes the method FSAL)
+        const B1: f64 = 35.0 / 384.0;
+        const B3: f64 = 500.0 / 1113.0;
+        const B4: f64 = 125.0 / 192.0;
+        const B5: f64 = -2187.0 / 6784.0;
+        const B6: f64 = 11.0 / 84.0;
+        // error weights: 5th-order minus embedded 4th-order solution
+        const E1: f64 = 71.0 / 57600.0;
+        const E3: f64 = -71.0 / 16695.0;
+        const E4: f64 = 71.0 / 1920.0;
+        const E5: f64 = -17253.0 / 339200.0;
+        const E6: f64 = 22.0 / 525.0;
+        const E7: f64 = -1.0 / 40.0;
+
+        let y2: [f64; N] = core::array::from_fn(|i| y[i] + hs * (A21 * k1[i]));
+        let k2 = sys.derivatives(t + C2 * hs, &y2);
+        let y3: [f64; N] = core::array::from_fn(|i| y[i] + hs * (A31 * k1[i] + A32 * k2[i]));
+        let k3 = sys.derivatives(t + C3 * hs, &y3);
+        let y4: [f64; N] =
+            core::array::from_fn(|i| y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]));
+        let k4 = sys.derivatives(t + C4 * hs, &y4);
+        let y5: [f64; N] = core::array::from_fn(|i| {
+            y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])
+        });
+        let k5 = sys.derivatives(t + C5 * hs, &y5);
+        let y6: [f64; N] = core::array::from_fn(|i| {
+            y[i] + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i])
+        });
+        let k6 = sys.derivatives(t_new, &y6);
+        let y_new: [f64; N] = core::array::from_fn(|i| {
+            y[i] + hs * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i])
+        });
+        let k7 = sys.derivatives(t_new, &y_new);
+        let err = core::array::from_fn(|i| {
+            hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
+        });
+        Attempt {
+            y: y_new,
+            k_last: k7,
+            err,
+            derivatives_finite: [&k2, &k3, &k4, &k5, &k6, &k7].iter().all(|k| all_finite(k)),
+        }
+    }
+}
+
+/// Bogacki–Shampine 3(2) (Bogacki & Shampine, *Appl. Math. Lett.* 2, 1989; MATLAB's
+/// `ode23`): 3 evaluations per step, 4 when the inputs changed since the last call. For
+/// moderate tolerances (1e-6) at short communication steps it reaches the tolerance with
+/// about half the work of [`DormandPrince54`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BogackiShampine32;
+
+impl EmbeddedPair for BogackiShampine32 {
+    const ERROR_ORDER: i32 = 3;
+    const EVALUATIONS: u32 = 3;
+
+    #[inline(always)]
+    fn attempt<const N: usize, S: OdeSystem<N>>(
+        sys: &S,
+        t: f64,
+        hs: f64,
+        t_new: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+    ) -> Attempt<N> {
+        // 3rd-order weights (= row 4: FSAL)
+        const B1: f64 = 2.0 / 9.0;
+        const B2: f64 = 1.0 / 3.0;
+        const B3: f64 = 4.0 / 9.0;
+        // error weights: 3rd-order minus embedded 2nd-order (7/24, 1/4, 1/3, 1/8) solution
+        const E1: f64 = 2.0 / 9.0 - 7.0 / 24.0;
+        const E2: f64 = 1.0 / 3.0 - 1.0 / 4.0;
+        const E3: f64 = 4.0 / 9.0 - 1.0 / 3.0;
+        const E4: f64 = -1.0 / 8.0;
+
+        let y2: [f64; N] = core::array::from_fn(|i| y[i] + hs * (0.5 * k1[i]));
+        let k2 = sys.derivatives(t + 0.5 * hs, &y2);
+        let y3: [f64; N] = core::array::from_fn(|i| y[i] + hs * (0.75 * k2[i]));
+        let k3 = sys.derivatives(t + 0.75 * hs, &y3);
+        let y_new: [f64; N] =
+            core::array::from_fn(|i| y[i] + hs * (B1 * k1[i] + B2 * k2[i] + B3 * k3[i]));
+        let k4 = sys.derivatives(t_new, &y_new);
+        let err =
+            core::array::from_fn(|i| hs * (E1 * k1[i] + E2 * k2[i] + E3 * k3[i] + E4 * k4[i]));
+        Attempt {
+            y: y_new,
+            k_last: k4,
+            err,
+            derivatives_finite: all_finite(&k2) && all_finite(&k3) && all_finite(&k4),
+        }
+    }
+}
+
+/// Kutta's third-order method with the midpoint rule as the embedded second-order one (the
+/// same three stages): 3 evaluations per step, and none at the new state. Where inputs
+/// change at every communication step (a driver in the loop) this is one evaluation fewer
+/// than [`BogackiShampine32`], whose fourth stage is the derivative at the new state: a
+/// model that computes its outputs only when they are read then saves it.
+///
+/// ```text
+/// k1 = f(t, y),  k2 = f(t + h/2, y + h/2 k1),  k3 = f(t + h, y + h (2 k2 - k1))
+/// y3 = y + h/6 (k1 + 4 k2 + k3),   y2 = y + h k2,   error = y3 - y2 = h/6 (k1 - 2 k2 + k3)
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Kutta32;
+
+impl EmbeddedPair for Kutta32 {
+    const ERROR_ORDER: i32 = 3;
+    const EVALUATIONS: u32 = 2;
+    const FSAL: bool = false;
+
+    #[inline(always)]
+    fn attempt<const N: usize, S: OdeSystem<N>>(
+        sys: &S,
+        t: f64,
+        hs: f64,
+        t_new: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+    ) -> Attempt<N> {
+        let y2: [f64; N] = core::array::from_fn(|i| y[i] + hs * (0.5 * k1[i]));
+        let k2 = sys.derivatives(t + 0.5 * hs, &y2);
+        let y3: [f64; N] = core::array::from_fn(|i| y[i] + hs * (2.0 * k2[i] - k1[i]));
+        let k3 = sys.derivatives(t_new, &y3);
+        let y_new: [f64; N] =
+            core::array::from_fn(|i| y[i] + hs * (1.0 / 6.0) * (k1[i] + 4.0 * k2[i] + k3[i]));
+        let err = core::array::from_fn(|i| hs * (1.0 / 6.0) * (k1[i] - 2.0 * k2[i] + k3[i]));
+        Attempt {
+            y: y_new,
+            k_last: [0.0; N],
+            err,
+            derivatives_finite: all_finite(&k2) && all_finite(&k3),
+        }
+    }
+}
 
 // Step-size controller constants, as in Hairer's DOPRI5 defaults.
 /// safety factor
 const SAFE: f64 = 0.9;
-/// PI (Lund) stabilisation exponent
-const BETA: f64 = 0.04;
-/// error exponent: 1/5 - 0.75 * beta
-const EXPO1: f64 = 0.2 - BETA * 0.75;
 /// largest shrink per step: h_new >= h / 5
 const MAX_SHRINK: f64 = 5.0;
 /// largest growth per step: h_new <= 10 h
@@ -217,14 +389,23 @@ fn default_err_old() -> f64 {
     ERR_OLD_MIN
 }
 
-/// Adaptive Dormand–Prince 5(4) integrator with Hairer's DOPRI5 step-size controller
-/// (PI control with β = 0.04, safety 0.9, step ratio limited to [0.2, 10], FSAL).
+/// Adaptive Dormand–Prince 5(4): the FMUs' default integrator.
+pub type Dopri5 = Adaptive<DormandPrince54>;
+/// Adaptive Bogacki–Shampine 3(2).
+pub type Bs3 = Adaptive<BogackiShampine32>;
+/// Adaptive Kutta 3(2).
+pub type Kutta3 = Adaptive<Kutta32>;
+
+/// Adaptive embedded Runge–Kutta integrator with Hairer's DOPRI5 step-size controller
+/// (PI control with β = 0.2/k for an error of order k — Hairer's 0.04 for Dormand–Prince —
+/// safety 0.9, step ratio limited to [0.2, 10], FSAL within a call).
 ///
 /// The struct is the integrator's whole memory: copy it into an FMU state snapshot and the
-/// integration resumes exactly. Construct it with [`Dopri5::new`] (it has private
+/// integration resumes exactly. Construct it with [`Adaptive::new`] (it has private
 /// controller state) and then set `max_step` / `h_next` as needed.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Dopri5 {
+#[serde(bound = "")]
+pub struct Adaptive<M> {
     /// relative tolerance (>= 0)
     pub rtol: f64,
     /// absolute tolerance (> 0, in the units of the state)
@@ -237,20 +418,28 @@ pub struct Dopri5 {
     /// error norm of the last accepted step (for the PI controller), floored at 1e-4
     #[serde(default = "default_err_old")]
     err_old: f64,
+    #[serde(skip)]
+    method: core::marker::PhantomData<M>,
 }
 
-impl Dopri5 {
+impl<M: EmbeddedPair> Adaptive<M> {
+    /// PI stabilisation exponent β
+    const BETA: f64 = 0.2 / M::ERROR_ORDER as f64;
+    /// error exponent 1/k - 0.75 β
+    const EXPO1: f64 = 1.0 / M::ERROR_ORDER as f64 - 0.75 * Self::BETA;
+
     pub fn new(rtol: f64, atol: f64) -> Self {
-        Dopri5 {
+        Adaptive {
             rtol,
             atol,
             max_step: f64::INFINITY,
             h_next: 0.0,
             err_old: ERR_OLD_MIN,
+            method: core::marker::PhantomData,
         }
     }
 
-    /// Builder-style setter for [`Dopri5::max_step`].
+    /// Builder-style setter for [`Adaptive::max_step`].
     pub fn with_max_step(mut self, max_step: f64) -> Self {
         self.max_step = max_step;
         self
@@ -338,7 +527,7 @@ impl Dopri5 {
         let h1 = if der12 <= 1e-15 {
             (h * 1e-3).max(1e-6)
         } else {
-            (0.01 / der12).powf(0.2)
+            (0.01 / der12).powf(1.0 / M::ERROR_ORDER as f64)
         };
         (100.0 * h).min(h1).min(self.max_step)
     }
@@ -348,7 +537,8 @@ impl Dopri5 {
     ///
     /// The system is never evaluated beyond t1. Because inputs may change between calls,
     /// the first derivative is always re-evaluated at t0 (FSAL is used only within a call),
-    /// so a call costs at least 7 evaluations. On error, `y` holds the last accepted state
+    /// so a call costs at least `M::EVALUATIONS + 1` evaluations (7 for Dormand–Prince, 4 for
+    /// Bogacki–Shampine, 3 for Kutta). On error, `y` holds the last accepted state
     /// (at the error's `t`).
     pub fn integrate<const N: usize, S: OdeSystem<N>>(
         &mut self,
@@ -405,44 +595,26 @@ impl Dopri5 {
                 return Err(trouble.unwrap_or(OdeError::StepSizeUnderflow { t, h }));
             }
 
-            let y2: [f64; N] = core::array::from_fn(|i| y[i] + hs * (A21 * k1[i]));
-            let k2 = sys.derivatives(t + C2 * hs, &y2);
-            let y3: [f64; N] = core::array::from_fn(|i| y[i] + hs * (A31 * k1[i] + A32 * k2[i]));
-            let k3 = sys.derivatives(t + C3 * hs, &y3);
-            let y4: [f64; N] =
-                core::array::from_fn(|i| y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]));
-            let k4 = sys.derivatives(t + C4 * hs, &y4);
-            let y5: [f64; N] = core::array::from_fn(|i| {
-                y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])
-            });
-            let k5 = sys.derivatives(t + C5 * hs, &y5);
-            let y6: [f64; N] = core::array::from_fn(|i| {
-                y[i] + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i])
-            });
             // the last step is evaluated exactly at t1, never beyond
             let t_new = if last { t1 } else { t + hs };
-            let k6 = sys.derivatives(t_new, &y6);
-            let y_new: [f64; N] = core::array::from_fn(|i| {
-                y[i] + hs * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i])
-            });
-            let k7 = sys.derivatives(t_new, &y_new);
-            stats.evaluations += 6;
+            let step = M::attempt(sys, t, hs, t_new, y, &k1);
+            stats.evaluations += M::EVALUATIONS;
+            let y_new = step.y;
 
-            let mut sum = 0.0;
-            for i in 0..N {
-                let e = hs
-                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-                let sc = atol + rtol * y[i].abs().max(y_new[i].abs());
-                sum += (e / sc).powi(2);
+            // RMS of err / (atol + rtol max|y|), in four partial sums (vectorizes)
+            let ratio: [f64; N] = core::array::from_fn(|i| {
+                step.err[i] / (atol + rtol * y[i].abs().max(y_new[i].abs()))
+            });
+            let mut part = [0.0; 4];
+            for (i, r) in ratio.iter().enumerate() {
+                part[i % 4] += r * r;
             }
-            let err = (sum * inv_n).sqrt();
+            let err = (((part[0] + part[1]) + (part[2] + part[3])) * inv_n).sqrt();
 
             // Non-finite values: treat as a failed step and retry with the largest shrink.
             // If the controller cannot get past it, the underflow check above reports it.
             if !all_finite(&y_new) || !err.is_finite() {
-                let derivatives_finite =
-                    [&k2, &k3, &k4, &k5, &k6, &k7].iter().all(|k| all_finite(k));
-                trouble = Some(if derivatives_finite {
+                trouble = Some(if step.derivatives_finite {
                     OdeError::NonFiniteState { t }
                 } else {
                     OdeError::NonFiniteDerivative { t }
@@ -461,7 +633,7 @@ impl Dopri5 {
                     // is h whatever the controller says, so skip the powf calls.
                     h
                 } else {
-                    let fac = err.powf(EXPO1) / err_old.powf(BETA) / SAFE;
+                    let fac = err.powf(Self::EXPO1) / err_old.powf(Self::BETA) / SAFE;
                     let mut h_new = hs / fac.clamp(MIN_FAC, MAX_SHRINK);
                     if rejected_last {
                         h_new = h_new.min(hs);
@@ -489,7 +661,6 @@ impl Dopri5 {
                 rejected_last = false;
                 trouble = None;
                 *y = y_new;
-                k1 = k7;
                 if last {
                     self.h_next = h_new.min(self.max_step);
                     self.err_old = err_old;
@@ -497,12 +668,22 @@ impl Dopri5 {
                 }
                 t += hs;
                 h = h_new.min(self.max_step);
+                k1 = if M::FSAL {
+                    step.k_last
+                } else {
+                    stats.evaluations += 1;
+                    let k = sys.derivatives(t, y);
+                    if !all_finite(&k) {
+                        return Err(OdeError::NonFiniteDerivative { t });
+                    }
+                    k
+                };
             } else {
                 // rejected by the error test
                 stats.rejected += 1;
                 rejected_last = true;
                 trouble = None;
-                h = hs / (err.powf(EXPO1) / SAFE).min(MAX_SHRINK);
+                h = hs / (err.powf(Self::EXPO1) / SAFE).min(MAX_SHRINK);
             }
         }
     }

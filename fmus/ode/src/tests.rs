@@ -484,3 +484,222 @@ fn dopri5_state_round_trips_through_serde() {
     let b = restored.integrate(&sys, 0.77, 2.0, &mut y2).unwrap();
     assert_eq!((a, y), (b, y2));
 }
+
+#[test]
+fn bs3_matches_closed_forms() {
+    let sys = Decay {
+        lambda: [0.5, 2.0, 10.0],
+    };
+    let y0 = [1.0, -3.0, 2.0];
+    let mut y = y0;
+    let mut ig = Bs3::new(1e-9, 1e-12);
+    let mut max_rel = 0.0f64;
+    for n in 1..=100 {
+        let (ta, tb) = ((n - 1) as f64 * 0.05, n as f64 * 0.05);
+        ig.integrate(&sys, ta, tb, &mut y).unwrap();
+        for i in 0..3 {
+            let exact = y0[i] * (-sys.lambda[i] * tb).exp();
+            max_rel = max_rel.max((y[i] - exact).abs() / y0[i].abs());
+        }
+    }
+    eprintln!("bs3 decay: max error relative to y0 = {max_rel:e}");
+    assert!(max_rel < 1e-7, "{max_rel:e}");
+
+    let sys = Oscillator { w: OSC_W };
+    let mut y = [1.0, 0.0];
+    let mut ig = Bs3::new(1e-9, 1e-12);
+    let s = ig.integrate(&sys, 0.0, 10.0, &mut y).unwrap();
+    let err = max_abs_diff(&y, &sys.exact(10.0)) / OSC_W;
+    eprintln!("bs3 oscillator, one 10 s call: error = {err:e}, {s:?}");
+    assert!(err < 1e-6, "{err:e}");
+}
+
+/// The pair is what it claims: one step's error is O(h⁴) (3rd order) and the estimate,
+/// the 3rd- minus the 2nd-order solution, is O(h³) and close to the 2nd-order error.
+#[test]
+fn bs3_orders_of_the_step_and_of_the_estimate() {
+    let sys = Oscillator { w: OSC_W };
+    let y0 = [1.0, 0.0];
+    let k1 = sys.derivatives(0.0, &y0);
+    let mut prev: Option<(f64, f64)> = None;
+    for h in [0.02, 0.01, 0.005, 0.0025] {
+        let a = BogackiShampine32::attempt(&sys, 0.0, h, h, &y0, &k1);
+        let exact = sys.exact(h);
+        let local = max_abs_diff(&a.y, &exact);
+        let est = a.err.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+        // the 2nd-order solution's error is (nearly) the estimate
+        let second: [f64; 2] = core::array::from_fn(|i| a.y[i] - a.err[i]);
+        let err2 = max_abs_diff(&second, &exact);
+        assert!(
+            (err2 - est).abs() <= 0.1 * est,
+            "h {h}: {err2:e} vs {est:e}"
+        );
+        if let Some((l, e)) = prev {
+            let (p_local, p_est) = ((l / local).log2(), (e / est).log2());
+            eprintln!("h {h}: local order {p_local:.3}, estimate order {p_est:.3}");
+            assert!((p_local - 4.0).abs() < 0.15, "{p_local}");
+            assert!((p_est - 3.0).abs() < 0.1, "{p_est}");
+        }
+        prev = Some((local, est));
+        // first same as last: the last stage is the derivative at the new state
+        assert_eq!(a.k_last, sys.derivatives(h, &a.y));
+    }
+}
+
+#[test]
+fn bs3_global_error_follows_tolerance() {
+    let sys = Oscillator { w: OSC_W };
+    let mut previous = f64::INFINITY;
+    for &tol in &[1e-4, 1e-6, 1e-8] {
+        let mut y = [1.0, 0.0];
+        let mut ig = Bs3::new(tol, tol * 1e-2);
+        ig.integrate(&sys, 0.0, 5.0, &mut y).unwrap();
+        let err = max_abs_diff(&y, &sys.exact(5.0)) / OSC_W;
+        eprintln!("bs3 tol {tol:e}: error {err:e}");
+        assert!(err < 200.0 * tol, "tol {tol:e}: error {err:e}");
+        assert!(err < previous);
+        previous = err;
+    }
+}
+
+#[test]
+fn bs3_short_calls_cost_four_evaluations_and_land_on_t1() {
+    let sys = Recording::new(Oscillator { w: OSC_W });
+    // the proposal is then a few ms
+    let (rtol, atol) = (1e-4, 1e-7);
+    let mut y_big = [1.0, 0.0];
+    Bs3::new(rtol, atol)
+        .integrate(&sys.inner, 0.0, 1.0, &mut y_big)
+        .unwrap();
+    let mut ig = Bs3::new(rtol, atol);
+    let mut y = [1.0, 0.0];
+    ig.integrate(&sys, 0.0, 0.2, &mut y).unwrap();
+    assert!(ig.h_next > 2e-3, "{:e}", ig.h_next);
+    let calls = sys.calls.get();
+    let mut total = StepStats::default();
+    for n in 0..800 {
+        let (ta, tb) = (0.2 + n as f64 * 1e-3, 0.2 + (n + 1) as f64 * 1e-3);
+        let s = ig.integrate(&sys, ta, tb, &mut y).unwrap();
+        assert_eq!(sys.max_t.get(), tb);
+        total.accepted += s.accepted;
+        total.rejected += s.rejected;
+        total.evaluations += s.evaluations;
+    }
+    assert_eq!((total.accepted, total.rejected), (800, 0));
+    assert_eq!(total.evaluations, 4 * 800);
+    assert_eq!(sys.calls.get() - calls, 4 * 800);
+    let err = max_abs_diff(&y, &sys.inner.exact(1.0)) / OSC_W;
+    let diff = max_abs_diff(&y, &y_big) / OSC_W;
+    eprintln!("bs3 1 ms calls: error {err:e}, vs one call {diff:e}");
+    assert!(err < 1e-3 && diff < 1e-3, "{err:e} {diff:e}");
+}
+
+#[test]
+fn bs3_state_round_trips_through_serde() {
+    let sys = Oscillator { w: OSC_W };
+    let mut y = [1.0, 0.0];
+    let mut ig = Bs3::new(1e-7, 1e-9);
+    ig.integrate(&sys, 0.0, 0.3, &mut y).unwrap();
+    let bytes = postcard::to_allocvec(&ig).unwrap();
+    let mut restored: Bs3 = postcard::from_bytes(&bytes).unwrap();
+    assert_eq!(restored, ig);
+    let mut y2 = y;
+    ig.integrate(&sys, 0.3, 0.6, &mut y).unwrap();
+    restored.integrate(&sys, 0.3, 0.6, &mut y2).unwrap();
+    assert_eq!(y, y2);
+}
+
+#[test]
+fn kutta3_matches_closed_forms_and_follows_the_tolerance() {
+    let sys = Decay {
+        lambda: [0.5, 2.0, 10.0],
+    };
+    let y0 = [1.0, -3.0, 2.0];
+    let mut y = y0;
+    let mut ig = Kutta3::new(1e-9, 1e-12);
+    let mut max_rel = 0.0f64;
+    for n in 1..=100 {
+        let (ta, tb) = ((n - 1) as f64 * 0.05, n as f64 * 0.05);
+        ig.integrate(&sys, ta, tb, &mut y).unwrap();
+        for i in 0..3 {
+            let exact = y0[i] * (-sys.lambda[i] * tb).exp();
+            max_rel = max_rel.max((y[i] - exact).abs() / y0[i].abs());
+        }
+    }
+    eprintln!("kutta3 decay: max error relative to y0 = {max_rel:e}");
+    assert!(max_rel < 1e-7, "{max_rel:e}");
+
+    let sys = Oscillator { w: OSC_W };
+    let mut previous = f64::INFINITY;
+    for &tol in &[1e-4, 1e-6, 1e-8] {
+        let mut y = [1.0, 0.0];
+        let mut ig = Kutta3::new(tol, tol * 1e-2);
+        ig.integrate(&sys, 0.0, 5.0, &mut y).unwrap();
+        let err = max_abs_diff(&y, &sys.exact(5.0)) / OSC_W;
+        eprintln!("kutta3 tol {tol:e}: error {err:e}");
+        assert!(err < 200.0 * tol, "tol {tol:e}: error {err:e}");
+        assert!(err < previous);
+        previous = err;
+    }
+}
+
+/// One step's error is O(h⁴) (3rd order); the estimate, the 3rd- minus the 2nd-order
+/// (midpoint) solution, is O(h³) and close to the midpoint rule's error.
+#[test]
+fn kutta3_orders_of_the_step_and_of_the_estimate() {
+    let sys = Oscillator { w: OSC_W };
+    let y0 = [1.0, 0.0];
+    let k1 = sys.derivatives(0.0, &y0);
+    let mut prev: Option<(f64, f64)> = None;
+    for h in [0.02, 0.01, 0.005, 0.0025] {
+        let a = Kutta32::attempt(&sys, 0.0, h, h, &y0, &k1);
+        let exact = sys.exact(h);
+        let local = max_abs_diff(&a.y, &exact);
+        let est = a.err.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+        let second: [f64; 2] = core::array::from_fn(|i| a.y[i] - a.err[i]);
+        let err2 = max_abs_diff(&second, &exact);
+        assert!(
+            (err2 - est).abs() <= 0.1 * est,
+            "h {h}: {err2:e} vs {est:e}"
+        );
+        if let Some((l, e)) = prev {
+            let (p_local, p_est) = ((l / local).log2(), (e / est).log2());
+            eprintln!("kutta3 h {h}: local order {p_local:.3}, estimate order {p_est:.3}");
+            assert!((p_local - 4.0).abs() < 0.15, "{p_local}");
+            assert!((p_est - 3.0).abs() < 0.1, "{p_est}");
+        }
+        prev = Some((local, est));
+    }
+}
+
+#[test]
+fn kutta3_counts_evaluations_and_lands_on_t1() {
+    // short calls: 3 evaluations each (k1 afresh, two more stages), none beyond t1
+    let sys = Recording::new(Oscillator { w: OSC_W });
+    let mut ig = Kutta3::new(1e-4, 1e-7);
+    let mut y = [1.0, 0.0];
+    ig.integrate(&sys, 0.0, 0.2, &mut y).unwrap();
+    assert!(ig.h_next > 2e-3, "{:e}", ig.h_next);
+    let calls = sys.calls.get();
+    for n in 0..800 {
+        let (ta, tb) = (0.2 + n as f64 * 1e-3, 0.2 + (n + 1) as f64 * 1e-3);
+        let s = ig.integrate(&sys, ta, tb, &mut y).unwrap();
+        assert_eq!((s.accepted, s.rejected, s.evaluations), (1, 0, 3));
+        assert_eq!(sys.max_t.get(), tb);
+    }
+    assert_eq!(sys.calls.get() - calls, 3 * 800);
+    let err = max_abs_diff(&y, &sys.inner.exact(1.0)) / OSC_W;
+    assert!(err < 1e-3, "{err:e}");
+    // a long call: k1 at the start and after every accepted step but the last, 2 per attempt
+    let sys = Recording::new(Oscillator { w: OSC_W });
+    let mut ig = Kutta3::new(1e-8, 1e-10);
+    let mut y = [1.0, 0.0];
+    ig.integrate(&sys, 0.0, 0.5, &mut y).unwrap();
+    let s = ig.integrate(&sys, 0.5, 2.0, &mut y).unwrap();
+    assert!(s.accepted > 10);
+    let first = sys.calls.get() - s.evaluations;
+    assert_eq!(s.evaluations, s.accepted + 2 * (s.accepted + s.rejected));
+    assert!(first > 0);
+    let err = max_abs_diff(&y, &sys.inner.exact(2.0)) / OSC_W;
+    assert!(err < 1e-6, "{err:e}");
+}
