@@ -57,6 +57,9 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_2;
 
+pub mod table;
+pub use table::OddTable;
+
 /// |B x| beyond this is clamped: the curve is at its asymptote long before, and it keeps
 /// `(1 - E) B x + E atan(B x)` free of 0 * inf for any finite inputs.
 const BX_LIMIT: f64 = 1e200;
@@ -214,6 +217,75 @@ impl MagicFormula {
             ));
         }
         Ok(())
+    }
+}
+
+/// [`MagicFormula::shape`] as a piecewise polynomial ([`OddTable`]), for models that evaluate
+/// one curve millions of times (the vehicle: four wheels, several integrator stages per
+/// step). Within [`ShapeTable::TOLERANCE`] of the formula and about four times faster than
+/// its atan, atan and sin.
+///
+/// The table is over u = |B x|. For E < 1 the curve has a second, slow scale: (1 - E) u
+/// overtakes E atan(u) at u ≈ E π / (2 (1 - E)); the map's scale k is that value, limited
+/// to [1, 8], which keeps the map's pole away from t = 1 (for dry tarmac, E = 0.97, it
+/// takes the intervals the polynomials cover from 94 % to 100 %). Intervals that miss the
+/// tolerance (E just below 1), |B x| beyond about 1e16 and NaN use the formula.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShapeTable {
+    curve: MagicFormula,
+    table: OddTable,
+}
+
+impl ShapeTable {
+    /// Largest difference from [`MagicFormula::shape`] (whose range is [-1, 1]) accepted on
+    /// an interval of the table.
+    pub const TOLERANCE: f64 = 1e-13;
+
+    pub fn new(curve: &MagicFormula) -> ShapeTable {
+        let curve = *curve;
+        let e = curve.e;
+        let scale = if e < 1.0 && e > 0.0 {
+            (e * FRAC_PI_2 / (1.0 - e)).clamp(1.0, 8.0)
+        } else {
+            1.0
+        };
+        let b = curve.b;
+        ShapeTable {
+            curve,
+            table: OddTable::new(|u| curve.shape(u / b), scale, Self::TOLERANCE),
+        }
+    }
+
+    /// The curve the table was built from.
+    pub fn curve(&self) -> &MagicFormula {
+        &self.curve
+    }
+
+    /// Fraction of the intervals that use the polynomials (1 for the lab surfaces).
+    pub fn coverage(&self) -> f64 {
+        self.table.coverage()
+    }
+
+    /// [`MagicFormula::shape`]`(x)` within [`ShapeTable::TOLERANCE`].
+    #[inline]
+    pub fn shape(&self, x: f64) -> f64 {
+        match self.table.eval(self.curve.b * x) {
+            Some(v) => v,
+            None => self.curve.shape(x),
+        }
+    }
+
+    /// [`ShapeTable::shape`] of four slips at once (SIMD).
+    #[inline(always)]
+    pub fn shape4(&self, x: [f64; 4]) -> [f64; 4] {
+        let b = self.curve.b;
+        let (mut v, answered) = self.table.eval4([b * x[0], b * x[1], b * x[2], b * x[3]]);
+        for k in 0..4 {
+            if !answered[k] {
+                v[k] = self.curve.shape(x[k]);
+            }
+        }
+        v
     }
 }
 

@@ -552,3 +552,99 @@ fn validate_names_the_parameter() {
         "pneumatic_trail.t0 = -0.01 m is invalid: the pneumatic trail must be finite and >= 0"
     );
 }
+
+/// Largest |table - formula| over a dense grid of slips (and the fraction of intervals
+/// the table covers).
+fn table_error(mf: &MagicFormula) -> (f64, f64) {
+    let table = ShapeTable::new(mf);
+    let mut worst = 0.0f64;
+    // slips from 1e-9 to 1e9 (log grid) and a fine linear grid over the usual range
+    let log = (0..=18_000).map(|k| 10f64.powf(-9.0 + k as f64 * 1e-3));
+    let lin = (0..=20_000).map(|k| k as f64 * 1e-4);
+    let all: Vec<f64> = log.chain(lin).collect();
+    for four in all.chunks_exact(4) {
+        let x = [four[0], -four[1], four[2], -four[3]];
+        let v = table.shape4(x);
+        for k in 0..4 {
+            assert_eq!(v[k].to_bits(), table.shape(x[k]).to_bits(), "{}", x[k]);
+        }
+    }
+    for x in all {
+        for x in [x, -x] {
+            let (a, b) = (table.shape(x), mf.shape(x));
+            if b.abs() > ShapeTable::TOLERANCE {
+                assert_eq!(a.signum(), b.signum(), "{mf:?} x {x}: {a} vs {b}");
+            }
+            worst = worst.max((a - b).abs());
+        }
+    }
+    (worst, table.coverage())
+}
+
+#[test]
+fn shape_table_matches_the_formula() {
+    let lab = [
+        MagicFormula::DRY_TARMAC,
+        MagicFormula::WET_TARMAC,
+        MagicFormula::SNOW,
+        MagicFormula::ICE,
+    ];
+    for mf in lab {
+        let (err, coverage) = table_error(&mf);
+        eprintln!("{mf:?}: max error {err:e}, coverage {coverage}");
+        assert!(err <= 2.0 * ShapeTable::TOLERANCE, "{mf:?}: {err:e}");
+        assert_eq!(coverage, 1.0, "{mf:?}");
+    }
+    // other coefficients, including E far below 1, E = 0 and E just below 1 (where part of
+    // the table falls back to the formula)
+    let mut k = 0u64;
+    let mut rand = move || {
+        k = k
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (k >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..40 {
+        let mf = MagicFormula {
+            b: 1.0 + 30.0 * rand(),
+            c: 0.5 + 2.5 * rand(),
+            d: 0.1 + rand(),
+            e: 1.0 - 4.0 * rand() * rand(),
+        };
+        let (err, coverage) = table_error(&mf);
+        assert!(
+            err <= 2.0 * ShapeTable::TOLERANCE,
+            "{mf:?}: {err:e} ({coverage})"
+        );
+    }
+    for e in [0.999, 0.0, -10.0] {
+        let mf = MagicFormula {
+            e,
+            ..MagicFormula::DRY_TARMAC
+        };
+        let (err, coverage) = table_error(&mf);
+        eprintln!("E = {e}: max error {err:e}, coverage {coverage}");
+        assert!(err <= 2.0 * ShapeTable::TOLERANCE, "{mf:?}: {err:e}");
+    }
+}
+
+#[test]
+fn shape_table_special_values() {
+    let table = ShapeTable::new(&MagicFormula::DRY_TARMAC);
+    let mf = MagicFormula::DRY_TARMAC;
+    assert_eq!(table.shape(0.0), 0.0);
+    assert!(table.shape(0.0).is_sign_positive() && table.shape(-0.0).is_sign_negative());
+    for x in [1e300, -1e300, f64::INFINITY, f64::NEG_INFINITY, f64::MAX] {
+        assert_eq!(table.shape(x), mf.shape(x), "{x}");
+    }
+    for x in [5e-324, -1e-310, 1e-200] {
+        let (a, b) = (table.shape(x), mf.shape(x));
+        // relative accuracy near zero slip (t q(t) with q interpolated), down to subnormals
+        assert!(
+            a.signum() == b.signum() && (a - b).abs() <= 1e-13 * b.abs() + 1e-322,
+            "{x}: {a:e} vs {b:e}"
+        );
+    }
+    assert!(table.shape(f64::NAN).is_nan());
+    assert_eq!(table.curve(), &mf);
+}
