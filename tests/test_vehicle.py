@@ -186,13 +186,11 @@ def test_r8_full_braking_stops_and_stays_stopped(vehicle_fmu):
 
 
 @pytest.mark.parametrize("name,value", [("mass", -1500.0), ("h_rc_f", 0.9), ("J_wheel", 0.0)])
-def test_invalid_parameters_are_refused(vehicle_fmu, name, value):
-    messages = []
-
-    def logger(env, instance, status, category, message):
-        messages.append(message.decode())
-
+def test_invalid_parameters_are_refused(vehicle_fmu, name, value, capsys):
+    # fmpy's default logger prints the FMU's messages. (Not a custom logger: fmpy keeps one
+    # process-wide pointer to the last logger given to it, and a later FMU's message would
+    # call this test's logger after it is gone.)
     with pytest.raises(fmpy.fmi1.FMICallException):
-        fmpy.simulate_fmu(vehicle_fmu, start_values=custom(**{name: value}), stop_time=0.1,
-                          logger=logger)
-    assert any(m.startswith(f"fmi2ExitInitializationMode: {name} = ") for m in messages), messages
+        fmpy.simulate_fmu(vehicle_fmu, start_values=custom(**{name: value}), stop_time=0.1)
+    logged = capsys.readouterr().out
+    assert f"fmi2ExitInitializationMode: {name} = " in logged, logged

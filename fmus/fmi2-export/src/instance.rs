@@ -88,8 +88,9 @@ fn lookup<M: Model>(vr: u32) -> Option<(usize, &'static VariableInfo)> {
     M::variables().get(index).map(|v| (index, v))
 }
 
+#[inline]
 fn same_family(a: &VarType, b: &VarType) -> bool {
-    a.fmi_name() == b.fmi_name()
+    a.family() == b.family()
 }
 
 impl<M: Model> Instance<M> {
@@ -468,7 +469,9 @@ impl<M: Model> Instance<M> {
                 _ => {}
             }
         }
-        self.refresh(function)
+        self.refresh(function)?;
+        self.model.outputs_requested(vrs);
+        Ok(())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {

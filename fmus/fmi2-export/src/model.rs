@@ -76,6 +76,11 @@ pub trait Model: ModelVariables + Clone + Serialize + DeserializeOwned + 'static
     /// Recompute outputs after inputs changed between steps (direct feedthrough).
     fn update_outputs(&mut self, time: f64);
 
+    /// Called by every fmi2Get* with the value references it reads, after
+    /// [`Model::update_outputs`]: a model whose outputs are expensive to compute (the
+    /// vehicle's tyre forces) can leave them to this and compute them only when read.
+    fn outputs_requested(&mut self, _value_references: &[u32]) {}
+
     /// Advance from `time` to `time + step` with the inputs held, and update the outputs.
     /// The default suits a model without states: its outputs at the end of the step.
     fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {

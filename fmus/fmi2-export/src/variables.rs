@@ -63,7 +63,27 @@ pub enum VarType {
     Enumeration(&'static EnumType),
 }
 
+/// The get/set function family of a variable (`fmi2GetReal`, ...; enumerations are Integers).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
 impl VarType {
+    /// The get/set function family.
+    #[inline]
+    pub fn family(&self) -> Family {
+        match self {
+            VarType::Real => Family::Real,
+            VarType::Integer | VarType::Enumeration(_) => Family::Integer,
+            VarType::Boolean => Family::Boolean,
+            VarType::String => Family::String,
+        }
+    }
+
     /// The name of the get/set function family (`fmi2GetReal` for Real, ...).
     pub fn fmi_name(&self) -> &'static str {
         match self {

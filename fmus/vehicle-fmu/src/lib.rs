@@ -327,7 +327,43 @@ pub struct Vehicle {
 
     /// The simulation (vehicle, state, integrator), created at initialization.
     sim: Option<Simulation>,
+    /// The outputs from the tyre forces (everything but states and brake torques) are behind
+    /// the state: computed when read ([`Model::outputs_requested`]), since an evaluation of
+    /// the model costs as much as a third of a step.
+    stale: bool,
+    /// by value reference - 1: whether the variable is one of [`EVALUATED`] (built on first use)
+    #[serde(skip)]
+    evaluated: Vec<bool>,
 }
+
+/// The outputs that need an evaluation of the model (tyre forces, slips, accelerations,
+/// wheel lift); the others are states or follow from the inputs alone.
+const EVALUATED: &[&str] = &[
+    "Car.ax",
+    "Car.ay",
+    "Car.Fxfl",
+    "Car.Fxfr",
+    "Car.Fxrl",
+    "Car.Fxrr",
+    "Car.Fyfl",
+    "Car.Fyfr",
+    "Car.Fyrl",
+    "Car.Fyrr",
+    "Car.Fzfl",
+    "Car.Fzfr",
+    "Car.Fzrl",
+    "Car.Fzrr",
+    "Car.LongSlipFL",
+    "Car.LongSlipFR",
+    "Car.LongSlipRL",
+    "Car.LongSlipRR",
+    "Car.SlipAngleFL",
+    "Car.SlipAngleFR",
+    "Car.SlipAngleRL",
+    "Car.SlipAngleRR",
+    "Car.WheelLift",
+    "Car.WheelLiftMax",
+];
 
 impl Vehicle {
     /// The individual vehicle-data parameters (the Custom data set).
@@ -390,6 +426,33 @@ impl Vehicle {
             tyre: Tyre::on(curve),
             rho_air: self.rho_air,
         }
+    }
+
+    /// The outputs of [`EVALUATED`], from the evaluation at the current state.
+    fn update_evaluated_outputs(&mut self) {
+        let inputs = self.inputs();
+        let Some(sim) = &mut self.sim else { return };
+        let e = sim.outputs(&inputs);
+        self.car_ax = e.ax;
+        self.car_ay = e.ay;
+        [self.fx_fl, self.fx_fr, self.fx_rl, self.fx_rr] = e.fx;
+        [self.fy_fl, self.fy_fr, self.fy_rl, self.fy_rr] = e.fy;
+        [self.fz_fl, self.fz_fr, self.fz_rl, self.fz_rr] = e.fz;
+        [
+            self.long_slip_fl,
+            self.long_slip_fr,
+            self.long_slip_rl,
+            self.long_slip_rr,
+        ] = e.kappa;
+        [
+            self.slip_angle_fl,
+            self.slip_angle_fr,
+            self.slip_angle_rl,
+            self.slip_angle_rr,
+        ] = e.alpha;
+        self.wheel_lift = e.lifted as i32;
+        self.wheel_lift_max = sim.lifted_max as i32;
+        self.stale = false;
     }
 
     fn inputs(&self) -> Inputs {
@@ -457,14 +520,13 @@ impl Model for Vehicle {
         self.ay_lift = data.lift_lateral_acceleration();
         self.roll_per_g = data.roll_gradient() * vehicle::G;
         self.understeer_per_g = understeer_gradient(&data, &env) * vehicle::G;
-        self.wheel_lift_max = 0;
         self.update_outputs(ctx.start_time);
         Ok(())
     }
 
     fn update_outputs(&mut self, _time: f64) {
+        let inputs = self.inputs();
         let Some(sim) = &self.sim else { return };
-        let e = sim.eval(&self.inputs());
         let y = sim.state;
         use vehicle::*;
         self.car_x = y[S_X];
@@ -472,9 +534,7 @@ impl Model for Vehicle {
         self.car_yaw = y[S_YAW];
         self.car_vx = y[S_VX];
         self.car_vy = y[S_VY];
-        self.car_v = y[S_VX].hypot(y[S_VY]);
-        self.car_ax = e.ax;
-        self.car_ay = e.ay;
+        self.car_v = (y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY]).sqrt();
         self.car_yaw_rate = y[S_R];
         self.car_side_slip = y[S_VY].atan2(y[S_VX]);
         self.car_roll = y[S_ROLL];
@@ -482,36 +542,36 @@ impl Model for Vehicle {
         self.car_pitch = y[S_PITCH];
         self.car_pitchvel = y[S_PITCHVEL];
         self.car_distance = y[S_DIST];
-        self.fx_fl = e.fx[0];
-        self.fy_fl = e.fy[0];
-        self.fz_fl = e.fz[0];
         self.wheel_spd_fl = y[S_OMEGA];
-        self.long_slip_fl = e.kappa[0];
-        self.slip_angle_fl = e.alpha[0];
-        self.brake_trq_fl = e.brake_torque[0];
-        self.fx_fr = e.fx[1];
-        self.fy_fr = e.fy[1];
-        self.fz_fr = e.fz[1];
         self.wheel_spd_fr = y[S_OMEGA + 1];
-        self.long_slip_fr = e.kappa[1];
-        self.slip_angle_fr = e.alpha[1];
-        self.brake_trq_fr = e.brake_torque[1];
-        self.fx_rl = e.fx[2];
-        self.fy_rl = e.fy[2];
-        self.fz_rl = e.fz[2];
         self.wheel_spd_rl = y[S_OMEGA + 2];
-        self.long_slip_rl = e.kappa[2];
-        self.slip_angle_rl = e.alpha[2];
-        self.brake_trq_rl = e.brake_torque[2];
-        self.fx_rr = e.fx[3];
-        self.fy_rr = e.fy[3];
-        self.fz_rr = e.fz[3];
         self.wheel_spd_rr = y[S_OMEGA + 3];
-        self.long_slip_rr = e.kappa[3];
-        self.slip_angle_rr = e.alpha[3];
-        self.brake_trq_rr = e.brake_torque[3];
-        self.wheel_lift = e.lifted as i32;
-        self.wheel_lift_max = self.wheel_lift_max.max(self.wheel_lift);
+        [
+            self.brake_trq_fl,
+            self.brake_trq_fr,
+            self.brake_trq_rl,
+            self.brake_trq_rr,
+        ] = sim.vehicle.brake_torques(&inputs);
+        self.stale = true;
+    }
+
+    fn outputs_requested(&mut self, value_references: &[u32]) {
+        if !self.stale {
+            return;
+        }
+        if self.evaluated.is_empty() {
+            self.evaluated = Self::variables()
+                .iter()
+                .map(|v| EVALUATED.contains(&v.name))
+                .collect();
+        }
+        // (the value references were checked by the caller: 1..=number of variables)
+        if value_references
+            .iter()
+            .any(|&vr| self.evaluated[vr as usize - 1])
+        {
+            self.update_evaluated_outputs();
+        }
     }
 
     fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {

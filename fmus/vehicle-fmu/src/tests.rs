@@ -334,3 +334,42 @@ fn lift_counter_on_a_high_cog_custom_vehicle() {
     assert!(get_integer(&f, "Car.WheelLiftMax") >= 1);
     assert!(f.real("Car.Fzfl") == 0.0 || f.real("Car.Fzrl") == 0.0);
 }
+
+/// The tyre outputs are computed when read: reading them at every step or only at the end
+/// gives the same values (the evaluation at the current state), and the lift maximum still
+/// covers every communication point.
+#[test]
+fn outputs_computed_when_read_equal_outputs_read_every_step() {
+    let drive = |read_every_step: bool| {
+        let f = Harness::<Vehicle>::new("car");
+        set_integer(&f, "preset", Preset::Custom as i32);
+        f.set_real("h_cg", 1.1);
+        f.set_real("track_f", 1.45);
+        f.set_real("track_r", 1.45);
+        f.set_real("v0", 20.0);
+        f.init();
+        let mut t = 0.0;
+        let mut lift_seen = 0;
+        for k in 0..3000 {
+            // a steer ramp into lift and back out
+            let steer = 0.12 * (std::f64::consts::PI * k as f64 / 3000.0).sin();
+            f.set_real("steer", steer);
+            f.set_real("throttle", 0.1 + 0.02 * (20.0 - f.real("Car.v")));
+            assert_eq!(f.step(t, 1e-3), Status::Ok);
+            t += 1e-3;
+            if read_every_step {
+                lift_seen = lift_seen.max(get_integer(&f, "Car.WheelLift"));
+                assert!(f.real("Car.Fzfl") >= 0.0);
+            }
+        }
+        let names = ["Car.Fxfl", "Car.Fyrr", "Car.Fzfr", "Car.ay", "Car.SlipAngleRL"];
+        let values: Vec<u64> = names.iter().map(|n| f.real(n).to_bits()).collect();
+        (values, get_integer(&f, "Car.WheelLiftMax"), lift_seen)
+    };
+    let (every, max_every, seen) = drive(true);
+    let (at_end, max_at_end, _) = drive(false);
+    assert_eq!(every, at_end);
+    assert!(seen >= 1, "the scenario lifts a wheel");
+    assert_eq!(max_every, seen);
+    assert_eq!(max_at_end, seen);
+}

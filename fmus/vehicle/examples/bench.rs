@@ -33,7 +33,7 @@ fn main() {
         if !(which.is_empty() || which == name) {
             continue;
         }
-        let mut sim = Simulation::new(v, v.initial_state(0.0, 0.0, 0.0, v0), RTOL);
+        let mut sim = Simulation::new(v.clone(), v.initial_state(0.0, 0.0, 0.0, v0), RTOL);
         let t = Instant::now();
         let mut evals = 0;
         let steps: usize = std::env::var("STEPS")

@@ -65,14 +65,19 @@
 //!
 //! # Cost
 //!
-//! A step is one Dormand–Prince step (7 evaluations, 6 when the inputs did not change: the
-//! last stage of the previous step is reused) whenever the communication step is shorter than
-//! the integrator's proposal; the outputs reuse the last stage. `cargo run --release -p
-//! vehicle --example bench` measures it.
+//! A step is one step of Kutta's third-order method with its embedded midpoint estimate
+//! ([`ode::Kutta3`], rtol [`RTOL`]) whenever the communication step is shorter than the
+//! integrator's proposal (at 1 ms it proposes several ms): 3 evaluations. The first is the
+//! evaluation the static-friction decisions need at the step's start anyway. Nothing is
+//! evaluated at the new state until an output that needs it is asked for
+//! ([`Simulation::outputs`]): a driver in the loop reads only states (pose and speed). The
+//! tyre evaluation is the cost: see [`TyreModel`]. `cargo run --release -p vehicle
+//! --example bench` measures it.
 
-use core::cell::Cell;
+use core::cell::{Cell, RefCell};
 use serde::{Deserialize, Serialize};
-use tyre::Tyre;
+use std::sync::Arc;
+use tyre::{OddTable, ShapeTable, Tyre};
 use wide::{f64x4, CmpGe};
 
 /// Gravity, m/s² (the lab manual's value).
@@ -488,16 +493,31 @@ pub fn friction(tyre: &Tyre, kappa: f64, alpha: f64) -> (f64, f64, f64) {
     (f * kn, f * an, rho / 3.0)
 }
 
-/// sin and cos of a small angle x by their Taylor series (|x| < 0.1: error < 1e-14), else libm.
+/// sin and cos of a small angle x by their Taylor series, else libm: to the last bit or two
+/// (five terms for |x| < 0.1; three below 0.01, where the usual angles are: roll steer and
+/// the yaw change within a step).
 #[inline(always)]
 fn sin_cos_small(x: f64) -> (f64, f64) {
-    if x.abs() < 0.1 {
-        let x2 = x * x;
-        let s =
-            x * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0))));
+    let a = x.abs();
+    let x2 = x * x;
+    if a < 0.01 {
+        let s = x * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0)));
+        let c = 1.0 - x2 * 0.5 * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0)));
+        (s, c)
+    } else if a < 0.1 {
+        let s = x
+            * (1.0
+                - x2 * (1.0 / 6.0)
+                    * (1.0
+                        - x2 * (1.0 / 20.0)
+                            * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
         let c = 1.0
             - x2 * 0.5
-                * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
+                * (1.0
+                    - x2 * (1.0 / 12.0)
+                        * (1.0
+                            - x2 * (1.0 / 30.0)
+                                * (1.0 - x2 * (1.0 / 56.0) * (1.0 - x2 * (1.0 / 90.0)))));
         (s, c)
     } else {
         x.sin_cos()
@@ -574,25 +594,96 @@ impl Prepared {
     }
 }
 
-/// [`friction`] of the four wheels.
-#[inline]
-pub fn friction4(
-    tyre: &Tyre,
-    kappa: &[f64; 4],
-    alpha: &[f64; 4],
-) -> ([f64; 4], [f64; 4], [f64; 4]) {
-    let mut out = ([0.0; 4], [0.0; 4], [0.0; 4]);
-    for i in 0..4 {
-        (out.0[i], out.1[i], out.2[i]) = friction(tyre, kappa[i], alpha[i]);
-    }
-    out
+/// The tyre of the four wheels, with what makes their evaluation fast.
+///
+/// For the usual tyre (one curve in both directions, friction-ellipse combined slip) both
+/// forces come from one evaluation of the curve at the resultant normalized slip (see
+/// [`friction`]), the four wheels at once in SIMD lanes, and the curve from a
+/// [`ShapeTable`] (within 1e-13 of the formula): libm's atan, atan and sin were most of
+/// the vehicle's cost. A lane with zero or non-finite slip, and any other tyre, takes the
+/// library's path. The slip angles' atan comes from a table too ([`OddTable`], within
+/// [`ATAN_TOLERANCE`] of libm's, which it falls back on beyond |tan α| = 6).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TyreModel {
+    pub tyre: Tyre,
+    /// the curve's table when the fast path applies
+    table: Option<Arc<ShapeTable>>,
+    atan: Arc<OddTable>,
 }
 
-/// The model: vehicle data and environment with the derived constants.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Largest difference of the slip angles' atan from libm's, rad.
+pub const ATAN_TOLERANCE: f64 = 4e-15;
+
+impl TyreModel {
+    pub fn new(tyre: Tyre) -> TyreModel {
+        let uniform = tyre.combined_slip == tyre::CombinedSlip::FrictionEllipse
+            && tyre.longitudinal == tyre.lateral;
+        TyreModel {
+            tyre,
+            table: uniform.then(|| Arc::new(ShapeTable::new(&tyre.lateral))),
+            atan: Arc::new(OddTable::new(f64::atan, 1.0, ATAN_TOLERANCE)),
+        }
+    }
+
+    /// atan of each lane (the slip angles from tan α).
+    #[inline]
+    pub fn atan4(&self, z: [f64; 4]) -> [f64; 4] {
+        let (mut v, answered) = self.atan.eval4(z);
+        for k in 0..4 {
+            if !answered[k] {
+                v[k] = z[k].atan();
+            }
+        }
+        v
+    }
+
+    /// [`friction`] of the four wheels: (μx, μy, ψ) per wheel.
+    #[inline]
+    pub fn friction4(&self, kappa: &[f64; 4], alpha: &[f64; 4]) -> ([f64; 4], [f64; 4], [f64; 4]) {
+        let tyre = &self.tyre;
+        let mut out = ([0.0; 4], [0.0; 4], [0.0; 4]);
+        let Some(table) = &self.table else {
+            for i in 0..4 {
+                (out.0[i], out.1[i], out.2[i]) = tyre.friction(kappa[i], alpha[i]);
+            }
+            return out;
+        };
+        let mf = table.curve();
+        // x = ρ/(B C) = sqrt(κ² + α²) directly, and 1/x beside the table lookup rather than a
+        // division after it: this chain of dependent operations is the vehicle's critical path
+        let (k, a) = (f64x4::from(*kappa), f64x4::from(*alpha));
+        let x = (k * k + a * a).sqrt();
+        let inv_x = f64x4::ONE / x;
+        let shape = f64x4::from(table.shape4(x.to_array()));
+        let f = f64x4::splat(mf.d) * shape;
+        let (mx, my, psi) = (
+            (f * (k * inv_x)).to_array(),
+            (f * (a * inv_x)).to_array(),
+            (x * f64x4::splat(mf.slope() / 3.0)).to_array(),
+        );
+        let rho = x.to_array();
+        for i in 0..4 {
+            out.0[i] = mx[i];
+            out.1[i] = my[i];
+            out.2[i] = psi[i];
+            if !(rho[i] > 0.0 && rho[i] < f64::INFINITY) {
+                // zero slip, or a non-finite one: let the library decide
+                (out.0[i], out.1[i], out.2[i]) = tyre.friction(kappa[i], alpha[i]);
+            }
+        }
+        out
+    }
+}
+
+/// The model: vehicle data and environment with the derived constants. (Serialized as its
+/// data and environment; the rest is derived again.)
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "VehicleSpec", into = "VehicleSpec")]
 pub struct Vehicle {
     pub data: VehicleData,
     pub env: Environment,
+    /// the environment's tyre, prepared for fast evaluation
+    tyres: TyreModel,
     /// wheel positions relative to the CoG (x forward, y left), m
     pos: [[f64; 2]; 4],
     pos_x: [f64; 4],
@@ -626,6 +717,29 @@ pub struct Vehicle {
     roll_torque: f64,
 }
 
+/// What a [`Vehicle`] is made from (its serialized form).
+#[derive(Serialize, Deserialize)]
+struct VehicleSpec {
+    data: VehicleData,
+    env: Environment,
+}
+
+impl From<Vehicle> for VehicleSpec {
+    fn from(v: Vehicle) -> VehicleSpec {
+        VehicleSpec {
+            data: v.data,
+            env: v.env,
+        }
+    }
+}
+
+impl TryFrom<VehicleSpec> for Vehicle {
+    type Error = String;
+    fn try_from(s: VehicleSpec) -> Result<Vehicle, String> {
+        Vehicle::new(s.data, s.env)
+    }
+}
+
 impl Vehicle {
     pub fn new(data: VehicleData, env: Environment) -> Result<Vehicle, String> {
         data.validate()?;
@@ -643,6 +757,7 @@ impl Vehicle {
         Ok(Vehicle {
             data,
             env,
+            tyres: TyreModel::new(env.tyre),
             pos: [[a, tf], [a, -tf], [-b, tr], [-b, -tr]],
             pos_x: [a, a, -b, -b],
             pos_y: [tf, -tf, tr, -tr],
@@ -688,13 +803,18 @@ impl Vehicle {
         y
     }
 
+    /// The caliper torque of each wheel (pedal × max × share), N m.
+    pub fn brake_torques(&self, u: &Inputs) -> [f64; 4] {
+        let brake = u.brake.clamp(0.0, 1.0) * self.data.t_brake_max;
+        core::array::from_fn(|i| brake * self.brake_share[i])
+    }
+
     /// Clip the inputs and compute what stays constant over a step.
     pub fn prepare(&self, u: &Inputs) -> Prepared {
         let d = &self.data;
         let steer = u.steer.clamp(-d.steer_max, d.steer_max);
         let (sin_steer, cos_steer) = steer.sin_cos();
         let throttle = u.throttle.clamp(0.0, 1.0);
-        let brake = u.brake.clamp(0.0, 1.0) * d.t_brake_max;
         Prepared {
             yaw_ref: 0.0,
             sin_yaw_ref: 0.0,
@@ -704,7 +824,7 @@ impl Vehicle {
             cos_steer,
             drive_torque: throttle * d.t_drive_max,
             drive_power: throttle * d.p_drive_max,
-            brake_torque: core::array::from_fn(|i| brake * self.brake_share[i]),
+            brake_torque: self.brake_torques(u),
             held: false,
             locked: [false; 4],
         }
@@ -759,6 +879,15 @@ impl Vehicle {
     /// Derivatives and every algebraic quantity at state `y` with prepared inputs.
     #[inline]
     pub fn eval_prepared(&self, y: &[f64; N], p: &Prepared) -> Eval {
+        let mut e = Eval::default();
+        self.eval_into(y, p, &mut e);
+        e
+    }
+
+    /// [`Vehicle::eval_prepared`] into `out` (the integrator's stages write their evaluation
+    /// in place instead of copying it).
+    #[inline]
+    pub fn eval_into(&self, y: &[f64; N], p: &Prepared, out: &mut Eval) {
         let d = &self.data;
         let tyre = &self.env.tyre;
         let (vx, vy, r) = (y[S_VX], y[S_VY], y[S_R]);
@@ -797,8 +926,8 @@ impl Vehicle {
             let inv = f64x4::ONE / den;
             let omega = f64x4::from([y[S_OMEGA], y[S_OMEGA + 1], y[S_OMEGA + 2], y[S_OMEGA + 3]]);
             kappa = ((omega * rw - vxw) * inv).to_array();
-            alpha = (-vyw * inv).to_array().map(f64::atan);
-            let (mx, my, psi) = friction4(tyre, &kappa, &alpha);
+            alpha = self.tyres.atan4((-vyw * inv).to_array());
+            let (mx, my, psi) = self.tyres.friction4(&kappa, &alpha);
             for i in 0..4 {
                 mu[i] = [mx[i], my[i]];
                 trail[i] = tyre.pneumatic_trail.trail(psi[i]);
@@ -892,7 +1021,7 @@ impl Vehicle {
         dy[S_PITCH] = thetad;
         dy[S_PITCHVEL] = (self.m_h * (G * theta - ax) - pitch_moment) * self.inv_iyy;
 
-        Eval {
+        *out = Eval {
             dy,
             ax,
             ay,
@@ -910,7 +1039,7 @@ impl Vehicle {
             },
             steer: p.steer,
             lifted,
-        }
+        };
     }
 }
 
@@ -926,7 +1055,8 @@ pub struct VehicleOde<'a> {
     pub inputs: Prepared,
     pub seed: Option<([f64; N], [f64; N])>,
     first: Cell<bool>,
-    last: Cell<Option<([f64; N], Eval)>>,
+    /// the state of the most recent evaluation (NaN: none yet) and the evaluation
+    last: RefCell<([f64; N], Eval)>,
 }
 
 impl<'a> VehicleOde<'a> {
@@ -936,16 +1066,19 @@ impl<'a> VehicleOde<'a> {
             inputs,
             seed: None,
             first: Cell::new(true),
-            last: Cell::new(None),
+            last: RefCell::new(([f64::NAN; N], Eval::default())),
         }
     }
 
     /// The most recent evaluation, if it was at state `y`.
     pub fn evaluation_at(&self, y: &[f64; N]) -> Option<Eval> {
-        match self.last.get() {
-            Some((ys, e)) if ys == *y => Some(e),
-            _ => None,
-        }
+        let last = self.last.borrow();
+        (last.0 == *y).then_some(last.1)
+    }
+
+    /// The most recent evaluation and the state it was at.
+    pub fn into_last(self) -> ([f64; N], Eval) {
+        self.last.into_inner()
     }
 }
 
@@ -959,8 +1092,10 @@ impl ode::OdeSystem<N> for VehicleOde<'_> {
                 }
             }
         }
-        let e = self.vehicle.eval_prepared(y, &self.inputs);
-        self.last.set(Some((*y, e)));
+        let mut last = self.last.borrow_mut();
+        let (ys, e) = &mut *last;
+        self.vehicle.eval_into(y, &self.inputs, e);
+        *ys = *y;
         e.dy
     }
 }
@@ -979,14 +1114,27 @@ pub struct Simulation {
     pub vehicle: Vehicle,
     pub state: [f64; N],
     pub time: f64,
-    pub solver: ode::Dopri5,
+    pub solver: ode::Kutta3,
     /// standing still, held by static friction
     pub held: bool,
     /// wheels locked by their brakes
     pub locked: [bool; 4],
-    /// the evaluation at the current state with the last step's inputs
+    /// the largest number of lifted wheels at a communication point so far
+    #[serde(default)]
+    pub lifted_max: u32,
+    /// the evaluation at the current state (made for the static-friction decisions or for
+    /// the outputs)
     #[serde(skip)]
-    last: Option<(Prepared, Eval)>,
+    last: Option<Cache>,
+}
+
+/// An evaluation at [`Simulation::state`], with the prepared inputs it was made with and,
+/// when known, the raw inputs they were prepared from.
+#[derive(Debug, Clone, Copy)]
+struct Cache {
+    prepared: Prepared,
+    eval: Eval,
+    inputs: Option<Inputs>,
 }
 
 /// Default relative tolerance of the integrator.
@@ -1000,29 +1148,40 @@ impl Simulation {
             vehicle,
             state,
             time: 0.0,
-            solver: ode::Dopri5::new(rtol, ATOL),
+            solver: ode::Kutta3::new(rtol, ATOL),
             held: false,
             locked: [false; 4],
+            lifted_max: 0,
             last: None,
         }
     }
 
-    /// The evaluation at the current state with prepared inputs `p` (cached).
-    fn eval_at(&mut self, p: &Prepared) -> Eval {
-        if let Some((q, e)) = &self.last {
-            if q == p {
-                return *e;
+    /// Keep `c` (an evaluation at the current state) and count its lifted wheels.
+    fn keep(&mut self, c: Cache) -> &Cache {
+        self.lifted_max = self.lifted_max.max(c.eval.lifted);
+        self.last.insert(c)
+    }
+
+    /// Make sure the cache holds the evaluation at the current state with `p` (prepared
+    /// from `inputs`).
+    fn fill_cache(&mut self, p: &Prepared, inputs: Inputs) {
+        match &mut self.last {
+            Some(c) if c.prepared == *p => c.inputs = Some(inputs),
+            _ => {
+                let eval = self.vehicle.eval_prepared(&self.state, p);
+                self.keep(Cache {
+                    prepared: *p,
+                    eval,
+                    inputs: Some(inputs),
+                });
             }
         }
-        let e = self.vehicle.eval_prepared(&self.state, p);
-        self.last = Some((*p, e));
-        e
     }
 
     /// The prepared inputs with the static-friction modes decided (and the state clamped on
     /// entering them).
     fn prepare(&mut self, inputs: &Inputs) -> Prepared {
-        let car = self.vehicle;
+        let car = &self.vehicle;
         let mut p = car.prepare(inputs).with_yaw_reference(self.state[S_YAW]);
         let hold = car.brakes_hold(&p);
         if self.held && !hold {
@@ -1047,13 +1206,24 @@ impl Simulation {
         }
         p.held = self.held;
         if !self.held {
-            // wheel locks, from the tyre forces at this state (the last step's steer)
+            // wheel locks, from the tyre forces at this state: the evaluation at hand (made
+            // for the outputs, with the last step's inputs), else one with the new inputs,
+            // which is then also the integrator's first stage (when no lock changes)
             let e = match &self.last {
-                Some((q, e)) if q.held == p.held => *e,
+                Some(c) if c.prepared.held == p.held => &c.eval,
                 _ => {
                     let mut q = p;
                     q.locked = self.locked;
-                    self.eval_at(&q)
+                    let eval = car.eval_prepared(&self.state, &q);
+                    self.lifted_max = self.lifted_max.max(eval.lifted);
+                    &self
+                        .last
+                        .insert(Cache {
+                            prepared: q,
+                            eval,
+                            inputs: None,
+                        })
+                        .eval
                 }
             };
             let drive = car.drive_torques(&self.state, &p);
@@ -1086,31 +1256,60 @@ impl Simulation {
     pub fn step(&mut self, inputs: Inputs, h: f64) -> Result<ode::StepStats, ode::OdeError> {
         let prepared = self.prepare(&inputs);
         let mut sys = VehicleOde::new(&self.vehicle, prepared);
-        if let Some((q, e)) = &self.last {
-            if *q == prepared {
-                sys.seed = Some((self.state, e.dy));
+        if let Some(c) = &self.last {
+            if c.prepared == prepared {
+                sys.seed = Some((self.state, c.eval.dy));
             }
         }
         let t0 = self.time;
         let result = self.solver.integrate(&sys, t0, t0 + h, &mut self.state);
-        self.last = sys.evaluation_at(&self.state).map(|e| (prepared, e));
+        // an integrator whose last stage is at the new state leaves the outputs' evaluation
+        let (ys, eval) = sys.into_last();
+        self.last = None;
+        if ys == self.state {
+            self.keep(Cache {
+                prepared,
+                eval,
+                inputs: Some(inputs),
+            });
+        }
         let stats = result?;
         self.time = t0 + h;
-        self.eval_at(&prepared);
         Ok(stats)
+    }
+
+    /// The prepared inputs an evaluation at the current state uses (the static-friction
+    /// modes as they stand).
+    fn prepare_current(&self, inputs: &Inputs) -> Prepared {
+        let mut p = self.vehicle.prepare(inputs);
+        p.held = self.held && self.vehicle.brakes_hold(&p);
+        p.locked = self.locked;
+        p
     }
 
     /// Everything at the current state with `inputs` (the static-friction modes as they stand).
     pub fn eval(&self, inputs: &Inputs) -> Eval {
-        let mut p = self.vehicle.prepare(inputs);
-        p.held = self.held && self.vehicle.brakes_hold(&p);
-        p.locked = self.locked;
-        if let Some((q, e)) = &self.last {
-            if *q == p {
-                return *e;
+        if let Some(c) = &self.last {
+            if c.inputs.as_ref() == Some(inputs) {
+                return c.eval;
             }
         }
-        self.vehicle.eval_prepared(&self.state, &p)
+        let p = self.prepare_current(inputs);
+        match &self.last {
+            Some(c) if c.prepared == p => c.eval,
+            _ => self.vehicle.eval_prepared(&self.state, &p),
+        }
+    }
+
+    /// [`Simulation::eval`], kept (the outputs after a step cost nothing: the integrator's
+    /// last stage is at the new state).
+    pub fn outputs(&mut self, inputs: &Inputs) -> &Eval {
+        let hit = matches!(&self.last, Some(c) if c.inputs.as_ref() == Some(inputs));
+        if !hit {
+            let p = self.prepare_current(inputs);
+            self.fill_cache(&p, *inputs);
+        }
+        &self.last.as_ref().expect("filled").eval
     }
 
     /// Speed magnitude, m/s.

@@ -48,7 +48,7 @@ fn steady_corner(
     seconds: f64,
 ) -> Simulation {
     let car = vehicle(data);
-    let mut sim = Simulation::new(car, car.initial_state(0.0, 0.0, 0.0, v), RTOL);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, v), RTOL);
     let mut ctl = SpeedController::new(v);
     let h = 1e-3;
     let n = (seconds / h).round() as usize;
@@ -79,7 +79,7 @@ fn presets_are_valid_and_have_the_published_geometry() {
 fn static_loads_sum_to_the_weight_and_split_by_the_wheelbase() {
     for data in [VehicleData::AUDI_R8, VehicleData::BMW_5] {
         let car = vehicle(data);
-        let mut sim = Simulation::new(car, car.initial_state(3.0, -2.0, 0.7, 0.0), RTOL);
+        let mut sim = Simulation::new(car.clone(), car.initial_state(3.0, -2.0, 0.7, 0.0), RTOL);
         let u = Inputs::default();
         for _ in 0..2000 {
             sim.step(u, 1e-3).unwrap();
@@ -115,11 +115,12 @@ fn one_curve_friction_equals_the_tyre_library() {
     ];
     for mf in surfaces {
         let t = Tyre::on(mf);
+        let model = TyreModel::new(t);
         for &k in &slips {
             for a in angles.chunks(4) {
                 let mut alpha = [0.0; 4];
                 alpha[..a.len()].copy_from_slice(a);
-                let (mx, my, psi) = friction4(&t, &[k; 4], &alpha);
+                let (mx, my, psi) = model.friction4(&[k; 4], &alpha);
                 for i in 0..4 {
                     let fz = 4000.0;
                     let lib = t.forces(k, alpha[i], fz);
@@ -141,7 +142,7 @@ fn one_curve_friction_equals_the_tyre_library() {
     // another tyre (different curves): the library itself
     let mut t = Tyre::on(DRY);
     t.lateral = MagicFormula::SNOW;
-    let (mx, my, _) = friction4(&t, &[0.05; 4], &[0.02; 4]);
+    let (mx, my, _) = TyreModel::new(t).friction4(&[0.05; 4], &[0.02; 4]);
     let (lx, ly, _) = t.friction(0.05, 0.02);
     assert_eq!((mx[0], my[3]), (lx, ly));
 }
@@ -221,7 +222,7 @@ fn understeer_grows_with_roll_steer() {
 /// Brake fully from `v0` on dry tarmac until stopped and `hold` seconds more.
 fn brake_to_stop(data: VehicleData, v0: f64) {
     let car = vehicle(data);
-    let mut sim = Simulation::new(car, car.initial_state(0.0, 0.0, 0.0, v0), RTOL);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, v0), RTOL);
     let u = Inputs {
         steer: 0.0,
         throttle: 0.0,
@@ -286,7 +287,7 @@ fn full_braking_on_dry_tarmac_stops_within_the_friction_limit() {
 #[test]
 fn braking_pitches_the_nose_down_and_loads_the_front() {
     let car = vehicle(VehicleData::BMW_5);
-    let mut sim = Simulation::new(car, car.initial_state(0.0, 0.0, 0.0, 30.0), RTOL);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, 30.0), RTOL);
     let u = Inputs {
         steer: 0.0,
         throttle: 0.0,
@@ -386,7 +387,7 @@ fn inner_wheels_lift_at_the_roll_corrected_static_stability_factor() {
     // steer ramp at 20 m/s: ay grows by about 0.4 m/s² per second (quasi-static)
     let car = vehicle(d);
     let v = 20.0;
-    let mut sim = Simulation::new(car, car.initial_state(0.0, 0.0, 0.0, v), RTOL);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, v), RTOL);
     let mut ctl = SpeedController::new(v);
     let h = 1e-3;
     // (ay at the first lift, ay when both inner wheels are off)
@@ -434,7 +435,7 @@ fn inner_wheels_lift_at_the_roll_corrected_static_stability_factor() {
 fn starts_from_standstill_and_reaches_a_plausible_speed() {
     for data in [VehicleData::AUDI_R8, VehicleData::BMW_5] {
         let car = vehicle(data);
-        let mut sim = Simulation::new(car, car.initial_state(0.0, 0.0, 0.0, 0.0), RTOL);
+        let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, 0.0), RTOL);
         let u = Inputs {
             steer: 0.0,
             throttle: 0.5,
@@ -459,7 +460,7 @@ fn starts_from_standstill_and_reaches_a_plausible_speed() {
 #[test]
 fn hold_releases_when_the_drive_torque_exceeds_the_brake() {
     let car = vehicle(VehicleData::BMW_5);
-    let mut sim = Simulation::new(car, car.initial_state(0.0, 0.0, 0.0, 0.0), RTOL);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, 0.0), RTOL);
     let mut u = Inputs {
         steer: 0.1,
         throttle: 0.3,
@@ -469,7 +470,7 @@ fn hold_releases_when_the_drive_torque_exceeds_the_brake() {
     sim.step(u, 1e-3).unwrap();
     assert!(!sim.held);
     u.brake = 1.0;
-    let mut sim = Simulation::new(car, car.initial_state(0.0, 0.0, 0.0, 0.0), RTOL);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, 0.0), RTOL);
     for _ in 0..100 {
         sim.step(u, 1e-3).unwrap();
     }
@@ -520,4 +521,18 @@ fn invalid_data_is_named() {
         ..Environment::DRY
     };
     assert!(env.validate().unwrap_err().starts_with("rho_air = -1"));
+}
+
+#[test]
+fn small_angle_sin_cos_equals_libm() {
+    for k in -3000..=3000 {
+        let x = k as f64 * 5e-5; // to ±0.15: all three branches
+        let (s, c) = super::sin_cos_small(x);
+        assert!(
+            (s - x.sin()).abs() <= 2e-17 + 2.3e-16 * x.abs(),
+            "{x}: {s} vs {}",
+            x.sin()
+        );
+        assert!((c - x.cos()).abs() <= 2.3e-16, "{x}: {c} vs {}", x.cos());
+    }
 }
