@@ -83,10 +83,23 @@ pub struct Segment {
     pub heading0: f64,
     /// 1/m, 0 for a line.
     pub curvature: f64,
+    /// sin and cos of `heading0` (the driver projects onto the route every step)
+    sin0: f64,
+    cos0: f64,
+}
+
+/// |(dx, dy)|. (Not hypot: route and car coordinates are far from overflow, and sqrt is
+/// several times cheaper; the driver projects onto the route every step.)
+#[inline]
+fn norm(dx: f64, dy: f64) -> f64 {
+    (dx * dx + dy * dy).sqrt()
 }
 
 /// Wrap an angle to (-pi, pi].
 pub fn wrap_angle(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        return a;
+    }
     let w = a.rem_euclid(2.0 * PI);
     if w > PI {
         w - 2.0 * PI
@@ -96,22 +109,46 @@ pub fn wrap_angle(a: f64) -> f64 {
 }
 
 impl Segment {
+    fn new(s0: f64, length: f64, start: Pose, curvature: f64) -> Segment {
+        let (sin0, cos0) = start.heading.sin_cos();
+        Segment {
+            s0,
+            length,
+            x0: start.x,
+            y0: start.y,
+            heading0: start.heading,
+            curvature,
+            sin0,
+            cos0,
+        }
+    }
+
     /// Position and (unwrapped) heading at `ds` from the segment start (any `ds`: the line or
     /// circle continues).
     pub fn at(&self, ds: f64) -> (f64, f64, f64) {
+        let (x, y, h, _) = self.at_with_direction(ds);
+        (x, y, h)
+    }
+
+    /// [`Segment::at`] and the heading's (sin, cos).
+    #[inline]
+    fn at_with_direction(&self, ds: f64) -> (f64, f64, f64, (f64, f64)) {
         let k = self.curvature;
         let h = self.heading0 + k * ds;
         if k == 0.0 {
             (
-                self.x0 + ds * self.heading0.cos(),
-                self.y0 + ds * self.heading0.sin(),
+                self.x0 + ds * self.cos0,
+                self.y0 + ds * self.sin0,
                 h,
+                (self.sin0, self.cos0),
             )
         } else {
+            let (sin, cos) = h.sin_cos();
             (
-                self.x0 + (h.sin() - self.heading0.sin()) / k,
-                self.y0 - (h.cos() - self.heading0.cos()) / k,
+                self.x0 + (sin - self.sin0) / k,
+                self.y0 - (cos - self.cos0) / k,
                 h,
+                (sin, cos),
             )
         }
     }
@@ -127,34 +164,34 @@ impl Segment {
         let k = self.curvature;
         let dist = |ds: f64| {
             let (x, y, _) = self.at(ds);
-            (x - px).hypot(y - py)
+            norm(x - px, y - py)
         };
         if k == 0.0 {
-            let t = (px - self.x0) * self.heading0.cos() + (py - self.y0) * self.heading0.sin();
+            let t = (px - self.x0) * self.cos0 + (py - self.y0) * self.sin0;
             let t = t.clamp(a, b);
             return (t, dist(t));
         }
         // circle: centre, polar angle theta(ds) = heading(ds) - sign(k) pi/2, d theta/ds = k
-        let cx = self.x0 - self.heading0.sin() / k;
-        let cy = self.y0 + self.heading0.cos() / k;
+        let cx = self.x0 - self.sin0 / k;
+        let cy = self.y0 + self.cos0 / k;
         let phi = (py - cy).atan2(px - cx);
         let theta0 = self.heading0 - k.signum() * PI / 2.0;
         let base = (phi - theta0) / k;
         let period = 2.0 * PI / k.abs();
-        let mut best = (a, dist(a));
-        let mut consider = |ds: f64| {
-            let d = dist(ds);
-            if d < best.1 {
-                best = (ds, d);
-            }
-        };
-        consider(b);
-        let m0 = ((a - base) / period).ceil() as i64;
-        let m1 = ((b - base) / period).floor() as i64;
-        for m in m0..=m1.min(m0 + 4) {
-            consider(base + m as f64 * period);
+        let m0 = ((a - base) / period).ceil();
+        if base + m0 * period <= b {
+            // the foot of the perpendicular from the centre lies in [a, b]: nearest on the
+            // whole circle, at distance | |P - C| - R |
+            let d = (norm(px - cx, py - cy) - 1.0 / k.abs()).abs();
+            return (base + m0 * period, d);
         }
-        best
+        // otherwise the distance is monotonic on [a, b]: the nearer end (a on a tie)
+        let (da, db) = (dist(a), dist(b));
+        if db < da {
+            (b, db)
+        } else {
+            (a, da)
+        }
     }
 }
 
@@ -203,14 +240,7 @@ impl Route {
                     (radius * angle.abs(), angle.signum() / radius)
                 }
             };
-            let seg = Segment {
-                s0,
-                length,
-                x0: pose.x,
-                y0: pose.y,
-                heading0: pose.heading,
-                curvature,
-            };
+            let seg = Segment::new(s0, length, pose, curvature);
             pose = seg.end();
             s0 += length;
             segments.push(seg);
@@ -325,8 +355,18 @@ impl Route {
     /// The route point at arc length `s` (unwrapped on a closed route; extrapolated along the
     /// end tangents beyond an open route's ends).
     pub fn point(&self, s: f64) -> RoutePoint {
+        self.point_with_direction(s).0
+    }
+
+    /// [`Route::point`] and the (sin, cos) of its heading.
+    #[inline]
+    fn point_with_direction(&self, s: f64) -> (RoutePoint, (f64, f64)) {
         let (seg, ds, curvature) = if self.closed {
-            let ls = s.rem_euclid(self.length);
+            let ls = if (0.0..self.length).contains(&s) {
+                s
+            } else {
+                s.rem_euclid(self.length)
+            };
             let g = &self.segments[self.segment_index(ls)];
             (*g, ls - g.s0, g.curvature)
         } else if s < 0.0 {
@@ -337,14 +377,15 @@ impl Route {
             let g = &self.segments[self.segment_index(s)];
             (*g, s - g.s0, g.curvature)
         };
-        let (x, y, h) = seg.at(ds);
-        RoutePoint {
+        let (x, y, h, direction) = seg.at_with_direction(ds);
+        let point = RoutePoint {
             s,
             x,
             y,
             heading: wrap_angle(h),
             curvature,
-        }
+        };
+        (point, direction)
     }
 
     fn start_extension(&self) -> Segment {
@@ -358,24 +399,16 @@ impl Route {
 
     fn end_extension(&self) -> Segment {
         let last = self.segments.last().expect("non-empty");
-        let end = last.end();
-        Segment {
-            s0: self.length,
-            length: f64::INFINITY,
-            x0: end.x,
-            y0: end.y,
-            heading0: end.heading,
-            curvature: 0.0,
-        }
+        Segment::new(self.length, f64::INFINITY, last.end(), 0.0)
     }
 
     fn projection(&self, px: f64, py: f64, s: f64) -> Projection {
-        let point = self.point(s);
+        let (point, (sin, cos)) = self.point_with_direction(s);
         let (dx, dy) = (px - point.x, py - point.y);
         Projection {
             point,
-            distance: dx.hypot(dy),
-            lateral: point.heading.cos() * dy - point.heading.sin() * dx,
+            distance: norm(dx, dy),
+            lateral: cos * dy - sin * dx,
         }
     }
 
@@ -408,7 +441,7 @@ impl Route {
         let mut best_s = hint.clamp(lo, hi);
         let mut best_d = {
             let p = self.point(best_s);
-            (p.x - px).hypot(p.y - py)
+            norm(p.x - px, p.y - py)
         };
         let mut consider = |(s, d): (f64, f64)| {
             let tie = 1e-9 * (1.0 + d);
