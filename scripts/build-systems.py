@@ -28,7 +28,9 @@ def main() -> None:
                 fmu = fmu_dir / src[len("resources/"):]
                 if not fmu.is_file():
                     sys.exit(f"error: {ssd.name} needs {fmu}; run scripts/build-fmus.sh first")
-                z.write(fmu, src)
+                # stored: an FMU is already deflated, and a second deflate only costs
+                # every `cosim run` an inflate
+                z.write(fmu, src, compress_type=zipfile.ZIP_STORED)
         tmp.replace(out)
         print(out.relative_to(root))
 

@@ -8,8 +8,10 @@ use std::path::Path;
 /// Extract the zip `archive` into `dest`, refusing entries that would land outside it.
 /// Messages name the archive as `shown` and call it `what` ("an FMU", "an SSP archive").
 pub fn extract_zip(archive: &Path, shown: &str, dest: &Path, what: &str) -> Result<()> {
-    let file = fs::File::open(archive).map_err(|e| Error::io(archive, e))?;
-    let mut zip = zip::ZipArchive::new(io::BufReader::new(file))
+    // read whole (FMUs and SSPs are at most some MB): one read instead of thousands of
+    // 8 KB ones
+    let bytes = fs::read(archive).map_err(|e| Error::io(archive, e))?;
+    let mut zip = zip::ZipArchive::new(io::Cursor::new(bytes))
         .map_err(|_| Error::invalid(format!("{shown} is not {what} (not a zip file)")))?;
     let bad = |m: String| Error::invalid(format!("{shown}: {m}"));
     for i in 0..zip.len() {
@@ -37,8 +39,10 @@ pub fn extract_zip(archive: &Path, shown: &str, dest: &Path, what: &str) -> Resu
         if let Some(parent) = target.parent() {
             fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
         }
-        let mut out = fs::File::create(&target).map_err(|e| Error::io(&target, e))?;
-        io::copy(&mut entry, &mut out).map_err(|e| bad(format!("entry \"{name}\": {e}")))?;
+        let mut data = Vec::with_capacity(entry.size().min(1 << 30) as usize);
+        io::Read::read_to_end(&mut entry, &mut data)
+            .map_err(|e| bad(format!("entry \"{name}\": {e}")))?;
+        fs::write(&target, data).map_err(|e| Error::io(&target, e))?;
     }
     Ok(())
 }
