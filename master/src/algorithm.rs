@@ -35,6 +35,8 @@ pub struct RunSummary {
     pub end_time: f64,
     /// Set when an FMU ended the simulation early: (instance, time).
     pub terminated_by: Option<(String, f64)>,
+    /// Wall-clock time of the stepping (after initialization, before the final flush).
+    pub stepping: std::time::Duration,
 }
 
 /// A source of a connection: which cached output and how to transform it.
@@ -667,6 +669,7 @@ fn run_to_end(
                 rows: recorder.rows(),
                 end_time: end,
                 terminated_by: Some((sys.instances[i].name.clone(), at)),
+                stepping: started.elapsed(),
             });
         }
         t = next;
@@ -686,11 +689,13 @@ fn run_to_end(
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
+    let stepping = started.elapsed();
     run.terminate()?;
     Ok(RunSummary {
         rows: recorder.rows(),
         end_time: t,
         terminated_by: None,
+        stepping,
     })
 }
 

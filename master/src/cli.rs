@@ -159,7 +159,7 @@ fn default_output(name: &str) -> PathBuf {
     PathBuf::from(format!("{safe}.csv"))
 }
 
-fn report(path: &Path, columns: usize, summary: &RunSummary) -> String {
+fn report(path: &Path, columns: usize, start: f64, summary: &RunSummary) -> String {
     let mut s = format!(
         "wrote {}: {} rows x {} columns, t = {}",
         path.display(),
@@ -169,6 +169,15 @@ fn report(path: &Path, columns: usize, summary: &RunSummary) -> String {
     );
     if let Some((inst, at)) = &summary.terminated_by {
         s.push_str(&format!(" (ended early by {inst} at t = {at})"));
+    }
+    // the real-time factor, as CarMaker shows it: simulated time per second of stepping
+    let wall = summary.stepping.as_secs_f64();
+    let simulated = summary.end_time - start;
+    if wall > 0.0 && simulated > 0.0 {
+        s.push_str(&format!(
+            "; stepping took {wall:.3} s, {:.0}x real time",
+            simulated / wall
+        ));
     }
     s
 }
@@ -193,7 +202,7 @@ fn execute(
         )),
         other => other,
     })?;
-    Ok(report(recorder.path(), columns.len(), &summary))
+    Ok(report(recorder.path(), columns.len(), opts.start, &summary))
 }
 
 /// Open an SSP system; `load`: load the FMUs' binaries too (not needed to describe it).

@@ -35,10 +35,23 @@ pub struct CsvRecorder {
     path: PathBuf,
     out: std::io::BufWriter<std::fs::File>,
     batches: Vec<Batch>,
-    cells: Vec<String>,
+    /// the current row's values by column: numbers (Real; Integer and Boolean as f64, exact)
+    /// and quoted strings; `is_text` marks the string columns
+    numbers: Vec<f64>,
+    texts: Vec<String>,
+    kinds: Vec<CellKind>,
     line: Vec<u8>,
     rows: usize,
     ryu: ryu::Buffer,
+}
+
+/// How a column's value is written.
+#[derive(Clone, Copy, PartialEq)]
+enum CellKind {
+    Real,
+    Integer,
+    Boolean,
+    Text,
 }
 
 fn quote(s: &str) -> String {
@@ -92,11 +105,22 @@ impl CsvRecorder {
             b.int = vec![0; b.int_vr.len()];
             b.boolean = vec![0; b.bool_vr.len()];
         }
+        let kinds = columns
+            .iter()
+            .map(|c| match c.ty {
+                VarType::Real => CellKind::Real,
+                VarType::Integer | VarType::Enumeration => CellKind::Integer,
+                VarType::Boolean => CellKind::Boolean,
+                VarType::String => CellKind::Text,
+            })
+            .collect();
         Ok(CsvRecorder {
             path: path.to_path_buf(),
             out,
             batches,
-            cells: vec![String::new(); columns.len()],
+            numbers: vec![0.0; columns.len()],
+            texts: vec![String::new(); columns.len()],
+            kinds,
             line: Vec::with_capacity(256),
             rows: 0,
             ryu: ryu::Buffer::new(),
@@ -114,44 +138,49 @@ impl CsvRecorder {
     /// Read every recorded variable now and append the row at `time`. The row is assembled
     /// fully before it reaches the file, so a failure never leaves half a row.
     pub fn sample(&mut self, time: f64, instances: &mut [Instance]) -> Result<()> {
-        use std::fmt::Write as _;
+        use std::io::Write as _;
         for (b, inst) in self.batches.iter_mut().zip(instances.iter_mut()) {
             if !b.real_vr.is_empty() {
                 inst.get_real(&b.real_vr, &mut b.real)?;
                 for (v, &col) in b.real.iter().zip(&b.real_col) {
-                    let cell = &mut self.cells[col];
-                    cell.clear();
-                    cell.push_str(crate::values::format_real(*v, &mut self.ryu));
+                    self.numbers[col] = *v;
                 }
             }
             if !b.int_vr.is_empty() {
                 inst.get_integer(&b.int_vr, &mut b.int)?;
                 for (v, &col) in b.int.iter().zip(&b.int_col) {
-                    let cell = &mut self.cells[col];
-                    cell.clear();
-                    let _ = write!(cell, "{v}");
+                    self.numbers[col] = *v as f64;
                 }
             }
             if !b.bool_vr.is_empty() {
                 inst.get_boolean(&b.bool_vr, &mut b.boolean)?;
                 for (v, &col) in b.boolean.iter().zip(&b.bool_col) {
-                    let cell = &mut self.cells[col];
-                    cell.clear();
-                    cell.push(if *v != 0 { '1' } else { '0' });
+                    self.numbers[col] = if *v != 0 { 1.0 } else { 0.0 };
                 }
             }
             if !b.str_vr.is_empty() {
                 for (s, &col) in inst.get_string(&b.str_vr)?.into_iter().zip(&b.str_col) {
-                    self.cells[col] = quote(&s);
+                    self.texts[col] = quote(&s);
                 }
             }
         }
-        self.line.clear();
-        self.line
-            .extend_from_slice(crate::values::format_real(time, &mut self.ryu).as_bytes());
-        for c in &self.cells {
-            self.line.push(b',');
-            self.line.extend_from_slice(c.as_bytes());
+        // formatted straight into the row (no per-cell strings: at 1 kHz with every output
+        // recorded, writing the CSV costs more than the models)
+        let line = &mut self.line;
+        line.clear();
+        line.extend_from_slice(crate::values::format_real(time, &mut self.ryu).as_bytes());
+        for (col, kind) in self.kinds.iter().enumerate() {
+            line.push(b',');
+            match kind {
+                CellKind::Real => line.extend_from_slice(
+                    crate::values::format_real(self.numbers[col], &mut self.ryu).as_bytes(),
+                ),
+                CellKind::Integer => {
+                    let _ = write!(line, "{}", self.numbers[col] as i32);
+                }
+                CellKind::Boolean => line.push(if self.numbers[col] != 0.0 { b'1' } else { b'0' }),
+                CellKind::Text => line.extend_from_slice(self.texts[col].as_bytes()),
+            }
         }
         self.line.push(b'\n');
         self.out
