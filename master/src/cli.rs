@@ -174,8 +174,13 @@ fn report(path: &Path, columns: usize, start: f64, summary: &RunSummary) -> Stri
     let wall = summary.stepping.as_secs_f64();
     let simulated = summary.end_time - start;
     if wall > 0.0 && simulated > 0.0 {
+        let took = if wall < 10.0 {
+            format!("{:.1} ms", wall * 1e3)
+        } else {
+            format!("{wall:.1} s")
+        };
         s.push_str(&format!(
-            "; stepping took {wall:.3} s, {:.0}x real time",
+            "; stepping took {took}, {:.0}x real time",
             simulated / wall
         ));
     }

@@ -627,10 +627,12 @@ impl<M: EmbeddedPair> Adaptive<M> {
 
             if err <= 1.0 {
                 // accepted
-                let h_new = if last && hs < h && err < TRUST_ERR && 10.0 * hs <= h {
+                // (1e-9: a proposal grown to 10 hs by the growth limit misses 10 hs by
+                // rounding, and hs = t1 - t varies in the last bits)
+                let h_new = if last && hs < h && err < TRUST_ERR && 10.0 * hs <= h * (1.0 + 1e-9) {
                     // Fast path of the rule below for communication steps much shorter
                     // than the proposal (the common case inside fmi2DoStep): the result
-                    // is h whatever the controller says, so skip the powf calls.
+                    // is h whatever the controller says (to 1e-9), so skip the powf calls.
                     h
                 } else {
                     let fac = err.powf(Self::EXPO1) / err_old.powf(Self::BETA) / SAFE;

@@ -331,9 +331,19 @@ pub struct Vehicle {
     /// the state: computed when read ([`Model::outputs_requested`]), since an evaluation of
     /// the model costs as much as a third of a step.
     stale: bool,
-    /// by value reference - 1: whether the variable is one of [`EVALUATED`] (built on first use)
+    /// Car.SideSlip (an atan2) is behind the state likewise
+    side_slip_stale: bool,
+    /// by value reference - 1: which of the above the variable needs (built on first use)
     #[serde(skip)]
-    evaluated: Vec<bool>,
+    lazy: Vec<Lazy>,
+}
+
+/// What reading a variable needs first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Lazy {
+    Nothing,
+    SideSlip,
+    Evaluation,
 }
 
 /// The outputs that need an evaluation of the model (tyre forces, slips, accelerations,
@@ -536,7 +546,6 @@ impl Model for Vehicle {
         self.car_vy = y[S_VY];
         self.car_v = (y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY]).sqrt();
         self.car_yaw_rate = y[S_R];
-        self.car_side_slip = y[S_VY].atan2(y[S_VX]);
         self.car_roll = y[S_ROLL];
         self.car_rollvel = y[S_ROLLVEL];
         self.car_pitch = y[S_PITCH];
@@ -553,24 +562,36 @@ impl Model for Vehicle {
             self.brake_trq_rr,
         ] = sim.vehicle.brake_torques(&inputs);
         self.stale = true;
+        self.side_slip_stale = true;
     }
 
     fn outputs_requested(&mut self, value_references: &[u32]) {
-        if !self.stale {
+        if !(self.stale || self.side_slip_stale) {
             return;
         }
-        if self.evaluated.is_empty() {
-            self.evaluated = Self::variables()
+        if self.lazy.is_empty() {
+            self.lazy = Self::variables()
                 .iter()
-                .map(|v| EVALUATED.contains(&v.name))
+                .map(|v| match v.name {
+                    "Car.SideSlip" => Lazy::SideSlip,
+                    n if EVALUATED.contains(&n) => Lazy::Evaluation,
+                    _ => Lazy::Nothing,
+                })
                 .collect();
         }
         // (the value references were checked by the caller: 1..=number of variables)
-        if value_references
-            .iter()
-            .any(|&vr| self.evaluated[vr as usize - 1])
-        {
-            self.update_evaluated_outputs();
+        for &vr in value_references {
+            match self.lazy[vr as usize - 1] {
+                Lazy::Evaluation if self.stale => self.update_evaluated_outputs(),
+                Lazy::SideSlip if self.side_slip_stale => {
+                    if let Some(sim) = &self.sim {
+                        let y = sim.state;
+                        self.car_side_slip = y[vehicle::S_VY].atan2(y[vehicle::S_VX]);
+                    }
+                    self.side_slip_stale = false;
+                }
+                _ => {}
+            }
         }
     }
 

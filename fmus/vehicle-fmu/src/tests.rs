@@ -362,7 +362,13 @@ fn outputs_computed_when_read_equal_outputs_read_every_step() {
                 assert!(f.real("Car.Fzfl") >= 0.0);
             }
         }
-        let names = ["Car.Fxfl", "Car.Fyrr", "Car.Fzfr", "Car.ay", "Car.SlipAngleRL"];
+        let names = [
+            "Car.Fxfl",
+            "Car.Fyrr",
+            "Car.Fzfr",
+            "Car.ay",
+            "Car.SlipAngleRL",
+        ];
         let values: Vec<u64> = names.iter().map(|n| f.real(n).to_bits()).collect();
         (values, get_integer(&f, "Car.WheelLiftMax"), lift_seen)
     };

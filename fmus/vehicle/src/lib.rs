@@ -74,7 +74,7 @@
 //! tyre evaluation is the cost: see [`TyreModel`]. `cargo run --release -p vehicle
 //! --example bench` measures it.
 
-use core::cell::{Cell, RefCell};
+use core::cell::Cell;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use tyre::{OddTable, ShapeTable, Tyre};
@@ -813,7 +813,7 @@ impl Vehicle {
     pub fn prepare(&self, u: &Inputs) -> Prepared {
         let d = &self.data;
         let steer = u.steer.clamp(-d.steer_max, d.steer_max);
-        let (sin_steer, cos_steer) = steer.sin_cos();
+        let (sin_steer, cos_steer) = sin_cos_small(steer);
         let throttle = u.throttle.clamp(0.0, 1.0);
         Prepared {
             yaw_ref: 0.0,
@@ -1044,19 +1044,16 @@ impl Vehicle {
 }
 
 /// The vehicle with inputs held, as an ODE. `seed`: the derivative already known at the
-/// state the integration starts from (returned for the first evaluation when the state
-/// matches exactly: Dopri5's first-same-as-last across calls when the inputs did not change).
+/// state the integration starts from (the evaluation the static-friction decisions made),
+/// returned for the first evaluation when the state matches exactly.
 ///
-/// It also keeps the most recent evaluation (state and [`Eval`]): Dopri5's last stage of a
-/// call is evaluated at exactly the state it returns, so the outputs at the end of a step
-/// cost nothing extra.
+/// The stages need only the derivatives: the rest of each [`Eval`] is not kept (the
+/// compiler drops its stores).
 pub struct VehicleOde<'a> {
     pub vehicle: &'a Vehicle,
     pub inputs: Prepared,
     pub seed: Option<([f64; N], [f64; N])>,
     first: Cell<bool>,
-    /// the state of the most recent evaluation (NaN: none yet) and the evaluation
-    last: RefCell<([f64; N], Eval)>,
 }
 
 impl<'a> VehicleOde<'a> {
@@ -1066,19 +1063,7 @@ impl<'a> VehicleOde<'a> {
             inputs,
             seed: None,
             first: Cell::new(true),
-            last: RefCell::new(([f64::NAN; N], Eval::default())),
         }
-    }
-
-    /// The most recent evaluation, if it was at state `y`.
-    pub fn evaluation_at(&self, y: &[f64; N]) -> Option<Eval> {
-        let last = self.last.borrow();
-        (last.0 == *y).then_some(last.1)
-    }
-
-    /// The most recent evaluation and the state it was at.
-    pub fn into_last(self) -> ([f64; N], Eval) {
-        self.last.into_inner()
     }
 }
 
@@ -1092,11 +1077,7 @@ impl ode::OdeSystem<N> for VehicleOde<'_> {
                 }
             }
         }
-        let mut last = self.last.borrow_mut();
-        let (ys, e) = &mut *last;
-        self.vehicle.eval_into(y, &self.inputs, e);
-        *ys = *y;
-        e.dy
+        self.vehicle.eval_prepared(y, &self.inputs).dy
     }
 }
 
@@ -1156,24 +1137,19 @@ impl Simulation {
         }
     }
 
-    /// Keep `c` (an evaluation at the current state) and count its lifted wheels.
-    fn keep(&mut self, c: Cache) -> &Cache {
-        self.lifted_max = self.lifted_max.max(c.eval.lifted);
-        self.last.insert(c)
-    }
-
     /// Make sure the cache holds the evaluation at the current state with `p` (prepared
     /// from `inputs`).
     fn fill_cache(&mut self, p: &Prepared, inputs: Inputs) {
         match &mut self.last {
             Some(c) if c.prepared == *p => c.inputs = Some(inputs),
             _ => {
-                let eval = self.vehicle.eval_prepared(&self.state, p);
-                self.keep(Cache {
+                let c = self.last.insert(Cache {
                     prepared: *p,
-                    eval,
+                    eval: Eval::default(),
                     inputs: Some(inputs),
                 });
+                self.vehicle.eval_into(&self.state, p, &mut c.eval);
+                self.lifted_max = self.lifted_max.max(c.eval.lifted);
             }
         }
     }
@@ -1214,16 +1190,15 @@ impl Simulation {
                 _ => {
                     let mut q = p;
                     q.locked = self.locked;
-                    let eval = car.eval_prepared(&self.state, &q);
-                    self.lifted_max = self.lifted_max.max(eval.lifted);
-                    &self
-                        .last
-                        .insert(Cache {
-                            prepared: q,
-                            eval,
-                            inputs: None,
-                        })
-                        .eval
+                    // evaluated in place: the cache is several hundred bytes
+                    let c = self.last.insert(Cache {
+                        prepared: q,
+                        eval: Eval::default(),
+                        inputs: None,
+                    });
+                    car.eval_into(&self.state, &q, &mut c.eval);
+                    self.lifted_max = self.lifted_max.max(c.eval.lifted);
+                    &c.eval
                 }
             };
             let drive = car.drive_torques(&self.state, &p);
@@ -1263,16 +1238,8 @@ impl Simulation {
         }
         let t0 = self.time;
         let result = self.solver.integrate(&sys, t0, t0 + h, &mut self.state);
-        // an integrator whose last stage is at the new state leaves the outputs' evaluation
-        let (ys, eval) = sys.into_last();
+        // the outputs' evaluation at the new state is made when they are read
         self.last = None;
-        if ys == self.state {
-            self.keep(Cache {
-                prepared,
-                eval,
-                inputs: Some(inputs),
-            });
-        }
         let stats = result?;
         self.time = t0 + h;
         Ok(stats)
