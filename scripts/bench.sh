@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Benchmarks (not tests: the machines are noisy; read the ratios, measured side by side):
 #  1. cosim's per-FMU-step overhead against a hand-written loop over the same FMUs;
-#  2. cosim run against fmpy on the lab quarter-car system, 10 s at 1e-4 s.
+#  2. cosim run against fmpy on the lab quarter-car system, 10 s at 1e-4 s;
+#  3. the braking TestRun (Vehicle + Driver, 1 kHz): real-time factors.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
@@ -9,3 +10,5 @@ cargo run --release --locked --quiet -p cosim --example bench_overhead
 echo
 PY="$(bash scripts/python-env.sh)"
 "$PY" scripts/bench.py
+echo
+"$PY" scripts/bench_testrun.py
