@@ -665,11 +665,14 @@ fn run_to_end(
             if let Some(b) = &bar {
                 b.finish_and_clear();
             }
+            let stepping = started.elapsed();
+            // the FMU asked to end the simulation: end it on every instance (as fmpy does)
+            run.terminate()?;
             return Ok(RunSummary {
                 rows: recorder.rows(),
                 end_time: end,
                 terminated_by: Some((sys.instances[i].name.clone(), at)),
-                stepping: started.elapsed(),
+                stepping,
             });
         }
         t = next;
