@@ -7,11 +7,16 @@
 //! * Everything works on fixed-size arrays (`[f64; N]`) and generic systems, so a step
 //!   allocates nothing and every call to the model is statically dispatched (and usually
 //!   inlined).
-//! * The adaptive integrator ([`Dopri5`]) keeps its step-size proposal between calls. A
+//! * The adaptive integrator ([`Adaptive`]) keeps its step-size proposal between calls. A
 //!   communication step shorter than that proposal costs exactly one Runge–Kutta step,
 //!   and the proposal is *not* shrunk to the short interval, so the next longer interval
 //!   starts at the step the error controller actually wants. Accuracy therefore does not
 //!   depend on how the importer slices time.
+//!
+//! Three embedded pairs share the controller: [`Dopri5`] (Dormand–Prince 5(4), the
+//! default for tight tolerances), [`Bs3`] (Bogacki–Shampine 3(2)) and [`Kutta3`] (Kutta's
+//! third-order method with the midpoint rule embedded: three evaluations, none at the new
+//! state, for a model in a loop whose inputs change every step at a moderate tolerance).
 //!
 //! [`rk4`] is the fixed-step reference: its error behaviour is predictable (4th order),
 //! which makes it useful for convergence checks and for importers that want
