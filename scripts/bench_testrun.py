@@ -1,5 +1,6 @@
 """Benchmark: the braking TestRun (systems/exp7_braking_oval.ssp: Vehicle + Driver at 1 kHz,
-38.5 s simulated) run by `cosim run`, RUNS times per recording setup; prints the median
+38.5 s simulated) run by `cosim run`, RUNS times per recording setup, the setups
+interleaved; prints the best (the machine is shared: other load only ever slows a run down)
 real-time factor of the stepping (simulated time over the stepping's wall-clock time, which
 cosim reports, as CarMaker does) and of the whole command (process start, unpacking and
 loading the FMUs, initialization, stepping, writing the CSV, clean-up).
@@ -43,16 +44,24 @@ def run(extra, out):
 
 def main():
     out = pathlib.Path(tempfile.mkdtemp()) / "exp7.csv"
-    print(f"exp7_braking_oval, 1 kHz, median of {RUNS} runs each (one core)")
-    print(f"| recorded | stepping ms | stepping x real time | whole command ms | whole x real time |")
-    print(f"|---|---|---|---|---|")
-    for name, extra in SETUPS.items():
-        runs = [run(extra, out) for _ in range(RUNS)]
-        simulated = runs[0][0]
-        stepping = statistics.median(r[1] for r in runs)
-        whole = statistics.median(r[2] for r in runs)
-        print(f"| {name} | {stepping * 1e3:.1f} | {simulated / stepping:.0f} | "
-              f"{whole * 1e3:.1f} | {simulated / whole:.0f} |")
+    run(SETUPS[next(iter(SETUPS))], out)  # warm the page cache
+    runs = {name: [] for name in SETUPS}
+    for _ in range(RUNS):
+        for name, extra in SETUPS.items():
+            runs[name].append(run(extra, out))
+    print(f"exp7_braking_oval, 1 kHz, best of {RUNS} interleaved runs each (one core; "
+          f"median in brackets)")
+    print("| recorded | stepping ms | stepping x real time | whole command ms | whole x real time |")
+    print("|---|---|---|---|---|")
+    for name, rs in runs.items():
+        simulated = rs[0][0]
+        stepping = [r[1] for r in rs]
+        whole = [r[2] for r in rs]
+        s_best, s_med = min(stepping), statistics.median(stepping)
+        w_best, w_med = min(whole), statistics.median(whole)
+        print(f"| {name} | {s_best * 1e3:.1f} ({s_med * 1e3:.1f}) | {simulated / s_best:.0f} "
+              f"({simulated / s_med:.0f}) | {w_best * 1e3:.1f} ({w_med * 1e3:.1f}) | "
+              f"{simulated / w_best:.0f} ({simulated / w_med:.0f}) |")
 
 
 if __name__ == "__main__":

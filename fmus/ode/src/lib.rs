@@ -640,7 +640,8 @@ impl<M: EmbeddedPair> Adaptive<M> {
                     // is h whatever the controller says (to 1e-9), so skip the powf calls.
                     h
                 } else {
-                    let fac = err.powf(Self::EXPO1) / err_old.powf(Self::BETA) / SAFE;
+                    // err^EXPO1 / err_old^BETA in one exp (err = 0 gives 0)
+                    let fac = (Self::EXPO1 * err.ln() - Self::BETA * err_old.ln()).exp() / SAFE;
                     let mut h_new = hs / fac.clamp(MIN_FAC, MAX_SHRINK);
                     if rejected_last {
                         h_new = h_new.min(hs);

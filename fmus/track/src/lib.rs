@@ -83,9 +83,16 @@ pub struct Segment {
     pub heading0: f64,
     /// 1/m, 0 for a line.
     pub curvature: f64,
-    /// sin and cos of `heading0` (the driver projects onto the route every step)
+    // Derived, for the driver's projection onto the route at every step: sin and cos of
+    // `heading0`; for an arc the signed radius 1/curvature, the centre, the polar angle of the
+    // start seen from the centre and the circumference (0 for a line).
     sin0: f64,
     cos0: f64,
+    radius: f64,
+    cx: f64,
+    cy: f64,
+    theta0: f64,
+    period: f64,
 }
 
 /// |(dx, dy)|. (Not hypot: route and car coordinates are far from overflow, and sqrt is
@@ -111,6 +118,8 @@ pub fn wrap_angle(a: f64) -> f64 {
 impl Segment {
     fn new(s0: f64, length: f64, start: Pose, curvature: f64) -> Segment {
         let (sin0, cos0) = start.heading.sin_cos();
+        let k = curvature;
+        let radius = if k == 0.0 { 0.0 } else { 1.0 / k };
         Segment {
             s0,
             length,
@@ -120,6 +129,16 @@ impl Segment {
             curvature,
             sin0,
             cos0,
+            radius,
+            // circle: centre, polar angle theta(ds) = heading(ds) - sign(k) pi/2, d theta/ds = k
+            cx: start.x - sin0 * radius,
+            cy: start.y + cos0 * radius,
+            theta0: start.heading - k.signum() * PI / 2.0,
+            period: if k == 0.0 {
+                0.0
+            } else {
+                2.0 * PI * radius.abs()
+            },
         }
     }
 
@@ -145,8 +164,8 @@ impl Segment {
         } else {
             let (sin, cos) = h.sin_cos();
             (
-                self.x0 + (sin - self.sin0) / k,
-                self.y0 - (cos - self.cos0) / k,
+                self.x0 + (sin - self.sin0) * self.radius,
+                self.y0 - (cos - self.cos0) * self.radius,
                 h,
                 (sin, cos),
             )
@@ -171,18 +190,14 @@ impl Segment {
             let t = t.clamp(a, b);
             return (t, dist(t));
         }
-        // circle: centre, polar angle theta(ds) = heading(ds) - sign(k) pi/2, d theta/ds = k
-        let cx = self.x0 - self.sin0 / k;
-        let cy = self.y0 + self.cos0 / k;
+        let (cx, cy, period) = (self.cx, self.cy, self.period);
         let phi = (py - cy).atan2(px - cx);
-        let theta0 = self.heading0 - k.signum() * PI / 2.0;
-        let base = (phi - theta0) / k;
-        let period = 2.0 * PI / k.abs();
+        let base = (phi - self.theta0) * self.radius;
         let m0 = ((a - base) / period).ceil();
         if base + m0 * period <= b {
             // the foot of the perpendicular from the centre lies in [a, b]: nearest on the
             // whole circle, at distance | |P - C| - R |
-            let d = (norm(px - cx, py - cy) - 1.0 / k.abs()).abs();
+            let d = (norm(px - cx, py - cy) - self.radius.abs()).abs();
             return (base + m0 * period, d);
         }
         // otherwise the distance is monotonic on [a, b]: the nearer end (a on a tie)
@@ -389,12 +404,7 @@ impl Route {
     }
 
     fn start_extension(&self) -> Segment {
-        Segment {
-            s0: 0.0,
-            length: f64::INFINITY,
-            curvature: 0.0,
-            ..self.segments[0]
-        }
+        Segment::new(0.0, f64::INFINITY, self.start(), 0.0)
     }
 
     fn end_extension(&self) -> Segment {
@@ -438,11 +448,9 @@ impl Route {
     }
 
     fn project_in(&self, px: f64, py: f64, hint: f64, lo: f64, hi: f64) -> Projection {
+        // the window holds the hint, so some segment's nearest point is at least as near
         let mut best_s = hint.clamp(lo, hi);
-        let mut best_d = {
-            let p = self.point(best_s);
-            norm(p.x - px, p.y - py)
-        };
+        let mut best_d = f64::INFINITY;
         let mut consider = |(s, d): (f64, f64)| {
             let tie = 1e-9 * (1.0 + d);
             if d < best_d - tie || (d <= best_d + tie && (s - hint).abs() < (best_s - hint).abs()) {
