@@ -19,12 +19,12 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 COSIM = ROOT / "target" / "release" / "cosim"
 SSP = ROOT / "systems" / "exp7_braking_oval.ssp"
 RUNS = 9
-EXPERIMENT = ["--record", "car.Brake.*", "--record", "car.Car.F*"]  # what experiment 7 records
 SETUPS = {
-    "brake torques + tyre forces (16 columns) at 100 Hz": EXPERIMENT + ["--output-interval", "0.01"],
-    "brake torques + tyre forces at 1 kHz": EXPERIMENT,
-    "speed only at 1 kHz": ["--record", "car.Car.v"],
-    "every output (52 columns) at 1 kHz": [],
+    # the TestRun as its SSD defines it: brake torques, tyre forces, speed, ax and position
+    "the TestRun's own results (20 columns at 100 Hz)": [],
+    "the same at 1 kHz": ["--output-interval", "0.001"],
+    "speed only at 1 kHz": ["--record", "car.Car.v", "--output-interval", "0.001"],
+    "every output (52 columns) at 1 kHz": ["--every-output", "--output-interval", "0.001"],
 }
 SUMMARY = re.compile(r"t = ([0-9.]+).*stepping took ([0-9.]+) (ms|s)")
 

@@ -24,6 +24,7 @@ same tyre library and dry-tarmac coefficients):
 from __future__ import annotations
 
 import math
+import re
 
 import fmpy
 import numpy as np
@@ -68,8 +69,9 @@ def run_testrun(name: str, tmp_path_factory, *extra, interval=0.01) -> Run:
     key = (name, extra, interval)
     if key not in _cache:
         out = tmp_path_factory.mktemp(name) / f"{name}.csv"
+        # every output (by default a TestRun records only its experiment's quantities)
         proc = check_ok(run_cosim(["run", system(name), "--output", out, "--quiet",
-                                   "--output-interval", interval, *extra]))
+                                   "--output-interval", interval, "--every-output", *extra]))
         _cache[key] = Run(Result(out), proc.stdout + proc.stderr)
     return _cache[key]
 
@@ -142,6 +144,34 @@ def test_every_testrun_completes_with_its_maneuver(name, tmp_path_factory):
     # the car starts at the route's start: the origin, heading +x
     for name_ in ("car.Car.x", "car.Car.y", "car.Car.Yaw", "driver.DM.s", "driver.DM.LatErr"):
         assert run[name_][0] == 0.0, name_
+
+
+@pytest.mark.parametrize("name", SYSTEMS)
+def test_testrun_ssd_with_its_results_annotation_is_valid_ssp(name):
+    from fmpy.ssp.ssd import read_ssd
+    read_ssd(str(system(name)), validate=True)  # fmpy's SSP 1.0 schema check; raises
+
+
+def test_a_testrun_records_its_experiments_quantities_by_default(tmp_path):
+    """exp7's SSD names what it records (org.vdcosim.results): brake torques, tyre forces,
+    speed, ax and position at 100 Hz; the command line overrides it."""
+    out = tmp_path / "exp7.csv"
+    proc = check_ok(run_cosim(["run", system("exp7_braking_oval"), "--output", out, "--quiet"]))
+    r = Result(out)
+    t = r["time"]
+    wheels = ("fl", "fr", "rl", "rr")
+    expected = ({f"car.Car.F{a}{w}" for a in "xyz" for w in wheels}
+                | {f"car.Brake.Trq_{w.upper()}_Tot" for w in wheels}
+                | {"car.Car.v", "car.Car.ax", "car.Car.x", "car.Car.y"})
+    assert set(r.columns) == expected, sorted(set(r.columns) ^ expected)
+    assert np.allclose(np.diff(t[:-1]), 0.01)
+    # the summary ends with the real-time factor of the stepping
+    assert re.search(r"stepping took [0-9.]+ ms, [0-9]+x real time", proc.stdout), proc.stdout
+    # --record and --output-interval win
+    check_ok(run_cosim(["run", system("exp7_braking_oval"), "--output", out, "--quiet",
+                        "--record", "car.Car.v", "--output-interval", "0.5", "--stop-time", "2"]))
+    r = Result(out)
+    assert r.columns == ["car.Car.v"] and np.allclose(r["time"], np.arange(0.0, 2.01, 0.5))
 
 
 # ------------------------------------------------------------------ exp 7: braking on the oval

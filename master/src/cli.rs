@@ -38,7 +38,8 @@ pub struct TimeArgs {
     /// FMUs, else 1e-3]
     #[arg(long, allow_negative_numbers = true)]
     pub step_size: Option<f64>,
-    /// Time between result rows in s, a multiple of the step size [default: the step size]
+    /// Time between result rows in s, a multiple of the step size [default: the system's
+    /// results annotation's, else the step size]
     #[arg(long, allow_negative_numbers = true)]
     pub output_interval: Option<f64>,
     /// Relative tolerance passed to the FMUs' fmi2SetupExperiment [default: none, each FMU
@@ -62,9 +63,13 @@ pub enum Command {
         #[arg(long, short)]
         output: Option<PathBuf>,
         /// Record the variables matching this glob on `instance.variable` (repeatable)
-        /// [default: every output]
+        /// [default: what the system's results annotation names, else every output]
         #[arg(long, value_name = "PATTERN")]
         record: Vec<String>,
+        /// Record every output of every instance (whatever the system's results annotation
+        /// names)
+        #[arg(long, conflicts_with = "record")]
+        every_output: bool,
         /// Give a start value / parameter, e.g. --set car.ms=250 (repeatable)
         #[arg(long, value_name = "INSTANCE.VAR=VALUE")]
         set: Vec<String>,
@@ -138,7 +143,10 @@ fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> RunOptions {
         start,
         stop,
         step,
-        output_interval: t.output_interval.unwrap_or(step),
+        output_interval: t
+            .output_interval
+            .or(sys.results.output_interval)
+            .unwrap_or(step),
         algorithm,
         tolerance: t.tolerance,
         progress: !t.quiet,
@@ -250,6 +258,7 @@ pub fn run(cli: Cli) -> Result<String> {
             time,
             output,
             record,
+            every_output,
             set,
             algorithm,
         } => {
@@ -259,6 +268,13 @@ pub fn run(cli: Cli) -> Result<String> {
             }
             let opts = options(&sys, &time, algorithm);
             let output = output.unwrap_or_else(|| default_output(&sys.name));
+            // the system's own choice unless the command line makes one (no patterns: every
+            // output)
+            let record = if record.is_empty() && !every_output {
+                sys.results.record.clone()
+            } else {
+                record
+            };
             execute(&sys, &opts, &output, &record, true, None)
         }
         Command::Simulate {

@@ -140,6 +140,18 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
         opt(de.start_time),
         opt(de.stop_time)
     );
+    let r = &sys.results;
+    if r.output_interval.is_some() || !r.record.is_empty() {
+        let recorded = if r.record.is_empty() {
+            "every output".to_string()
+        } else {
+            r.record.join(", ")
+        };
+        let every = r
+            .output_interval
+            .map_or("every step".to_string(), |dt| format!("every {dt} s"));
+        let _ = writeln!(s, "  results: {recorded}, {every}");
+    }
     let _ = writeln!(s, "  instances ({}):", sys.instances.len());
     for d in &sys.instances {
         let f = &sys.fmus[d.fmu];

@@ -178,8 +178,69 @@ pub struct SystemStructure {
     pub system: System,
     /// start/stop from `ssd:DefaultExperiment`; tolerance and step size are always `None`
     pub default_experiment: DefaultExperiment,
+    /// what to record by default: the [`RESULTS_ANNOTATION`] of `ssd:DefaultExperiment`
+    pub results: ResultSettings,
     /// `ssd:Units`
     pub units: Vec<SspUnit>,
+}
+
+/// The type of the `ssc:Annotation` in `ssd:DefaultExperiment` that says what a run records
+/// by default (as a CarMaker TestRun names its output quantities; SSP 1.0 leaves results to
+/// the tool, and tools put such settings in their own annotation there, as OMSimulator does):
+///
+/// ```xml
+/// <ssd:DefaultExperiment startTime="0" stopTime="60">
+///   <ssd:Annotations>
+///     <ssc:Annotation type="org.vdcosim.results">
+///       <Results outputInterval="0.01">
+///         <Record variables="car.Brake.*"/>
+///         <Record variables="car.Car.v"/>
+///       </Results>
+///     </ssc:Annotation>
+///   </ssd:Annotations>
+/// </ssd:DefaultExperiment>
+/// ```
+///
+/// `outputInterval` (s, optional) and the `Record` globs on `instance.variable` stand in for
+/// `--output-interval` and `--record` when those are not given.
+pub const RESULTS_ANNOTATION: &str = "org.vdcosim.results";
+
+/// A system's default result settings (see [`RESULTS_ANNOTATION`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ResultSettings {
+    pub output_interval: Option<f64>,
+    pub record: Vec<String>,
+}
+
+fn parse_results(cx: &Ctx, experiment: &Element) -> Result<ResultSettings> {
+    let ours = experiment
+        .children_named("Annotations")
+        .flat_map(|a| a.children_named("Annotation"))
+        .filter(|a| a.attr("type") == Some(RESULTS_ANNOTATION));
+    let mut settings = ResultSettings::default();
+    for annotation in ours {
+        let what = format!("<ssc:Annotation type=\"{RESULTS_ANNOTATION}\">");
+        let results = annotation
+            .child("Results")
+            .ok_or_else(|| cx.error(annotation, format!("{what} has no <Results>")))?;
+        if let Some(dt) = cx.real(results, "outputInterval", "<Results>")? {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(cx.error(
+                    results,
+                    format!("<Results>: outputInterval=\"{dt}\" must be a finite number > 0"),
+                ));
+            }
+            settings.output_interval = Some(dt);
+        }
+        for r in results.children_named("Record") {
+            let pattern = cx.required(r, "variables", "<Record>")?.trim();
+            if pattern.is_empty() {
+                return Err(cx.error(r, "<Record>: variables=\"\" names nothing"));
+            }
+            settings.record.push(pattern.to_string());
+        }
+    }
+    Ok(settings)
 }
 
 impl SystemStructure {
@@ -225,12 +286,17 @@ pub fn parse_ssd(xml: &str, file: &str) -> Result<SystemStructure> {
         },
         None => DefaultExperiment::default(),
     };
+    let results = match root.child("DefaultExperiment") {
+        Some(el) => parse_results(&cx, el)?,
+        None => ResultSettings::default(),
+    };
     let units = parse_units(&cx, root.child("Units"))?;
     Ok(SystemStructure {
         name,
         version,
         system,
         default_experiment,
+        results,
         units,
     })
 }
@@ -942,6 +1008,72 @@ mod tests {
             Err(Error::Invalid(message)) => message,
             other => panic!("expected Error::Invalid, got {other:?}"),
         }
+    }
+
+    /// An SSD whose DefaultExperiment carries `annotations`.
+    fn with_experiment(annotations: &str) -> String {
+        format!(
+            r#"<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="r">
+  <ssd:System name="r"/>
+  <ssd:DefaultExperiment stopTime="2">{annotations}</ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>"#
+        )
+    }
+
+    #[test]
+    fn results_annotation_sets_the_default_recording() {
+        let ours = r#"<ssd:Annotations>
+      <ssc:Annotation type="com.example"><Results outputInterval="9"/></ssc:Annotation>
+      <ssc:Annotation type="org.vdcosim.results">
+        <Results outputInterval="0.01">
+          <Record variables="car.Brake.*"/>
+          <Record variables=" car.Car.v "/>
+        </Results>
+      </ssc:Annotation>
+    </ssd:Annotations>"#;
+        let s = parse_ssd(&with_experiment(ours), "r.ssd").unwrap();
+        assert_eq!(
+            s.results,
+            ResultSettings {
+                output_interval: Some(0.01),
+                record: vec!["car.Brake.*".into(), "car.Car.v".into()],
+            }
+        );
+        assert_eq!(s.default_experiment.stop_time, Some(2.0));
+        // none (only another tool's annotation): the defaults
+        let other = r#"<ssc:Annotations><ssc:Annotation type="com.example"><Results outputInterval="9"/></ssc:Annotation></ssc:Annotations>"#;
+        let s = parse_ssd(&with_experiment(other), "r.ssd").unwrap();
+        assert_eq!(s.results, ResultSettings::default());
+        // only an interval
+        let interval = r#"<ssc:Annotations><ssc:Annotation type="org.vdcosim.results"><Results outputInterval="0.5"/></ssc:Annotation></ssc:Annotations>"#;
+        let s = parse_ssd(&with_experiment(interval), "r.ssd").unwrap();
+        assert_eq!(s.results.output_interval, Some(0.5));
+        assert!(s.results.record.is_empty());
+    }
+
+    #[test]
+    fn bad_results_annotations_are_named() {
+        let case = |inner: &str| {
+            let a = format!(
+                r#"<ssc:Annotations><ssc:Annotation type="org.vdcosim.results">{inner}</ssc:Annotation></ssc:Annotations>"#
+            );
+            parse_err(parse_ssd(&with_experiment(&a), "r.ssd")).3
+        };
+        assert!(case("<Other/>").contains("has no <Results>"));
+        for dt in ["0", "-1", "INF", "NaN"] {
+            let m = case(&format!(r#"<Results outputInterval="{dt}"/>"#));
+            assert!(m.contains("must be a finite number > 0"), "{m}");
+        }
+        let m = case(r#"<Results outputInterval="x"/>"#);
+        assert!(m.contains("is not a number"), "{m}");
+        let m = case(r#"<Results><Record/></Results>"#);
+        assert!(
+            m.contains("missing the required attribute \"variables\""),
+            "{m}"
+        );
+        let m = case(r#"<Results><Record variables=" "/></Results>"#);
+        assert!(m.contains("names nothing"), "{m}");
     }
 
     #[test]

@@ -47,6 +47,8 @@ pub struct System {
     /// Applied in order before initialization (later ones win).
     pub start_values: Vec<(Endpoint, Value)>,
     pub default_experiment: DefaultExperiment,
+    /// what a run records when the command line does not say (the SSD's results annotation)
+    pub results: ssp::ResultSettings,
 }
 
 fn base_of(md: &ModelDescription, units: &[ssp::SspUnit], name: &str) -> Option<BaseUnit> {
@@ -139,6 +141,7 @@ impl System {
             links: Vec::new(),
             start_values: Vec::new(),
             default_experiment: de,
+            results: ssp::ResultSettings::default(),
         }
     }
 
@@ -265,6 +268,7 @@ impl System {
             links: Vec::new(),
             start_values: Vec::new(),
             default_experiment: st.default_experiment,
+            results: st.results.clone(),
         };
         for c in &st.system.components {
             if sys.instance_index(&c.name).is_some() {
