@@ -13,10 +13,10 @@
 //!   starts at the step the error controller actually wants. Accuracy therefore does not
 //!   depend on how the importer slices time.
 //!
-//! Three embedded pairs share the controller: [`Dopri5`] (Dormand–Prince 5(4), the
-//! default for tight tolerances), [`Bs3`] (Bogacki–Shampine 3(2)) and [`Kutta3`] (Kutta's
-//! third-order method with the midpoint rule embedded: three evaluations, none at the new
-//! state, for a model in a loop whose inputs change every step at a moderate tolerance).
+//! Two embedded pairs share the controller: [`Dopri5`] (Dormand–Prince 5(4), for tight
+//! tolerances) and [`Kutta3`] (Kutta's third-order method with the midpoint rule embedded:
+//! three evaluations, none at the new state, for a model in a loop whose inputs change every
+//! step at a moderate tolerance).
 //!
 //! [`rk4`] is the fixed-step reference: its error behaviour is predictable (4th order),
 //! which makes it useful for convergence checks and for importers that want
@@ -284,59 +284,12 @@ impl EmbeddedPair for DormandPrince54 {
     }
 }
 
-/// Bogacki–Shampine 3(2) (Bogacki & Shampine, *Appl. Math. Lett.* 2, 1989; MATLAB's
-/// `ode23`): 3 evaluations per step, 4 when the inputs changed since the last call. For
-/// moderate tolerances (1e-6) at short communication steps it reaches the tolerance with
-/// about half the work of [`DormandPrince54`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct BogackiShampine32;
-
-impl EmbeddedPair for BogackiShampine32 {
-    const ERROR_ORDER: i32 = 3;
-    const EVALUATIONS: u32 = 3;
-
-    #[inline(always)]
-    fn attempt<const N: usize, S: OdeSystem<N>>(
-        sys: &S,
-        t: f64,
-        hs: f64,
-        t_new: f64,
-        y: &[f64; N],
-        k1: &[f64; N],
-    ) -> Attempt<N> {
-        // 3rd-order weights (= row 4: FSAL)
-        const B1: f64 = 2.0 / 9.0;
-        const B2: f64 = 1.0 / 3.0;
-        const B3: f64 = 4.0 / 9.0;
-        // error weights: 3rd-order minus embedded 2nd-order (7/24, 1/4, 1/3, 1/8) solution
-        const E1: f64 = 2.0 / 9.0 - 7.0 / 24.0;
-        const E2: f64 = 1.0 / 3.0 - 1.0 / 4.0;
-        const E3: f64 = 4.0 / 9.0 - 1.0 / 3.0;
-        const E4: f64 = -1.0 / 8.0;
-
-        let y2: [f64; N] = core::array::from_fn(|i| y[i] + hs * (0.5 * k1[i]));
-        let k2 = sys.derivatives(t + 0.5 * hs, &y2);
-        let y3: [f64; N] = core::array::from_fn(|i| y[i] + hs * (0.75 * k2[i]));
-        let k3 = sys.derivatives(t + 0.75 * hs, &y3);
-        let y_new: [f64; N] =
-            core::array::from_fn(|i| y[i] + hs * (B1 * k1[i] + B2 * k2[i] + B3 * k3[i]));
-        let k4 = sys.derivatives(t_new, &y_new);
-        let err =
-            core::array::from_fn(|i| hs * (E1 * k1[i] + E2 * k2[i] + E3 * k3[i] + E4 * k4[i]));
-        Attempt {
-            y: y_new,
-            k_last: k4,
-            err,
-            derivatives_finite: all_finite(&k2) && all_finite(&k3) && all_finite(&k4),
-        }
-    }
-}
-
 /// Kutta's third-order method with the midpoint rule as the embedded second-order one (the
 /// same three stages): 3 evaluations per step, and none at the new state. Where inputs
 /// change at every communication step (a driver in the loop) this is one evaluation fewer
-/// than [`BogackiShampine32`], whose fourth stage is the derivative at the new state: a
-/// model that computes its outputs only when they are read then saves it.
+/// than a 3(2) pair with the first-same-as-last property (Bogacki–Shampine, MATLAB's
+/// `ode23`), whose fourth stage is the derivative at the new state: a model that computes its
+/// outputs only when they are read saves it.
 ///
 /// ```text
 /// k1 = f(t, y),  k2 = f(t + h/2, y + h/2 k1),  k3 = f(t + h, y + h (2 k2 - k1))
@@ -396,8 +349,6 @@ fn default_err_old() -> f64 {
 
 /// Adaptive Dormand–Prince 5(4): the FMUs' default integrator.
 pub type Dopri5 = Adaptive<DormandPrince54>;
-/// Adaptive Bogacki–Shampine 3(2).
-pub type Bs3 = Adaptive<BogackiShampine32>;
 /// Adaptive Kutta 3(2).
 pub type Kutta3 = Adaptive<Kutta32>;
 
@@ -542,8 +493,8 @@ impl<M: EmbeddedPair> Adaptive<M> {
     ///
     /// The system is never evaluated beyond t1. Because inputs may change between calls,
     /// the first derivative is always re-evaluated at t0 (FSAL is used only within a call),
-    /// so a call costs at least `M::EVALUATIONS + 1` evaluations (7 for Dormand–Prince, 4 for
-    /// Bogacki–Shampine, 3 for Kutta). On error, `y` holds the last accepted state
+    /// so a call costs at least `M::EVALUATIONS + 1` evaluations (7 for Dormand–Prince, 3 for
+    /// Kutta). On error, `y` holds the last accepted state
     /// (at the error's `t`).
     pub fn integrate<const N: usize, S: OdeSystem<N>>(
         &mut self,
