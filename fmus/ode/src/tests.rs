@@ -59,26 +59,30 @@ fn max_abs_diff<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
 
 const OSC_W: f64 = 2.0 * PI * 1.3;
 
-#[test]
-fn dopri5_exponential_decay_matches_closed_form() {
+/// Largest error relative to y0 of `ig` on the three decays, compared at every point of a
+/// communication grid of 0.05 s over 5 s (relative to the initial amplitude: the atol floor
+/// makes late relative errors of the tiny fast component meaningless).
+fn decay_error<M: EmbeddedPair>(mut ig: Adaptive<M>) -> f64 {
     let sys = Decay {
         lambda: [0.5, 2.0, 10.0],
     };
     let y0 = [1.0, -3.0, 2.0];
     let mut y = y0;
-    let mut ig = Dopri5::new(1e-10, 1e-12);
     let mut max_rel = 0.0f64;
-    // communication grid of 0.05 s over 5 s, compared at every point
     for n in 1..=100 {
         let (ta, tb) = ((n - 1) as f64 * 0.05, n as f64 * 0.05);
         ig.integrate(&sys, ta, tb, &mut y).unwrap();
         for i in 0..3 {
             let exact = y0[i] * (-sys.lambda[i] * tb).exp();
-            // relative to the initial amplitude: the atol floor makes late relative
-            // errors of the tiny fast component meaningless
             max_rel = max_rel.max((y[i] - exact).abs() / y0[i].abs());
         }
     }
+    max_rel
+}
+
+#[test]
+fn dopri5_exponential_decay_matches_closed_form() {
+    let max_rel = decay_error(Dopri5::new(1e-10, 1e-12));
     eprintln!("decay: max error relative to y0 = {max_rel:e}");
     assert!(max_rel < 1e-8, "{max_rel:e}");
 }
@@ -487,21 +491,7 @@ fn dopri5_state_round_trips_through_serde() {
 
 #[test]
 fn kutta3_matches_closed_forms_and_follows_the_tolerance() {
-    let sys = Decay {
-        lambda: [0.5, 2.0, 10.0],
-    };
-    let y0 = [1.0, -3.0, 2.0];
-    let mut y = y0;
-    let mut ig = Kutta3::new(1e-9, 1e-12);
-    let mut max_rel = 0.0f64;
-    for n in 1..=100 {
-        let (ta, tb) = ((n - 1) as f64 * 0.05, n as f64 * 0.05);
-        ig.integrate(&sys, ta, tb, &mut y).unwrap();
-        for i in 0..3 {
-            let exact = y0[i] * (-sys.lambda[i] * tb).exp();
-            max_rel = max_rel.max((y[i] - exact).abs() / y0[i].abs());
-        }
-    }
+    let max_rel = decay_error(Kutta3::new(1e-9, 1e-12));
     eprintln!("kutta3 decay: max error relative to y0 = {max_rel:e}");
     assert!(max_rel < 1e-7, "{max_rel:e}");
 

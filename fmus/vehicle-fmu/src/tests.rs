@@ -302,17 +302,26 @@ fn fmu_state_round_trip_continues_identically() {
     unsafe { fmi2_export::abi::free_fmu_state::<Vehicle>(f.c, &mut s) };
 }
 
-#[test]
-fn lift_counter_on_a_high_cog_custom_vehicle() {
+/// A Custom vehicle that lifts a wheel well below its sliding limit: a van-like CoG of 1.1 m
+/// on narrow 1.45 m tracks, at 20 m/s, initialized.
+fn high_cog_van(roll_steer: bool) -> Harness<Vehicle> {
     let f = Harness::<Vehicle>::new("van");
     set_integer(&f, "preset", Preset::Custom as i32);
     f.set_real("h_cg", 1.1);
     f.set_real("track_f", 1.45);
     f.set_real("track_r", 1.45);
-    f.set_real("roll_steer_f", 0.0);
-    f.set_real("roll_steer_r", 0.0);
+    if !roll_steer {
+        f.set_real("roll_steer_f", 0.0);
+        f.set_real("roll_steer_r", 0.0);
+    }
     f.set_real("v0", 20.0);
     f.init();
+    f
+}
+
+#[test]
+fn lift_counter_on_a_high_cog_custom_vehicle() {
+    let f = high_cog_van(false);
     assert!(f.real("ay_lift") < f.real("SSF") * G);
     let mut t = 0.0;
     let mut lifted_at = None;
@@ -341,13 +350,7 @@ fn lift_counter_on_a_high_cog_custom_vehicle() {
 #[test]
 fn outputs_computed_when_read_equal_outputs_read_every_step() {
     let drive = |read_every_step: bool| {
-        let f = Harness::<Vehicle>::new("car");
-        set_integer(&f, "preset", Preset::Custom as i32);
-        f.set_real("h_cg", 1.1);
-        f.set_real("track_f", 1.45);
-        f.set_real("track_r", 1.45);
-        f.set_real("v0", 20.0);
-        f.init();
+        let f = high_cog_van(true);
         let mut t = 0.0;
         let mut lift_seen = 0;
         for k in 0..3000 {
