@@ -442,6 +442,7 @@ impl Vehicle {
     fn update_evaluated_outputs(&mut self) {
         let inputs = self.inputs();
         let Some(sim) = &mut self.sim else { return };
+        let lifted_max = sim.lifted_max;
         let e = sim.outputs(&inputs);
         self.car_ax = e.ax;
         self.car_ay = e.ay;
@@ -461,7 +462,8 @@ impl Vehicle {
             self.slip_angle_rr,
         ] = e.alpha;
         self.wheel_lift = e.lifted as i32;
-        self.wheel_lift_max = sim.lifted_max as i32;
+        // the steps' count and the current state's (reading changes neither)
+        self.wheel_lift_max = lifted_max.max(e.lifted) as i32;
         self.stale = false;
     }
 

@@ -382,3 +382,39 @@ fn outputs_computed_when_read_equal_outputs_read_every_step() {
     assert_eq!(max_every, seen);
     assert_eq!(max_at_end, seen);
 }
+
+/// Reading the outputs never changes the simulation, also where it decides wheel locks and
+/// holds (full braking to a stop and standing).
+#[test]
+fn reading_outputs_does_not_change_a_braking_run() {
+    let drive = |read_every_step: bool| {
+        let f = Harness::<Vehicle>::new("car");
+        f.set_real("v0", 20.0);
+        f.init();
+        let mut t = 0.0;
+        for k in 0..4000 {
+            // a pedal and a steer that change at every step, so the outputs' evaluation
+            // (last step's inputs) differs from the step's own
+            f.set_real("steer", 0.05 * (k as f64 * 0.37).sin());
+            let pedal = 0.6 + 0.4 * (k as f64 * 0.21).sin();
+            f.set_real("brake", if k < 200 { 0.0 } else { pedal });
+            assert_eq!(f.step(t, 1e-3), Status::Ok);
+            t += 1e-3;
+            if read_every_step {
+                assert!(f.real("Car.Fzfl") > 0.0 && f.real("Car.Fxrr") <= 1e4);
+            }
+        }
+        [
+            "Car.x",
+            "Car.y",
+            "Car.Yaw",
+            "Car.v",
+            "Car.WheelSpd_FL",
+            "Car.pitch",
+        ]
+        .map(|n| f.real(n).to_bits())
+    };
+    let (every, never) = (drive(true), drive(false));
+    assert_eq!(every, never);
+    assert_eq!(f64::from_bits(never[3]), 0.0, "stopped and held");
+}

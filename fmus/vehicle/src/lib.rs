@@ -1100,7 +1100,8 @@ pub struct Simulation {
     pub held: bool,
     /// wheels locked by their brakes
     pub locked: [bool; 4],
-    /// the largest number of lifted wheels at a communication point so far
+    /// the largest number of lifted wheels at the start of a step so far (with the step's
+    /// inputs; the outputs' evaluations do not count, so reading them changes nothing)
     #[serde(default)]
     pub lifted_max: u32,
     /// the evaluation at the current state (made for the static-friction decisions or for
@@ -1149,7 +1150,6 @@ impl Simulation {
                     inputs: Some(inputs),
                 });
                 self.vehicle.eval_into(&self.state, p, &mut c.eval);
-                self.lifted_max = self.lifted_max.max(c.eval.lifted);
             }
         }
     }
@@ -1182,14 +1182,15 @@ impl Simulation {
         }
         p.held = self.held;
         if !self.held {
-            // wheel locks, from the tyre forces at this state: the evaluation at hand (made
-            // for the outputs, with the last step's inputs), else one with the new inputs,
-            // which is then also the integrator's first stage (when no lock changes)
+            // wheel locks, from the tyre forces at this state with the new inputs: always
+            // the same evaluation, whether or not the outputs (with the last step's inputs)
+            // were read, so results never depend on what an importer reads. It is also the
+            // integrator's first stage when no lock changes.
+            let mut q = p;
+            q.locked = self.locked;
             let e = match &self.last {
-                Some(c) if c.prepared.held == p.held => &c.eval,
+                Some(c) if c.prepared == q => &c.eval,
                 _ => {
-                    let mut q = p;
-                    q.locked = self.locked;
                     // evaluated in place: the cache is several hundred bytes
                     let c = self.last.insert(Cache {
                         prepared: q,
