@@ -642,6 +642,7 @@ fn run_to_end(
     // countdowns instead of a division per step: this loop is the master's hot path
     let mut until_row = g.every;
     let mut until_progress = 4096usize;
+    let mut terminated_by = None;
     for k in 0..n {
         // (i64 -> f64 is one instruction; usize -> f64 is a dozen)
         let next = if k + 1 == n {
@@ -655,25 +656,12 @@ fn run_to_end(
         run.step(t, next - t)?;
         if let Some((i, at)) = run.ended {
             // a last row only for a step the FMU completed: it may have stopped at t already
-            let end = if at > t + 1e-12 * t.abs().max(1.0) {
-                let at = at.min(next);
-                recorder.sample(at, &mut run.instances)?;
-                at
-            } else {
-                t
-            };
-            if let Some(b) = &bar {
-                b.finish_and_clear();
+            if at > t + 1e-12 * t.abs().max(1.0) {
+                t = at.min(next);
+                recorder.sample(t, &mut run.instances)?;
             }
-            let stepping = started.elapsed();
-            // the FMU asked to end the simulation: end it on every instance (as fmpy does)
-            run.terminate()?;
-            return Ok(RunSummary {
-                rows: recorder.rows(),
-                end_time: end,
-                terminated_by: Some((sys.instances[i].name.clone(), at)),
-                stepping,
-            });
+            terminated_by = Some((sys.instances[i].name.clone(), at));
+            break;
         }
         t = next;
         until_row -= 1;
@@ -693,11 +681,12 @@ fn run_to_end(
         b.finish_and_clear();
     }
     let stepping = started.elapsed();
+    // also when an FMU asked to end the simulation: end it on every instance (as fmpy does)
     run.terminate()?;
     Ok(RunSummary {
         rows: recorder.rows(),
         end_time: t,
-        terminated_by: None,
+        terminated_by,
         stepping,
     })
 }

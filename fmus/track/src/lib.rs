@@ -172,6 +172,14 @@ impl Segment {
         }
     }
 
+    fn start(&self) -> Pose {
+        Pose {
+            x: self.x0,
+            y: self.y0,
+            heading: self.heading0,
+        }
+    }
+
     fn end(&self) -> Pose {
         let (x, y, heading) = self.at(self.length);
         Pose { x, y, heading }
@@ -216,6 +224,9 @@ pub struct Route {
     segments: Vec<Segment>,
     length: f64,
     closed: bool,
+    /// the straight lines an open route continues along before its start and after its end
+    /// (built once: the driver projects beyond the end every step once it gets there)
+    extensions: [Segment; 2],
 }
 
 fn positive(name: &str, value: f64) -> Result<(), String> {
@@ -269,10 +280,16 @@ impl Route {
                 ));
             }
         }
+        let (first, last) = (segments[0], segments[segments.len() - 1]);
+        let extensions = [
+            Segment::new(0.0, f64::INFINITY, first.start(), 0.0),
+            Segment::new(s0, f64::INFINITY, last.end(), 0.0),
+        ];
         Ok(Route {
             segments,
             length: s0,
             closed,
+            extensions,
         })
     }
 
@@ -352,12 +369,7 @@ impl Route {
 
     /// The start pose (s = 0).
     pub fn start(&self) -> Pose {
-        let s = &self.segments[0];
-        Pose {
-            x: s.x0,
-            y: s.y0,
-            heading: s.heading0,
-        }
+        self.segments[0].start()
     }
 
     /// The segment holding lap arc length `s` in [0, length], by binary search.
@@ -385,9 +397,9 @@ impl Route {
             let g = &self.segments[self.segment_index(ls)];
             (*g, ls - g.s0, g.curvature)
         } else if s < 0.0 {
-            (self.start_extension(), s, 0.0)
+            (self.extensions[0], s, 0.0)
         } else if s > self.length {
-            (self.end_extension(), s - self.length, 0.0)
+            (self.extensions[1], s - self.length, 0.0)
         } else {
             let g = &self.segments[self.segment_index(s)];
             (*g, s - g.s0, g.curvature)
@@ -401,15 +413,6 @@ impl Route {
             curvature,
         };
         (point, direction)
-    }
-
-    fn start_extension(&self) -> Segment {
-        Segment::new(0.0, f64::INFINITY, self.start(), 0.0)
-    }
-
-    fn end_extension(&self) -> Segment {
-        let last = self.segments.last().expect("non-empty");
-        Segment::new(self.length, f64::INFINITY, last.end(), 0.0)
     }
 
     fn projection(&self, px: f64, py: f64, s: f64) -> Projection {
@@ -483,11 +486,10 @@ impl Route {
                 scan(0.0, g, &mut consider);
             }
             if lo < 0.0 {
-                let e = self.start_extension();
-                consider(e.nearest(px, py, lo, hi.min(0.0)));
+                consider(self.extensions[0].nearest(px, py, lo, hi.min(0.0)));
             }
             if hi > self.length {
-                let e = self.end_extension();
+                let e = &self.extensions[1];
                 let a = lo.max(self.length);
                 let (ds, d) = e.nearest(px, py, a - self.length, hi - self.length);
                 consider((self.length + ds, d));

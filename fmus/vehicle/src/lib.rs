@@ -470,29 +470,6 @@ pub fn slip_denominator(v: f64) -> f64 {
     }
 }
 
-/// [`Tyre::friction`] (μx, μy and the trail's sliding measure ψ at slips κ, α), with a
-/// fast path for the usual tyre (the same curve in both directions, friction-ellipse
-/// combined slip): then both forces come from one evaluation of the curve at the resultant
-/// normalized slip ρ = B C sqrt(κ² + α²) — μx = D S(ρ/(B C)) B C κ/ρ, μy = D S(ρ/(B C)) B C α/ρ
-/// — which is the library's formula (its per-direction evaluations `D S(s r)/r` at
-/// s r = ±ρ/(B C) coincide because S is odd); the unit tests check the two agree.
-#[inline]
-pub fn friction(tyre: &Tyre, kappa: f64, alpha: f64) -> (f64, f64, f64) {
-    let mf = &tyre.lateral;
-    if tyre.combined_slip != tyre::CombinedSlip::FrictionEllipse || tyre.longitudinal != *mf {
-        return tyre.friction(kappa, alpha);
-    }
-    let bc = mf.slope();
-    let (kn, an) = (bc * kappa, bc * alpha);
-    let rho = (kn * kn + an * an).sqrt();
-    if !(rho > 0.0 && rho.is_finite()) {
-        // zero slip, or a non-finite one: let the library decide
-        return tyre.friction(kappa, alpha);
-    }
-    let f = mf.d * mf.shape(rho / bc) / rho;
-    (f * kn, f * an, rho / 3.0)
-}
-
 /// sin and cos of a small angle x by their Taylor series, else libm: to the last bit or two
 /// (five terms for |x| < 0.1; three below 0.01, where the usual angles are: roll steer and
 /// the yaw change within a step).
@@ -597,8 +574,10 @@ impl Prepared {
 /// The tyre of the four wheels, with what makes their evaluation fast.
 ///
 /// For the usual tyre (one curve in both directions, friction-ellipse combined slip) both
-/// forces come from one evaluation of the curve at the resultant normalized slip (see
-/// [`friction`]), the four wheels at once in SIMD lanes, and the curve from a
+/// forces come from one evaluation of the curve at the resultant normalized slip
+/// ρ = B C sqrt(κ² + α²): μx = D S(ρ/(B C)) B C κ/ρ, μy = D S(ρ/(B C)) B C α/ρ, which is the
+/// library's formula (its per-direction evaluations `D S(s r)/r` at s r = ±ρ/(B C) coincide
+/// because S is odd; the unit tests check the two agree), the four wheels at once in SIMD lanes, and the curve from a
 /// [`ShapeTable`] (within 1e-13 of the formula): libm's atan, atan and sin were most of
 /// the vehicle's cost. A lane with zero or non-finite slip, and any other tyre, takes the
 /// library's path. The slip angles' atan comes from a table too ([`OddTable`], within
@@ -637,7 +616,7 @@ impl TyreModel {
         v
     }
 
-    /// [`friction`] of the four wheels: (μx, μy, ψ) per wheel.
+    /// [`Tyre::friction`] of the four wheels: (μx, μy, ψ) per wheel.
     #[inline]
     pub fn friction4(&self, kappa: &[f64; 4], alpha: &[f64; 4]) -> ([f64; 4], [f64; 4], [f64; 4]) {
         let tyre = &self.tyre;
