@@ -260,6 +260,19 @@ impl Fmu {
                 label
             )));
         }
+        // The identifier is a C identifier (checked when the description was read); the
+        // binary must still be a file inside the unpacked FMU once symbolic links are resolved.
+        let so = so
+            .canonicalize()
+            .ok()
+            .zip(dir.canonicalize().ok())
+            .filter(|(so, dir)| so.starts_with(dir))
+            .map(|(so, _)| so)
+            .ok_or_else(|| {
+                Error::invalid(format!(
+                    "{label}: binaries/linux64/{id}.so resolves outside the FMU; refusing to load it"
+                ))
+            })?;
         // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
         let lib = unsafe { Library::new(&so) }.map_err(|e| {
             let e = e.to_string();

@@ -271,10 +271,7 @@ impl ModelDescription {
             None => None,
         };
         let model_exchange = match root.child("ModelExchange") {
-            Some(el) => Some(
-                cx.required(el, "modelIdentifier", "<ModelExchange>")?
-                    .to_string(),
-            ),
+            Some(el) => Some(model_identifier(&cx, el, "<ModelExchange>")?),
             None => None,
         };
 
@@ -438,11 +435,30 @@ impl ModelDescription {
     }
 }
 
+/// A `modelIdentifier`: FMI 2.0 (2.2.1) requires a C identifier, since it names the binary
+/// and prefixes its functions. Anything else (`../x`, `/abs/lib`) would let the description
+/// choose a library outside the FMU, so it is refused here, before any path is built.
+fn model_identifier(cx: &Ctx, el: &Element, what: &str) -> Result<String> {
+    let id = cx.required(el, "modelIdentifier", what)?;
+    let mut chars = id.chars();
+    let valid = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !valid {
+        return Err(cx.error(
+            el,
+            format!("{what} modelIdentifier \"{id}\" is not a C identifier (letters, digits and _, not starting with a digit), as FMI 2.0 requires"),
+        ));
+    }
+    Ok(id.to_string())
+}
+
 fn parse_co_simulation(cx: &Ctx, el: &Element) -> Result<CoSimulation> {
     let what = "<CoSimulation>";
     let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
     Ok(CoSimulation {
-        model_identifier: cx.required(el, "modelIdentifier", what)?.to_string(),
+        model_identifier: model_identifier(cx, el, what)?,
         needs_execution_tool: flag("needsExecutionTool")?,
         can_handle_variable_communication_step_size: flag(
             "canHandleVariableCommunicationStepSize",
@@ -1639,6 +1655,34 @@ mod tests {
             m.contains("canGetAndSetFMUstate=\"yes\" is not a boolean"),
             "{m}"
         );
+
+        // the identifier names the binary: only a C identifier, never a path
+        for (element, id) in [
+            ("CoSimulation", "../../../tmp/evil"),
+            ("CoSimulation", "/usr/lib/evil"),
+            ("CoSimulation", "9lives"),
+            ("CoSimulation", ""),
+            ("CoSimulation", "a.b"),
+            ("ModelExchange", "..\\evil"),
+        ] {
+            let (_, _, m) = parse_err(&format!(
+                "{HEAD}<{element} modelIdentifier=\"{id}\"/></fmiModelDescription>"
+            ));
+            assert!(
+                m.contains(&format!(
+                    "<{element}> modelIdentifier \"{id}\" is not a C identifier"
+                )),
+                "{m}"
+            );
+        }
+        for id in ["M", "_m9", "Quarter_Car2"] {
+            let md = ModelDescription::parse(
+                &format!("{HEAD}<CoSimulation modelIdentifier=\"{id}\"/></fmiModelDescription>"),
+                "m.xml",
+            )
+            .unwrap();
+            assert_eq!(md.co_simulation.unwrap().model_identifier, id);
+        }
 
         for version in ["3.0", "1.0"] {
             let xml = format!("<fmiModelDescription fmiVersion=\"{version}\" modelName=\"Old\" instantiationToken=\"x\"/>");

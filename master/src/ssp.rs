@@ -657,6 +657,9 @@ pub struct SspPackage {
     /// absolute directory the SSD's relative references resolve against (for an archive: the
     /// private directory it was extracted to, removed when the package is dropped)
     pub root: PathBuf,
+    /// set for a `.ssp` archive: its references must stay inside it (no absolute paths, no
+    /// `..` out of it, no symbolic link leading out), so an archive reaches no other file
+    confined: bool,
     _temp: Option<tempfile::TempDir>,
 }
 
@@ -712,6 +715,7 @@ impl SspPackage {
             )
         };
         let root = root.canonicalize().map_err(|e| Error::io(&root, e))?;
+        let confined = temp.is_some();
         let label = |p: &Path| -> String {
             match p.strip_prefix(&root) {
                 Ok(rel) => label_base.join(rel).display().to_string(),
@@ -733,7 +737,7 @@ impl SspPackage {
             let (Some(source), None) = (&binding.source, &binding.values) else {
                 continue;
             };
-            let file = resolve_reference(&root, source).map_err(|why| {
+            let file = resolve_reference(&root, source, confined).map_err(|why| {
                 Error::invalid(format!(
                     "{ssd_label}:{}: parameter binding source \"{source}\": {why}",
                     binding.line
@@ -752,6 +756,7 @@ impl SspPackage {
         let package = SspPackage {
             structure,
             root,
+            confined,
             _temp: temp,
         };
         for component in &package.structure.system.components {
@@ -765,7 +770,7 @@ impl SspPackage {
     /// `file:` URI. Errors when it names another scheme or no existing file.
     pub fn source_path(&self, component: &Component) -> Result<PathBuf> {
         let source = &component.source;
-        let path = resolve_reference(&self.root, source).map_err(|why| {
+        let path = resolve_reference(&self.root, source, self.confined).map_err(|why| {
             Error::invalid(format!(
                 "component \"{}\" (line {}): source \"{source}\": {why}",
                 component.name, component.line
@@ -824,7 +829,47 @@ fn scheme(reference: &str) -> Option<&str> {
 }
 
 /// Resolves a URI reference of the SSD against `root`; the error says why it cannot be a file.
-fn resolve_reference(root: &Path, reference: &str) -> std::result::Result<PathBuf, String> {
+/// With `confined` (an archive) the file must lie inside `root` (see [`confine`]).
+fn resolve_reference(
+    root: &Path,
+    reference: &str,
+    confined: bool,
+) -> std::result::Result<PathBuf, String> {
+    let path = resolve_unconfined(root, reference)?;
+    if confined {
+        confine(root, &path)?;
+    }
+    Ok(path)
+}
+
+/// Refuses a path that leaves the archive extracted at `root` (canonical): lexically, by
+/// `..` past the top, or, once it exists, by a symbolic link.
+fn confine(root: &Path, path: &Path) -> std::result::Result<(), String> {
+    let outside = || {
+        Err(
+            "it points outside the SSP archive; an archive's references must stay inside it"
+                .to_string(),
+        )
+    };
+    let Ok(relative) = path.strip_prefix(root) else {
+        return outside();
+    };
+    let mut depth = 0usize;
+    for part in relative.components() {
+        match part {
+            std::path::Component::Normal(_) => depth += 1,
+            std::path::Component::ParentDir if depth == 0 => return outside(),
+            std::path::Component::ParentDir => depth -= 1,
+            _ => {}
+        }
+    }
+    match path.canonicalize() {
+        Ok(real) if !real.starts_with(root) => outside(),
+        _ => Ok(()),
+    }
+}
+
+fn resolve_unconfined(root: &Path, reference: &str) -> std::result::Result<PathBuf, String> {
     let reference = reference.trim();
     if reference.is_empty() {
         return Err("empty reference".into());
@@ -1663,5 +1708,66 @@ mod tests {
             assert!(!temp.path().join("inner/evil.txt").exists());
         }
         assert!(!Path::new("/tmp/evil-absolute.txt").exists());
+    }
+
+    #[test]
+    fn archive_references_stay_inside_the_archive() {
+        let temp = tempfile::tempdir().unwrap();
+        // a real file outside the archive that each reference below would reach
+        let outside = temp.path().join("outside.fmu");
+        fs::write(&outside, "outside").unwrap();
+        let outside_ssv = temp.path().join("outside.ssv");
+        fs::write(&outside_ssv, CAR_SSV).unwrap();
+        let up = "../".repeat(40);
+        let rel = |p: &Path| format!("{up}{}", p.display().to_string().trim_start_matches('/'));
+        let cases = [
+            ("resources/QuarterCar.fmu", outside.display().to_string()),
+            (
+                "resources/QuarterCar.fmu",
+                format!("file://{}", outside.display()),
+            ),
+            ("resources/QuarterCar.fmu", rel(&outside)),
+            (
+                "resources/QuarterCar.fmu",
+                "resources/../../QuarterCar.fmu".into(),
+            ),
+            ("./params/car.ssv", outside_ssv.display().to_string()),
+            ("./params/car.ssv", rel(&outside_ssv)),
+        ];
+        for (reference, evil) in cases {
+            let ssd = SSD.replace(&format!("\"{reference}\""), &format!("\"{evil}\""));
+            assert_ne!(ssd, SSD);
+            let ssp = temp.path().join("Reach.ssp");
+            write_zip(
+                &ssp,
+                &[
+                    (SYSTEM_STRUCTURE, ssd.as_bytes()),
+                    ("system.ssv", SYSTEM_SSV.as_bytes()),
+                    ("params/car.ssv", CAR_SSV.as_bytes()),
+                    ("resources/QuarterCar.fmu", b"fmu"),
+                    ("resources/Road.fmu", b"fmu"),
+                ],
+            );
+            let message = invalid(SspPackage::open(&ssp));
+            assert!(
+                message.contains(&format!(
+                    "source \"{evil}\": it points outside the SSP archive"
+                )),
+                "{message}"
+            );
+            // the same SSD as a directory is the user's own tree: outside files may be named
+            let dir = temp.path().join("dir");
+            let _ = fs::remove_dir_all(&dir);
+            fs::create_dir_all(dir.join("params")).unwrap();
+            fs::create_dir_all(dir.join("resources")).unwrap();
+            fs::write(dir.join(SYSTEM_STRUCTURE), &ssd).unwrap();
+            fs::write(dir.join("system.ssv"), SYSTEM_SSV).unwrap();
+            fs::write(dir.join("params/car.ssv"), CAR_SSV).unwrap();
+            fs::write(dir.join("resources/Road.fmu"), "fmu").unwrap();
+            fs::write(dir.join("resources/QuarterCar.fmu"), "fmu").unwrap();
+            if !evil.starts_with("resources/..") {
+                SspPackage::open(&dir).unwrap();
+            }
+        }
     }
 }
