@@ -133,6 +133,23 @@ def assert_clean_error(proc, *must_contain: str, pattern: str | None = None) -> 
     return line
 
 
+# ------------------------------------------------------------------ the lab systems
+
+def lab_system(name: str) -> str:
+    """systems/<name>.ssp, built by scripts/build.sh."""
+    path = ROOT / "systems" / f"{name}.ssp"
+    if not path.is_file():
+        pytest.fail(f"{path} missing: build it with `bash scripts/build.sh`", pytrace=False)
+    return str(path)
+
+
+def run_lab(ssp, tmp_path, *args) -> "Result":
+    """`cosim run SSP ARGS` into a new CSV in tmp_path; the result, after checking the exit."""
+    out = tmp_path / f"result{len(list(tmp_path.glob('result*.csv')))}.csv"
+    check_ok(run_cosim(["run", ssp, "--output", out, *args]))
+    return Result(out)
+
+
 # ------------------------------------------------------------------ pythonfmu FMUs
 
 def build_third_party_fmus(dest: pathlib.Path) -> dict[str, pathlib.Path]:

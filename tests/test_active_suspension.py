@@ -22,7 +22,7 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 from conftest import fmu_path
-from cosim_helpers import ROOT, Result, check_ok, run_cosim
+from cosim_helpers import check_ok, lab_system, run_cosim, run_lab
 
 PLANT = "ActiveSuspension"
 CTRL = "SuspensionController"
@@ -408,19 +408,6 @@ def test_invalid_plant_parameter_is_refused_by_name(plant, capsys):
 
 # ------------------------------------------------------------------ the lab systems (cosim)
 
-def system(name: str) -> str:
-    path = ROOT / "systems" / f"{name}.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} missing: build it with `bash scripts/build.sh`", pytrace=False)
-    return str(path)
-
-
-def run_system(cosim, tmp_path, name, *args) -> Result:
-    out = tmp_path / f"{name}.csv"
-    check_ok(run_cosim(["run", system(name), "--output", out, *args]))
-    return Result(out)
-
-
 def rms(v) -> float:
     return float(np.sqrt(np.mean(np.square(v))))
 
@@ -431,7 +418,7 @@ def rms(v) -> float:
     ("exp10_active_suspension_poles", 0.40),   # poles -10 +- 55j, -15 +- 15j: 10.53 -> 3.55 m/s2
 ])
 def test_active_suspension_improves_ride(cosim, tmp_path, name, max_ratio):
-    r = run_system(cosim, tmp_path, name)
+    r = run_lab(lab_system(name), tmp_path)
     t = r.time
     assert t[-1] == pytest.approx(5.0) and len(t) == 5001
     # the road: a 3 Hz square between 0 and 0.02 m (the manual's +-0.01 m, offset), flat before 1/6 s
@@ -456,7 +443,7 @@ def test_active_suspension_improves_ride(cosim, tmp_path, name, max_ratio):
 def test_closed_loop_is_stable_in_the_co_simulation(cosim, tmp_path):
     """Flat road, both plants released from a deflected suspension: the LQR loop (sampled at the
     1 ms communication step) decays much faster than the passive plant."""
-    r = run_system(cosim, tmp_path, "exp10_active_suspension", "--set", "road.profile=6",
+    r = run_lab(lab_system("exp10_active_suspension"), tmp_path, "--set", "road.profile=6",
                    "--set", "passive.x1_0=0.01", "--set", "active.x1_0=0.01",
                    "--record", "*.x1", "--record", "*.x3", "--record", "controller.pole*", "--record", "controller.K*")
     t = r.time
@@ -472,7 +459,7 @@ def test_closed_loop_is_stable_in_the_co_simulation(cosim, tmp_path):
 
 
 def test_off_mode_gives_exactly_the_uncontrolled_response(cosim, tmp_path):
-    r = run_system(cosim, tmp_path, "exp10_active_suspension", "--set", "controller.mode=1")
+    r = run_lab(lab_system("exp10_active_suspension"), tmp_path, "--set", "controller.mode=1")
     for v in ["x1", "x2", "x3", "x4", "zs", "zus", "acc_s"]:
         assert r.raw(f"active.{v}") == r.raw(f"passive.{v}"), v
     assert set(r.raw("controller.Fc")) == {"0.0"} or set(r["controller.Fc"]) == {0.0}
@@ -480,7 +467,7 @@ def test_off_mode_gives_exactly_the_uncontrolled_response(cosim, tmp_path):
 
 
 def test_plot_command_pairs_uncontrolled_and_active(cosim, tmp_path):
-    r = run_system(cosim, tmp_path, "exp10_active_suspension")
+    r = run_lab(lab_system("exp10_active_suspension"), tmp_path)
     for glob, pair in [("acc_s", "acc_s"), ("x3", "x3"), ("x1", "x1")]:
         matching = [c for c in r.columns if c.split(".", 1)[1] == pair]
         assert sorted(matching) == [f"active.{pair}", f"passive.{pair}"], (glob, matching)

@@ -20,7 +20,7 @@ from fmpy import simulate_fmu
 from scipy.signal import cont2discrete
 
 from conftest import fmu_path
-from cosim_helpers import ROOT, Result, assert_close, check_ok, run_cosim
+from cosim_helpers import assert_close, lab_system, run_lab
 
 EDGE = 1e-9
 TOL = 1e-9
@@ -256,22 +256,9 @@ def test_invalid_parameters_are_named(capsys, name, params, message):
 
 # ------------------------------------------------------------------ the experiment-1 systems
 
-def system(name: str) -> str:
-    path = ROOT / "systems" / f"{name}.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} missing: build it with `python3 scripts/build-systems.py`", pytrace=False)
-    return str(path)
-
-
-def run(ssp, tmp_path, *args) -> Result:
-    out = tmp_path / "result.csv"
-    check_ok(run_cosim(["run", ssp, "--output", out, "--quiet", *args]))
-    return Result(out)
-
-
 @pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
 def test_exp1_addition_is_exactly_25(tmp_path, algorithm):
-    res = run(system("exp1_addition"), tmp_path, "--algorithm", algorithm)
+    res = run_lab(lab_system("exp1_addition"), tmp_path, "--algorithm", algorithm)
     assert res.time[0] == 0.0 and res.time[-1] == pytest.approx(1.0)
     assert len(res) == 1001  # DefaultExperiment 0..1 s, the FMUs' step of 1 ms
     assert set(res.raw("sum.y")) == {"25.0"}
@@ -295,7 +282,7 @@ def sampled_response(h, T, k, w, end_of_step: bool):
 
 @pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
 def test_exp1_sine_derivative_is_the_exact_zoh_solution(tmp_path, algorithm):
-    res = run(system("exp1_sine_derivative"), tmp_path, "--algorithm", algorithm)
+    res = run_lab(lab_system("exp1_sine_derivative"), tmp_path, "--algorithm", algorithm)
     t = res.time
     assert t[-1] == pytest.approx(2.0) and len(t) == 2001
     np.testing.assert_allclose(np.diff(t), H, rtol=0, atol=1e-12)
@@ -310,7 +297,7 @@ def test_exp1_sine_derivative_is_the_exact_zoh_solution(tmp_path, algorithm):
 
 
 def test_exp1_sine_derivative_within_the_documented_filter_error(tmp_path):
-    res = run(system("exp1_sine_derivative"), tmp_path)
+    res = run_lab(lab_system("exp1_sine_derivative"), tmp_path)
     t, y = res.time, res["derivative.y"]
     ideal = A * K * W * np.cos(W * t)
     after = t > 30 * T_FILTER  # the transient exp(-t/T) is below 1e-12 of the amplitude

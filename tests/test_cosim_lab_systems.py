@@ -11,18 +11,11 @@ from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
 import reference_models as ref
-from cosim_helpers import ROOT, Result, assert_close, check_ok, run_cosim
+from cosim_helpers import assert_close, check_ok, lab_system, Result, run_cosim, run_lab
 
 M, K = 450.0, 26519.0
 DAMPING = {"under": 1000.0, "critical": 2.0 * np.sqrt(K * M), "over": 15000.0}
 PULSE = dict(height=0.05, t_on=0.5, t_off=1.0)
-
-
-def system(name: str) -> str:
-    path = ROOT / "systems" / f"{name}.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} missing: build it with `bash scripts/build.sh`", pytrace=False)
-    return str(path)
 
 
 def fmpy_parameter_set(ssp: str):
@@ -38,21 +31,15 @@ def fmpy_parameter_set(ssp: str):
     return types.SimpleNamespace(parameters=params)
 
 
-def run(cosim, ssp, tmp_path, *args) -> Result:
-    out = tmp_path / "result.csv"
-    check_ok(run_cosim(["run", ssp, "--output", out, *args]))
-    return Result(out)
-
-
 @pytest.mark.parametrize("name,stop", [("exp2_vibration", 2.0), ("exp3_quarter_car", 2.0)])
 def test_jacobi_matches_fmpy_simulate_ssp(cosim, tmp_path, name, stop):
     """fmpy's simulate_ssp is a Jacobi master whose row at `time` holds the values after the
     step from `time`; the sources start at 0 (the pulses begin at 0.5 s), so both masters are
     defined identically here."""
     h = 1e-3
-    ssp = system(name)
+    ssp = lab_system(name)
     theirs = simulate_ssp(ssp, stop_time=stop, step_size=h, parameter_set=fmpy_parameter_set(ssp))
-    ours = run(cosim, ssp, tmp_path, "--algorithm", "jacobi", "--stop-time", stop, "--step-size", h)
+    ours = run_lab(ssp, tmp_path, "--algorithm", "jacobi", "--stop-time", stop, "--step-size", h)
     n = min(len(theirs), len(ours) - 1)
     assert n >= int(stop / h) - 1
     compared = 0
@@ -76,7 +63,7 @@ def test_exp2_three_damping_regimes_against_closed_form(cosim, tmp_path, algorit
     """Jacobi holds the pulse sampled at the step's start (ZOH); Gauss-Seidel steps the source
     first and hands its end-of-step value on, so the base moves one step earlier."""
     h = 1e-3
-    res = run(cosim, system("exp2_vibration"), tmp_path, "--algorithm", algorithm, "--step-size", h)
+    res = run_lab(lab_system("exp2_vibration"), tmp_path, "--algorithm", algorithm, "--step-size", h)
     t = res.time
     assert t[-1] == pytest.approx(5.0)
     for name, c in DAMPING.items():
@@ -90,7 +77,7 @@ def test_exp2_three_damping_regimes_against_closed_form(cosim, tmp_path, algorit
 def test_exp3_quarter_car_against_exact_discretization(cosim, tmp_path):
     """Jacobi: the road pulse held per step; the exact ZOH solution of the linear model."""
     h = 1e-3
-    res = run(cosim, system("exp3_quarter_car"), tmp_path, "--algorithm", "jacobi", "--step-size", h)
+    res = run_lab(lab_system("exp3_quarter_car"), tmp_path, "--algorithm", "jacobi", "--step-size", h)
     t = res.time
     n = len(t) - 1
     zr = np.where((t[:n] >= 0.5 - 1e-9) & (t[:n] < 1.0 - 1e-9), 0.05, 0.0)
@@ -103,7 +90,7 @@ def test_exp3_quarter_car_against_exact_discretization(cosim, tmp_path):
 
 def test_main_job_writes_the_quarter_car_csv(cosim, tmp_path):
     """`cosim run systems/exp3_quarter_car.ssp` with its defaults: 0..3 s, every output."""
-    proc = check_ok(run_cosim(["run", system("exp3_quarter_car")], cwd=tmp_path))
+    proc = check_ok(run_cosim(["run", lab_system("exp3_quarter_car")], cwd=tmp_path))
     assert "exp3_quarter_car.csv" in proc.stdout
     res = Result(tmp_path / "exp3_quarter_car.csv")
     assert res.time[-1] == pytest.approx(3.0)

@@ -16,7 +16,7 @@ from scipy.signal import welch
 
 import reference_models as ref
 from conftest import fmu_path
-from cosim_helpers import ROOT, Result, assert_close, check_ok, run_cosim
+from cosim_helpers import assert_close, lab_system, Result, run_lab
 
 SINE, HARMONICS, ISO8608, SQUARE, PULSE, FLAT = 1, 2, 3, 4, 5, 6
 CLASS = {"A": 1, "B": 2, "C": 3, "D": 4, "E": 5}
@@ -207,34 +207,21 @@ def test_iso8608_class_ordering():
 
 
 def test_iso8608_same_seed_same_road_other_seed_other_road():
-    def run(seed, cls="C"):
+    def run_lab(seed, cls="C"):
         return simulate(dict(profile=ISO8608, iso_class=CLASS[cls], seed=seed, v=15.0), stop=4.0, h=1e-3)
-    a, b, c = run(123), run(123), run(124)
+    a, b, c = run_lab(123), run_lab(123), run_lab(124)
     assert np.array_equal(a["zr"], b["zr"]) and np.array_equal(a["zr_dot"], b["zr_dot"])
     rms = np.sqrt(np.mean(a["zr"] ** 2))
     assert np.sqrt(np.mean((a["zr"] - c["zr"]) ** 2)) > 0.5 * rms
     # negative seeds are seeds too
-    d, e = run(-123), run(-123)
+    d, e = run_lab(-123), run_lab(-123)
     assert np.array_equal(d["zr"], e["zr"]) and not np.array_equal(d["zr"], a["zr"])
     # the same seed in another class: the same road shape, twice as high per class
-    up = run(123, "D")
+    up = run_lab(123, "D")
     assert_close(up["zr"], 2.0 * a["zr"], 1e-12, "class D = 2 x class C")
 
 
 # ------------------------------------------------------------------ the exp5 systems
-
-def system(name: str) -> str:
-    path = ROOT / "systems" / f"{name}.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} missing: build it with `bash scripts/build.sh`", pytrace=False)
-    return str(path)
-
-
-def run(ssp, tmp_path, *args) -> Result:
-    out = tmp_path / "result.csv"
-    check_ok(run_cosim(["run", ssp, "--output", out, *args]))
-    return Result(out)
-
 
 def compare_car(res: Result, u0, u_seq, x0=(0.0, 0.0, 0.0, 0.0)):
     """The car against the exact ZOH solution: u0 = (zr, zr_dot) at t = 0 (initialization),
@@ -252,7 +239,7 @@ def compare_car(res: Result, u0, u_seq, x0=(0.0, 0.0, 0.0, 0.0)):
 def test_exp5_sine_road_under_the_quarter_car(cosim, tmp_path, algorithm):
     """Urban preset (h0 = 15 mm, L = 1.5 m) at 10 m/s. Gauss-Seidel steps speed and road
     first: the car holds the road at the end of each step; Jacobi holds it at the start."""
-    res = run(system("exp5_road_sine"), tmp_path, "--algorithm", algorithm)
+    res = run_lab(lab_system("exp5_road_sine"), tmp_path, "--algorithm", algorithm)
     t = res.time
     assert t[-1] == pytest.approx(3.0) and len(t) == 3001
     omega = 2 * np.pi * 10.0 / 1.5
@@ -266,7 +253,7 @@ def test_exp5_sine_road_under_the_quarter_car(cosim, tmp_path, algorithm):
 
 def test_exp5_harmonics_road_under_the_quarter_car(cosim, tmp_path):
     """The manual's case: b0 = 0, eps = 0, omega = 1 rad/s, b_k = 0.01 m, order 6."""
-    res = run(system("exp5_road_harmonics"), tmp_path)
+    res = run_lab(lab_system("exp5_road_harmonics"), tmp_path)
     t = res.time
     assert t[-1] == pytest.approx(20.0)
     zr, zr_dot = manual_harmonics(t, 0.0, [0.01] * 6, [0.0] * 6, 1.0)
@@ -277,7 +264,7 @@ def test_exp5_harmonics_road_under_the_quarter_car(cosim, tmp_path):
 
 def test_exp5_iso8608_road_under_the_quarter_car(cosim, tmp_path):
     """Class C at 20 m/s for 10 s; the car starts at rest on the road (zs0 = zu0 = zr(0))."""
-    res = run(system("exp5_road_iso8608"), tmp_path)
+    res = run_lab(lab_system("exp5_road_iso8608"), tmp_path)
     t = res.time
     assert t[-1] == pytest.approx(10.0) and len(t) == 10001
     assert_close(res["road.s"], 20.0 * t, 1e-9, "road.s", t)

@@ -32,19 +32,12 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from conftest import fmu_path
-from cosim_helpers import ROOT, Result, check_ok, run_cosim
+from cosim_helpers import check_ok, lab_system, Result, run_cosim
 
 G = 9.81  # the lab manual's (and the Vehicle's) gravity
 SYSTEMS = ["exp7_braking_oval", "exp8_lateral_figure8", "exp9_rollover_figure8",
            "handling_steady_circle", "handling_step_steer"]
 WHEELS = ["fl", "fr", "rl", "rr"]
-
-
-def system(name: str) -> str:
-    path = ROOT / "systems" / f"{name}.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} missing: build it with `bash scripts/build.sh`", pytrace=False)
-    return str(path)
 
 
 class Run:
@@ -70,7 +63,7 @@ def run_testrun(name: str, tmp_path_factory, *extra, interval=0.01) -> Run:
     if key not in _cache:
         out = tmp_path_factory.mktemp(name) / f"{name}.csv"
         # every output (by default a TestRun records only its experiment's quantities)
-        proc = check_ok(run_cosim(["run", system(name), "--output", out, "--quiet",
+        proc = check_ok(run_cosim(["run", lab_system(name), "--output", out, "--quiet",
                                    "--output-interval", interval, "--every-output", *extra]))
         _cache[key] = Run(Result(out), proc.stdout + proc.stderr)
     return _cache[key]
@@ -149,14 +142,14 @@ def test_every_testrun_completes_with_its_maneuver(name, tmp_path_factory):
 @pytest.mark.parametrize("name", SYSTEMS)
 def test_testrun_ssd_with_its_results_annotation_is_valid_ssp(name):
     from fmpy.ssp.ssd import read_ssd
-    read_ssd(str(system(name)), validate=True)  # fmpy's SSP 1.0 schema check; raises
+    read_ssd(str(lab_system(name)), validate=True)  # fmpy's SSP 1.0 schema check; raises
 
 
 def test_a_testrun_records_its_experiments_quantities_by_default(tmp_path):
     """exp7's SSD names what it records (org.vdcosim.results): brake torques, tyre forces,
     speed, ax and position at 100 Hz; the command line overrides it."""
     out = tmp_path / "exp7.csv"
-    proc = check_ok(run_cosim(["run", system("exp7_braking_oval"), "--output", out, "--quiet"]))
+    proc = check_ok(run_cosim(["run", lab_system("exp7_braking_oval"), "--output", out, "--quiet"]))
     r = Result(out)
     t = r["time"]
     wheels = ("fl", "fr", "rl", "rr")
@@ -168,7 +161,7 @@ def test_a_testrun_records_its_experiments_quantities_by_default(tmp_path):
     # the summary ends with the real-time factor of the stepping
     assert re.search(r"stepping took [0-9.]+ ms, [0-9]+x real time", proc.stdout), proc.stdout
     # --record and --output-interval win
-    check_ok(run_cosim(["run", system("exp7_braking_oval"), "--output", out, "--quiet",
+    check_ok(run_cosim(["run", lab_system("exp7_braking_oval"), "--output", out, "--quiet",
                         "--record", "car.Car.v", "--output-interval", "0.5", "--stop-time", "2"]))
     r = Result(out)
     assert r.columns == ["car.Car.v"] and np.allclose(r["time"], np.arange(0.0, 2.01, 0.5))

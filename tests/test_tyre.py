@@ -16,7 +16,7 @@ from fmpy.validation import validate_fmu
 from scipy.optimize import brentq
 
 from conftest import fmu_path
-from cosim_helpers import ROOT, Result, assert_close, check_ok, run_cosim
+from cosim_helpers import assert_close, lab_system, run_lab
 
 # the lab manual's table: surface -> (B, C, D, E); enumeration items 1..4 in this order
 TABLE = {
@@ -269,21 +269,8 @@ def test_simulate_fmu_with_an_input_table(tyre_fmu, surface):
 
 # ------------------------------------------------------------------ the lab systems
 
-def system(name: str) -> str:
-    path = ROOT / "systems" / f"{name}.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} missing: build it with `bash scripts/build.sh`", pytrace=False)
-    return str(path)
-
-
-def run(ssp, tmp_path, *args) -> Result:
-    out = tmp_path / f"result{len(list(tmp_path.glob('*.csv')))}.csv"
-    check_ok(run_cosim(["run", ssp, "--output", out, *args]))
-    return Result(out)
-
-
 def test_exp4_slip_sweep_is_the_manuals_formula(cosim, tmp_path):
-    res = run(system("exp4_tyre_slip"), tmp_path)
+    res = run_lab(lab_system("exp4_tyre_slip"), tmp_path)
     t = res.time
     assert len(res) == 1001 and t[0] == 0.0 and t[-1] == 1.0
     kappa = res["slip.y"]
@@ -311,9 +298,9 @@ def test_exp4_slip_sweep_is_the_manuals_formula(cosim, tmp_path):
 
 
 def test_exp4_vehicle_mass_scales_the_forces(cosim, tmp_path):
-    ssp = system("exp4_tyre_slip")
-    base = run(ssp, tmp_path)
-    light = run(ssp, tmp_path, "--set", "mass.k=1500")
+    ssp = lab_system("exp4_tyre_slip")
+    base = run_lab(ssp, tmp_path)
+    light = run_lab(ssp, tmp_path, "--set", "mass.k=1500")
     assert np.all(light["fz.y"] == 1500.0 * G / 4.0)
     for surface, coef in TABLE.items():
         inst = INSTANCE[surface]
@@ -324,7 +311,7 @@ def test_exp4_vehicle_mass_scales_the_forces(cosim, tmp_path):
 
 
 def test_exp4_slip_angle_sweep(cosim, tmp_path):
-    res = run(system("exp4_tyre_slip_angle"), tmp_path)
+    res = run_lab(lab_system("exp4_tyre_slip_angle"), tmp_path)
     t = res.time
     assert len(res) == 1001
     alpha = res["slip_angle.y"]
