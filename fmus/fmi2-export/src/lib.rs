@@ -5,9 +5,9 @@
 //! argument checks, logging, panic barrier, FMU state, and a generated `modelDescription.xml`
 //! (checked against the committed copy by a test the macro adds).
 //!
-//! Layout: `variables` (the declaration), `model` (what a model implements), `instance`
-//! (state machine, safe), `abi` (the unsafe C boundary), `xml`/`docs` (generated files),
-//! `package` (the `.fmu` archive).
+//! Layout: `variables` (the declaration), `model` (what a model implements), `ode_model`
+//! (the core's integration of models that are ODEs), `instance` (state machine, safe), `abi`
+//! (the unsafe C boundary), `xml`/`docs` (generated files), `package` (the `.fmu` archive).
 
 pub mod abi;
 pub mod docs;
@@ -15,6 +15,7 @@ pub mod ffi;
 pub mod instance;
 mod logger;
 pub mod model;
+pub mod ode_model;
 pub mod package;
 pub mod testing;
 pub mod variables;
@@ -23,6 +24,7 @@ pub mod xml;
 pub use fmi2_export_derive::ModelVariables;
 pub use logger::LOG_CATEGORIES;
 pub use model::{Context, DefaultExperiment, Model, StepOutcome};
+pub use ode_model::{Integrator, OdeModel};
 pub use variables::{
     Causality, EnumType, Enumeration, Initial, ModelVariables, StartValue, VarType, Variability,
     VariableInfo,

@@ -1,12 +1,13 @@
 //! The `MassSpringDamper` FMU (lab experiment 2): a mass on a spring and damper whose other
 //! end (the base) moves. The physics is `suspension::Sdof`; this crate only adapts it.
 
-use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
-use ode::Dopri5;
+use fmi2_export::{
+    export_fmu, Context, DefaultExperiment, Integrator, Model, ModelVariables, OdeModel,
+    StepOutcome,
+};
+use ode::OdeSystem;
 use serde::{Deserialize, Serialize};
 use suspension::{Sdof, SdofOde};
-
-use ode::{FMU_ATOL as ATOL, FMU_DEFAULT_RTOL as DEFAULT_RTOL};
 
 #[derive(ModelVariables, Clone, Serialize, Deserialize)]
 pub struct MassSpringDamper {
@@ -46,8 +47,8 @@ pub struct MassSpringDamper {
     /// Damping ratio c / c_critical
     #[fmi(calculated_parameter, fixed, unit = "1")]
     pub zeta: f64,
-    /// Internal solver state (step-size controller), created at initialization.
-    solver: Option<Dopri5>,
+    /// The core's integrator (step-size controller), set up at initialization.
+    integrator: Integrator,
 }
 
 impl MassSpringDamper {
@@ -78,12 +79,9 @@ impl Model for MassSpringDamper {
 
     fn initialize(&mut self, ctx: &Context) -> Result<(), String> {
         let p = self.physics();
-        self.x = self.x0;
-        self.v = self.v0;
         self.c_critical = p.critical_damping();
         self.zeta = p.damping_ratio();
-        self.solver = Some(Dopri5::new(ctx.relative_tolerance(DEFAULT_RTOL), ATOL));
-        self.update_outputs(ctx.start_time);
+        self.initialize_states(ctx);
         Ok(())
     }
 
@@ -93,22 +91,35 @@ impl Model for MassSpringDamper {
             .acceleration(self.x, self.v, self.x_base, self.v_base);
     }
 
-    fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
+    fn do_step(&mut self, ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
+        self.integrate_step(ctx, time, step)
+    }
+}
+
+impl OdeModel<2> for MassSpringDamper {
+    fn states(&self) -> [f64; 2] {
+        [self.x, self.v]
+    }
+
+    fn set_states(&mut self, x: [f64; 2]) {
+        [self.x, self.v] = x;
+    }
+
+    fn start_states(&self) -> [f64; 2] {
+        [self.x0, self.v0]
+    }
+
+    fn derivatives(&self, time: f64, x: &[f64; 2]) -> [f64; 2] {
         let ode = SdofOde {
             p: self.physics(),
             x_base: self.x_base,
             v_base: self.v_base,
         };
-        let mut y = [self.x, self.v];
-        let solver = self
-            .solver
-            .get_or_insert_with(|| Dopri5::new(DEFAULT_RTOL, ATOL));
-        solver
-            .integrate(&ode, time, time + step, &mut y)
-            .map_err(|e| e.to_string())?;
-        [self.x, self.v] = y;
-        self.update_outputs(time + step);
-        Ok(StepOutcome::Completed)
+        ode.derivatives(time, x)
+    }
+
+    fn integrator(&mut self) -> &mut Integrator {
+        &mut self.integrator
     }
 }
 

@@ -1,12 +1,13 @@
 //! The `QuarterCar` FMU (lab experiment 3): sprung and unsprung mass, suspension spring and
 //! damper, tyre spring and damper, driven by the road. Physics: `suspension::QuarterCar`.
 
-use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
-use ode::Dopri5;
+use fmi2_export::{
+    export_fmu, Context, DefaultExperiment, Integrator, Model, ModelVariables, OdeModel,
+    StepOutcome,
+};
+use ode::OdeSystem;
 use serde::{Deserialize, Serialize};
 use suspension::{QuarterCar as Physics, QuarterCarOde};
-
-use ode::{FMU_ATOL as ATOL, FMU_DEFAULT_RTOL as DEFAULT_RTOL};
 
 #[derive(ModelVariables, Clone, Serialize, Deserialize)]
 pub struct QuarterCar {
@@ -76,8 +77,8 @@ pub struct QuarterCar {
     /// Vertical tyre contact force incl. static load (ms+mu) g, compression positive; < 0 means the linear model ignores a lift-off
     #[fmi(output, name = "F_tyre", unit = "N", depends_on = "zr zr_dot")]
     pub f_tyre: f64,
-    /// Internal solver state (step-size controller), created at initialization.
-    solver: Option<Dopri5>,
+    /// The core's integrator (step-size controller), set up at initialization.
+    integrator: Integrator,
 }
 
 impl QuarterCar {
@@ -121,9 +122,7 @@ impl Model for QuarterCar {
     }
 
     fn initialize(&mut self, ctx: &Context) -> Result<(), String> {
-        [self.zs, self.vs, self.zu, self.vu] = [self.zs0, self.vs0, self.zu0, self.vu0];
-        self.solver = Some(Dopri5::new(ctx.relative_tolerance(DEFAULT_RTOL), ATOL));
-        self.update_outputs(ctx.start_time);
+        self.initialize_states(ctx);
         Ok(())
     }
 
@@ -138,22 +137,35 @@ impl Model for QuarterCar {
         self.f_tyre = p.static_wheel_load(self.g) + p.tyre_force_dynamic(&y, self.zr, self.zr_dot);
     }
 
-    fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
+    fn do_step(&mut self, ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
+        self.integrate_step(ctx, time, step)
+    }
+}
+
+impl OdeModel<4> for QuarterCar {
+    fn states(&self) -> [f64; 4] {
+        self.state()
+    }
+
+    fn set_states(&mut self, x: [f64; 4]) {
+        [self.zs, self.vs, self.zu, self.vu] = x;
+    }
+
+    fn start_states(&self) -> [f64; 4] {
+        [self.zs0, self.vs0, self.zu0, self.vu0]
+    }
+
+    fn derivatives(&self, time: f64, x: &[f64; 4]) -> [f64; 4] {
         let ode = QuarterCarOde {
             p: self.physics(),
             zr: self.zr,
             zr_dot: self.zr_dot,
         };
-        let mut y = self.state();
-        let solver = self
-            .solver
-            .get_or_insert_with(|| Dopri5::new(DEFAULT_RTOL, ATOL));
-        solver
-            .integrate(&ode, time, time + step, &mut y)
-            .map_err(|e| e.to_string())?;
-        [self.zs, self.vs, self.zu, self.vu] = y;
-        self.update_outputs(time + step);
-        Ok(StepOutcome::Completed)
+        ode.derivatives(time, x)
+    }
+
+    fn integrator(&mut self) -> &mut Integrator {
+        &mut self.integrator
     }
 }
 
