@@ -2,7 +2,7 @@
 //! combined slip and aligning torque, for the lab manual's four surfaces or custom
 //! coefficients. Physics: the `tyre` crate; no states (outputs follow the inputs).
 
-use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
+use fmi2_export::{export_fmu, DefaultExperiment, Model, ModelVariables};
 use serde::{Deserialize, Serialize};
 use tyre::{CombinedSlip, MagicFormula, PneumaticTrail, Tyre as Physics};
 
@@ -71,13 +71,14 @@ pub struct Tyre {
 impl Tyre {
     /// The Magic Formula coefficients in use (both directions).
     pub fn curve(&self) -> MagicFormula {
-        match self.surface {
-            Surface::DryTarmac => MagicFormula::DRY_TARMAC,
-            Surface::WetTarmac => MagicFormula::WET_TARMAC,
-            Surface::Snow => MagicFormula::SNOW,
-            Surface::Ice => MagicFormula::ICE,
-            Surface::Custom => self.custom(),
-        }
+        let lab = match self.surface {
+            Surface::DryTarmac => tyre::Surface::DryTarmac,
+            Surface::WetTarmac => tyre::Surface::WetTarmac,
+            Surface::Snow => tyre::Surface::Snow,
+            Surface::Ice => tyre::Surface::Ice,
+            Surface::Custom => return self.custom(),
+        };
+        lab.curve()
     }
 
     fn custom(&self) -> MagicFormula {
@@ -130,12 +131,7 @@ impl Model for Tyre {
         self.mu_x = f.mu_x;
         self.mu_y = f.mu_y;
     }
-
-    fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
-        // No states: the outputs at the end of the step are those of the held inputs.
-        self.update_outputs(time + step);
-        Ok(StepOutcome::Completed)
-    }
+    // No states: the default do_step gives the outputs of the held inputs at the step's end.
 }
 
 export_fmu!(Tyre);

@@ -64,6 +64,35 @@ pub use table::OddTable;
 /// `(1 - E) B x + E atan(B x)` free of 0 * inf for any finite inputs.
 const BX_LIMIT: f64 = 1e200;
 
+/// The lab manual's road surfaces, each with its Magic Formula coefficients (the same curve
+/// in both directions): the table the Tyre and Vehicle FMUs select from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Surface {
+    DryTarmac,
+    WetTarmac,
+    Snow,
+    Ice,
+}
+
+impl Surface {
+    pub const ALL: [Surface; 4] = [
+        Surface::DryTarmac,
+        Surface::WetTarmac,
+        Surface::Snow,
+        Surface::Ice,
+    ];
+
+    /// The manual's coefficients B, C, D, E for this surface.
+    pub const fn curve(self) -> MagicFormula {
+        match self {
+            Surface::DryTarmac => MagicFormula::DRY_TARMAC,
+            Surface::WetTarmac => MagicFormula::WET_TARMAC,
+            Surface::Snow => MagicFormula::SNOW,
+            Surface::Ice => MagicFormula::ICE,
+        }
+    }
+}
+
 /// The Magic Formula with four coefficients, as in the lab manual:
 /// `F = Fz D sin(C atan(B s - E (B s - atan(B s))))`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

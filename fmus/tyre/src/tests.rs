@@ -648,3 +648,17 @@ fn shape_table_special_values() {
     assert!(table.shape(f64::NAN).is_nan());
     assert_eq!(table.curve(), &mf);
 }
+
+#[test]
+fn every_lab_surface_has_the_manuals_coefficients() {
+    let table = [
+        (10.0, 1.9, 1.0, 0.97),
+        (12.0, 2.3, 0.82, 1.0),
+        (5.0, 2.0, 0.3, 1.0),
+        (4.0, 2.0, 0.1, 1.0),
+    ];
+    for (surface, (b, c, d, e)) in Surface::ALL.into_iter().zip(table) {
+        assert_eq!(surface.curve(), MagicFormula { b, c, d, e }, "{surface:?}");
+        surface.curve().validate().unwrap();
+    }
+}

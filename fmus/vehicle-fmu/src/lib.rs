@@ -10,7 +10,7 @@
 
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
 use serde::{Deserialize, Serialize};
-use tyre::{MagicFormula, Tyre};
+use tyre::Tyre;
 use vehicle::{Environment, Inputs, Simulation, VehicleData};
 
 fmi2_export::enumeration! {
@@ -426,14 +426,14 @@ impl Vehicle {
     }
 
     pub fn environment(&self) -> Environment {
-        let curve = match self.surface {
-            Surface::DryTarmac => MagicFormula::DRY_TARMAC,
-            Surface::WetTarmac => MagicFormula::WET_TARMAC,
-            Surface::Snow => MagicFormula::SNOW,
-            Surface::Ice => MagicFormula::ICE,
+        let surface = match self.surface {
+            Surface::DryTarmac => tyre::Surface::DryTarmac,
+            Surface::WetTarmac => tyre::Surface::WetTarmac,
+            Surface::Snow => tyre::Surface::Snow,
+            Surface::Ice => tyre::Surface::Ice,
         };
         Environment {
-            tyre: Tyre::on(curve),
+            tyre: Tyre::on(surface.curve()),
             rho_air: self.rho_air,
         }
     }
