@@ -1,11 +1,11 @@
 //! The `ActiveSuspension` FMU (lab experiment 10): the two-mass plant of the Quanser Active
 //! Suspension Experiment in the lab's state-space form, with the actuator force `Fc` between
-//! body and tyre. Physics: `control::ase`.
+//! body and tyre. Physics: `suspension::ase`.
 
-use control::ase::Ase;
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
 use nalgebra::{SMatrix, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
+use suspension::Ase;
 
 #[derive(ModelVariables, Clone, Serialize, Deserialize)]
 pub struct ActiveSuspension {

@@ -13,8 +13,6 @@
 //!   matrix, and a verification of the closed-loop eigenvalues.
 //! * [`pbh_modes`]: the Popov–Belevitch–Hautus test of every mode, used to reject
 //!   uncontrollable designs with a message that names the mode.
-//! * [`ase`]: the two-mass active-suspension plant (Quanser Active Suspension Experiment) in
-//!   the state-space form of the lab.
 //!
 //! Everything allocates (dynamic matrices): it runs once, at FMU initialization.
 
@@ -23,7 +21,6 @@ use nalgebra::{linalg::Schur, DMatrix};
 
 pub use nalgebra::Complex;
 
-pub mod ase;
 mod care;
 mod place;
 

@@ -4,12 +4,12 @@
 //! parameters) is part of the controller's parameters; K is designed at initialization.
 //! Design algorithms: the `control` crate.
 
-use control::ase::Ase;
 use control::{
     check_controllable, eigenvalues, fmt_pole, is_stable, lqr, place, Complex, ControlError, Matrix,
 };
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables};
 use serde::{Deserialize, Serialize};
+use suspension::Ase;
 
 fmi2_export::enumeration! {
     #[derive(Serialize, Deserialize)]

@@ -8,10 +8,17 @@
 //! the spring preload cancel, so they never appear in the equations of motion (only in
 //! [`QuarterCar::static_wheel_load`], for reporting absolute tyre forces).
 //!
+//! [`ase`] is the two-mass active-suspension plant of lab experiment 10 (Quanser ASE) in the
+//! lab's state-space form: the ActiveSuspension FMU simulates it and the
+//! SuspensionController FMU designs its feedback for it (one parameter block, [`Ase`]).
+//!
 //! Everything is `Copy`, allocation-free and statically dispatched because it is evaluated
 //! inside `fmi2DoStep` at very small communication steps.
 
 use ode::OdeSystem;
+
+pub mod ase;
+pub use ase::Ase;
 
 /// Checks `value` is finite and > 0 (or >= 0 when `allow_zero`), naming it in the error.
 fn check(name: &str, value: f64, unit: &str, what: &str, allow_zero: bool) -> Result<(), String> {

@@ -184,3 +184,98 @@ impl Ase {
         (-self.ks * x[0] - self.bs * (x[1] - x[3]) + fc) / self.ms
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn state_space_form_matches_the_equations_of_motion() {
+        let p = Ase {
+            ms: 2.0,
+            mus: 0.7,
+            ks: 800.0,
+            kus: 3000.0,
+            bs: 6.0,
+            bus: 4.0,
+        };
+        let (aa, ba) = p.absolute();
+        let (a, b) = (p.a(), p.b());
+        for (y, u) in [
+            ([0.01, -0.2, 0.003, 0.5], [0.002, 0.3, 1.5]),
+            ([-0.02, 0.1, 0.01, -0.4], [-0.01, -0.2, -3.0]),
+        ] {
+            let (zs, vs, zus, vus) = (y[0], y[1], y[2], y[3]);
+            let (zr, zr_dot, fc) = (u[0], u[1], u[2]);
+            // Newton on each mass, written out
+            let f_susp = p.ks * (zs - zus) + p.bs * (vs - vus);
+            let f_tyre = p.kus * (zus - zr) + p.bus * (vus - zr_dot);
+            let acc_s = (-f_susp + fc) / p.ms;
+            let acc_us = (f_susp - f_tyre - fc) / p.mus;
+            let dy = aa * Vector4::from(y) + ba * nalgebra::Vector3::from(u);
+            let want = Vector4::new(vs, acc_s, vus, acc_us);
+            assert!((dy - want).amax() < 1e-12, "{dy} vs {want}");
+            let x = Vector4::new(zs - zus, vs, zus - zr, vus);
+            let dx = a * x + b * nalgebra::Vector2::new(zr_dot, fc);
+            let want_x = Vector4::new(vs - vus, acc_s, vus - zr_dot, acc_us);
+            assert!((dx - want_x).amax() < 1e-12, "{dx} vs {want_x}");
+            assert!((p.acc_s(&[x[0], x[1], x[2], x[3]], fc) - acc_s).abs() < 1e-12);
+        }
+        assert_eq!(
+            Ase::QUANSER.b_fc(1.0),
+            Vector4::new(b[(0, 1)], 1.0 / 2.45, b[(2, 1)], -1.0)
+        );
+    }
+
+    #[test]
+    fn plant_parameters_are_checked_by_name() {
+        Ase::QUANSER.validate().unwrap();
+        for (name, p) in [
+            (
+                "Ms = 0 kg",
+                Ase {
+                    ms: 0.0,
+                    ..Ase::QUANSER
+                },
+            ),
+            (
+                "Mus = -1 kg",
+                Ase {
+                    mus: -1.0,
+                    ..Ase::QUANSER
+                },
+            ),
+            (
+                "Ks = 0 N/m",
+                Ase {
+                    ks: 0.0,
+                    ..Ase::QUANSER
+                },
+            ),
+            (
+                "Kus = NaN N/m",
+                Ase {
+                    kus: f64::NAN,
+                    ..Ase::QUANSER
+                },
+            ),
+            (
+                "Bs = -1 N.s/m",
+                Ase {
+                    bs: -1.0,
+                    ..Ase::QUANSER
+                },
+            ),
+            (
+                "Bus = -0.5 N.s/m",
+                Ase {
+                    bus: -0.5,
+                    ..Ase::QUANSER
+                },
+            ),
+        ] {
+            let e = p.validate().unwrap_err();
+            assert!(e.starts_with(name), "{e}");
+        }
+    }
+}
