@@ -1,18 +1,13 @@
 //! The `Driver` FMU (lab experiments 6-9): CarMaker's IPG Driver in small. It follows a test
 //! track (the `track` crate's routes) by pure pursuit and drives a maneuver of mini-maneuver
-//! steps (the `maneuver` string, grammar in [`maneuver`]) with a PI speed controller on the
-//! pedals. Its inputs are the `Vehicle` FMU's output names, its outputs the Vehicle's inputs.
-//!
-//! No dynamics besides the PI integrator: `do_step` integrates the speed error over the step
-//! with the inputs held, advances the maneuver, and the outputs are the control laws evaluated
-//! at the inputs (direct feedthrough, declared in the modelDescription).
+//! steps (the `maneuver` string, grammar in [`driver::maneuver`]) with a PI speed controller
+//! on the pedals. Its inputs are the `Vehicle` FMU's output names, its outputs the Vehicle's
+//! inputs. Physics: the `driver` crate ([`driver::Driver`] executes the maneuver); this crate
+//! adapts it to FMI.
 
-pub mod control;
-pub mod maneuver;
-
-use control::{pedals, PurePursuit, SpeedPi};
+use driver::control::{PurePursuit, SpeedPi};
+use driver::{maneuver, Car, Commands, Settings};
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
-use maneuver::{End, Lateral, Longitudinal, Quantity, Step};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use track::Route;
@@ -105,34 +100,8 @@ pub struct Driver {
     #[fmi(output, name = "DM.vTarget", unit = "m/s", depends_on = "")]
     pub dm_v_target: f64,
 
-    route: Option<Route>,
-    steps: Vec<Step>,
-    state: State,
-}
-
-/// The driver's state between steps.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-struct State {
-    /// Index of the current step; `steps.len()` when done.
-    step: usize,
-    t_entry: f64,
-    s_entry: f64,
-    /// Car speed at the step's start.
-    v_entry: f64,
-    /// Target speed a step without a longitudinal action holds.
-    hold_target: f64,
-    /// Integral of the speed error (PI state).
-    integral: f64,
-    /// Last projected arc length (the hint of the next projection).
-    s: f64,
-    /// Last communication step size.
-    h: f64,
-}
-
-/// The time-like tolerance of end conditions: a condition met within it counts as met, so
-/// `for 2 s` on a 1e-3 grid ends at exactly t_entry + 2.
-fn slack(x: f64) -> f64 {
-    1e-9 * x.abs().max(1.0)
+    /// The maneuver being driven, started at initialization.
+    run: Option<driver::Driver>,
 }
 
 impl Driver {
@@ -163,131 +132,30 @@ impl Driver {
         }
     }
 
-    fn current(&self) -> Option<&Step> {
-        self.steps.get(self.state.step)
-    }
-
-    /// The target speed of the current step at `t` (None in pedal steps and when done).
-    fn target(&self, t: f64) -> Option<f64> {
-        let st = &self.state;
-        match self.current()?.longitudinal {
-            Longitudinal::Speed(v) => Some(v),
-            Longitudinal::SpeedRamp(a) => Some((st.v_entry + a * (t - st.t_entry)).max(0.0)),
-            Longitudinal::Hold => Some(st.hold_target),
-            Longitudinal::Throttle(_) | Longitudinal::Brake(_) => None,
+    fn settings(&self) -> Settings {
+        Settings {
+            pursuit: self.pursuit(),
+            speed: self.pi(),
         }
     }
 
-    fn window(&self) -> f64 {
-        5.0 + 3.0 * self.car_v.abs() * self.state.h
-    }
-
-    fn project(&self) -> track::Projection {
-        let route = self.route.as_ref().expect("initialized");
-        route.project(self.car_x, self.car_y, self.state.s, self.window())
-    }
-
-    fn ended(&self, step: &Step, t: f64, s: f64) -> bool {
-        let st = &self.state;
-        match step.end {
-            End::Never => false,
-            End::Duration(d) => t - st.t_entry >= d - slack(d),
-            End::Distance(d) => s - st.s_entry >= d - slack(d),
-            End::Until {
-                quantity,
-                at_least,
-                value,
-            } => {
-                let q = match quantity {
-                    Quantity::Time => t,
-                    Quantity::Distance => s,
-                    Quantity::Speed => self.car_v,
-                };
-                if at_least {
-                    q >= value - slack(value)
-                } else {
-                    q <= value + slack(value)
-                }
-            }
+    fn car(&self) -> Car {
+        Car {
+            x: self.car_x,
+            y: self.car_y,
+            yaw: self.car_yaw,
+            v: self.car_v,
         }
     }
 
-    /// Start the step `index` at (t, s).
-    fn enter(&mut self, index: usize, t: f64, s: f64) {
-        let hold = self.target(t).unwrap_or(self.car_v.max(0.0));
-        let was_pedal = self.state.step < self.steps.len() && self.target(t).is_none();
-        let st = &mut self.state;
-        st.step = index;
-        st.t_entry = t;
-        st.s_entry = s;
-        st.v_entry = self.car_v.max(0.0);
-        st.hold_target = hold;
-        if was_pedal {
-            st.integral = 0.0;
-        }
-    }
-
-    /// Move on while the current step's end condition holds.
-    fn advance(&mut self, t: f64, s: f64) {
-        while let Some(step) = self.current().copied() {
-            if !self.ended(&step, t, s) {
-                break;
-            }
-            let next = self.state.step + 1;
-            self.enter(next, t, s);
-        }
-    }
-
-    fn compute_outputs(&mut self, t: f64) {
-        let p = self.project();
-        self.outputs_at(t, p);
-    }
-
-    /// The outputs at `t` for the CoG's projection `p` (at the current inputs).
-    fn outputs_at(&mut self, t: f64, p: track::Projection) {
-        self.dm_s = p.point.s;
-        self.dm_lat_err = p.lateral;
-        let route = self.route.as_ref().expect("initialized");
-        let follow = self.pursuit().steer(
-            route,
-            p.point.s,
-            self.car_x,
-            self.car_y,
-            self.car_yaw,
-            self.car_v,
-        );
-        let Some(step) = self.current().copied() else {
-            // done (and still simulating): stop and hold the car
-            self.dm_step = 0;
-            self.steer = follow;
-            self.throttle = 0.0;
-            self.brake = 1.0;
-            self.dm_v_target = 0.0;
-            return;
-        };
-        self.dm_step = self.state.step as i32 + 1;
-        let smax = self.steer_max;
-        self.steer = match step.lateral {
-            Lateral::Follow => follow,
-            Lateral::Fixed(d) => d.clamp(-smax, smax),
-            Lateral::Sine {
-                amplitude,
-                frequency,
-            } => (amplitude * (2.0 * PI * frequency * (t - self.state.t_entry)).sin())
-                .clamp(-smax, smax),
-        };
-        let (throttle, brake) = match step.longitudinal {
-            Longitudinal::Throttle(x) => (x, 0.0),
-            Longitudinal::Brake(x) => (0.0, x),
-            _ => {
-                let target = self.target(t).expect("a speed step");
-                let u = self.pi().output(target - self.car_v, self.state.integral);
-                pedals(u, self.deadband)
-            }
-        };
-        self.throttle = throttle;
-        self.brake = brake;
-        self.dm_v_target = self.target(t).unwrap_or(0.0);
+    fn set_outputs(&mut self, c: Commands) {
+        self.steer = c.steer;
+        self.throttle = c.throttle;
+        self.brake = c.brake;
+        self.dm_step = c.step;
+        self.dm_s = c.s;
+        self.dm_lat_err = c.lat_err;
+        self.dm_v_target = c.v_target;
     }
 }
 
@@ -377,47 +245,34 @@ impl Model for Driver {
 
     fn initialize(&mut self, ctx: &Context) -> Result<(), String> {
         let route = self.build_route()?;
-        self.steps = maneuver::parse(&self.maneuver)
+        let steps = maneuver::parse(&self.maneuver)
             .map_err(|e| format!("maneuver = \"{}\" is invalid: {e}", self.maneuver))?;
         self.route_length = route.length();
-        let s = route.project_global(self.car_x, self.car_y).point.s;
-        self.route = Some(route);
-        self.state = State {
-            s,
-            h: 0.01,
-            ..State::default()
-        };
-        let t = ctx.start_time;
-        // step 1 starts now, holding the current speed if it has no longitudinal action
-        self.state.step = self.steps.len();
-        self.enter(0, t, s);
-        self.state.hold_target = self.car_v.max(0.0);
-        self.advance(t, s);
-        self.compute_outputs(t);
+        self.run = Some(driver::Driver::start(
+            route,
+            steps,
+            &self.car(),
+            ctx.start_time,
+        ));
+        self.update_outputs(ctx.start_time);
         Ok(())
     }
 
     fn update_outputs(&mut self, time: f64) {
-        self.compute_outputs(time);
+        let run = self.run.as_ref().expect("initialized");
+        let c = run.commands(&self.settings(), &self.car(), time);
+        self.set_outputs(c);
     }
 
     fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
-        if let Some(target) = self.target(time) {
-            self.state.integral =
-                self.pi()
-                    .integrate(target - self.car_v, self.state.integral, step);
-        }
-        let t = time + step;
-        self.state.h = step;
-        let p = self.project();
-        let s = p.point.s;
-        self.state.s = s;
-        self.advance(t, s);
-        self.outputs_at(t, p);
-        if self.stop_at_end && self.current().is_none() {
+        let (settings, car) = (self.settings(), self.car());
+        let run = self.run.as_mut().expect("initialized");
+        let c = run.step(&settings, &car, time, step);
+        let (done, steps) = (run.done(), run.steps().len());
+        self.set_outputs(c);
+        if self.stop_at_end && done {
             return Ok(StepOutcome::Terminate(format!(
-                "maneuver done (all {} steps)",
-                self.steps.len()
+                "maneuver done (all {steps} steps)"
             )));
         }
         Ok(StepOutcome::Completed)
