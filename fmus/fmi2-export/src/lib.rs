@@ -7,13 +7,15 @@
 //!
 //! Layout: `variables` (the declaration), `model` (what a model implements), `ode_model`
 //! (the core's integration of models that are ODEs), `instance` (state machine, safe), `abi`
-//! (the unsafe C boundary), `xml`/`docs` (generated files), `package` (the `.fmu` archive).
+//! (the unsafe C boundary), `xml`/`docs` (generated files), `metadata` (the generated files
+//! handed to the packager by the built library), `package` (the committed copies).
 
 pub mod abi;
 pub mod docs;
 pub mod ffi;
 pub mod instance;
 mod logger;
+pub mod metadata;
 pub mod model;
 pub mod ode_model;
 pub mod package;
@@ -353,6 +355,16 @@ macro_rules! export_fmu {
                 _v: *mut fmi2String,
             ) -> Status {
                 unsafe { abi::get_string_status::<M>(c, kind) }
+            }
+
+            /// For the packager (`fmus/fmu-package`), not for importers: see
+            /// `fmi2_export::metadata`.
+            #[no_mangle]
+            pub unsafe extern "C" fn vdcosim_fmu_metadata(
+                sink: $crate::metadata::Sink,
+                ctx: *mut ::std::ffi::c_void,
+            ) -> c_int {
+                unsafe { $crate::metadata::export::<M>(sink, ctx) }
             }
 
             #[cfg(test)]
