@@ -42,7 +42,7 @@ steps. No state: any step size gives the same result. The gains are dimensionles
 signals of any unit.</p>";
 
     fn validate(&self) -> Result<(), String> {
-        signals::check_finite(&[("k1", self.k1), ("k2", self.k2)])
+        fmi2_export::checks::all_finite(&[("k1", self.k1), ("k2", self.k2)], "")
     }
 
     fn update_outputs(&mut self, _time: f64) {

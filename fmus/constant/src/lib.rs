@@ -30,7 +30,7 @@ from that instant on (as a Simulink Constant block with a tunable value). The FM
 inputs and no state; any step size gives the same result.</p>";
 
     fn validate(&self) -> Result<(), String> {
-        signals::check_finite(&[("k", self.k)])
+        fmi2_export::checks::all_finite(&[("k", self.k)], "")
     }
 
     fn update_outputs(&mut self, _time: f64) {

@@ -67,7 +67,7 @@ impl Model for Derivative {
 
     fn validate(&self) -> Result<(), String> {
         self.filter().validate()?;
-        signals::check_finite(&[("x_start", self.x_start), ("y_start", self.y_start)])
+        fmi2_export::checks::all_finite(&[("x_start", self.x_start), ("y_start", self.y_start)], "")
     }
 
     fn initialize(&mut self, ctx: &Context) -> Result<(), String> {

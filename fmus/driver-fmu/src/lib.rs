@@ -7,6 +7,7 @@
 
 use driver::control::{PurePursuit, SpeedPi};
 use driver::{maneuver, Car, Commands, Settings};
+use fmi2_export::checks::check;
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -156,14 +157,6 @@ impl Driver {
         self.dm_s = c.s;
         self.dm_lat_err = c.lat_err;
         self.dm_v_target = c.v_target;
-    }
-}
-
-fn check(name: &str, value: f64, unit: &str, ok: bool, rule: &str) -> Result<(), String> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(format!("{name} = {value} {unit} is invalid: {rule}"))
     }
 }
 

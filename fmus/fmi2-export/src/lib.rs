@@ -5,12 +5,14 @@
 //! argument checks, logging, panic barrier, FMU state, and a generated `modelDescription.xml`
 //! (checked against the committed copy by a test the macro adds).
 //!
-//! Layout: `variables` (the declaration), `model` (what a model implements), `ode_model`
+//! Layout: `variables` (the declaration), `model` (what a model implements), `checks`
+//! (parameter checks, one message style), `ode_model`
 //! (the core's integration of models that are ODEs), `instance` (state machine, safe), `abi`
 //! (the unsafe C boundary), `xml`/`docs` (generated files), `metadata` (the generated files
 //! handed to the packager by the built library), `package` (the committed copies).
 
 pub mod abi;
+pub mod checks;
 pub mod docs;
 pub mod ffi;
 pub mod instance;

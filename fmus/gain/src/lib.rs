@@ -37,7 +37,7 @@ with a physical unit is a unit mismatch for a strict importer. No state: any ste
 after <code>fmi2DoStep</code> the output is <code>k u</code> with the input held over the step.</p>";
 
     fn validate(&self) -> Result<(), String> {
-        signals::check_finite(&[("k", self.k)])
+        fmi2_export::checks::all_finite(&[("k", self.k)], "")
     }
 
     fn update_outputs(&mut self, _time: f64) {

@@ -1,5 +1,6 @@
 //! The deterministic profiles of the lab manual (experiment 5) and the road-type presets.
 
+use fmi2_export::checks::{finite, positive};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -7,25 +8,6 @@ use std::f64::consts::TAU;
 /// scale) count as past it, so that a distance accumulated as `s0 + k v h` lands on the edge
 /// it is meant to hit despite rounding.
 const EDGE_SLACK: f64 = 1e-10;
-
-pub(crate) fn finite(name: &str, value: f64, unit: &str) -> Result<(), String> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(format!("{name} = {value}{unit} is invalid: must be finite"))
-    }
-}
-
-pub(crate) fn positive(name: &str, value: f64, unit: &str, what: &str) -> Result<(), String> {
-    finite(name, value, unit)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name} = {value}{unit} is invalid: {what} must be > 0"
-        ))
-    }
-}
 
 /// Sine road `h(s) = h0 sin(2 pi s / L + phase)`; at a constant speed `v` (s = v t) this is
 /// the manual's `h0 sin(omega t + phase)` with `omega = 2 pi v / L`.
@@ -55,9 +37,9 @@ impl Sine {
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        finite("h0", self.h0, " m")?;
-        positive("L", self.wavelength, " m", "the wavelength")?;
-        finite("phase", self.phase, " rad")
+        finite("h0", self.h0, "m")?;
+        positive("L", self.wavelength, "m")?;
+        finite("phase", self.phase, "rad")
     }
 }
 
@@ -100,12 +82,12 @@ impl Harmonics {
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        finite("b0", self.b0, " m")?;
+        finite("b0", self.b0, "m")?;
         for k in 0..6 {
-            finite(&format!("b{}", k + 1), self.b[k], " m")?;
-            finite(&format!("eps{}", k + 1), self.eps[k], " rad")?;
+            finite(&format!("b{}", k + 1), self.b[k], "m")?;
+            finite(&format!("eps{}", k + 1), self.eps[k], "rad")?;
         }
-        positive("omega", self.omega, " rad/s", "the fundamental frequency")
+        positive("omega", self.omega, "rad/s")
     }
 }
 
@@ -142,9 +124,9 @@ impl Square {
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        finite("h0", self.h0, " m")?;
-        positive("L", self.wavelength, " m", "the period")?;
-        finite("s_start", self.start, " m")
+        finite("h0", self.h0, "m")?;
+        positive("L", self.wavelength, "m")?;
+        finite("s_start", self.start, "m")
     }
 }
 
@@ -172,9 +154,9 @@ impl Pulse {
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        finite("h0", self.h0, " m")?;
-        positive("L", self.length, " m", "the bump length")?;
-        finite("s_start", self.start, " m")
+        finite("h0", self.h0, "m")?;
+        positive("L", self.length, "m")?;
+        finite("s_start", self.start, "m")
     }
 }
 

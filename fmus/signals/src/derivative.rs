@@ -1,6 +1,6 @@
 //! `Modelica.Blocks.Continuous.Derivative`: the approximate differentiator k s / (T s + 1).
 
-use crate::check_finite;
+use fmi2_export::checks::all_finite;
 use serde::{Deserialize, Serialize};
 
 /// How the state starts (`Modelica.Blocks.Types.Init`, same item numbers).
@@ -66,7 +66,7 @@ impl Derivative {
 
     /// Parameter check: the message names the variable.
     pub fn validate(&self) -> Result<(), String> {
-        check_finite(&[("k", self.k), ("T", self.time_constant)])?;
+        all_finite(&[("k", self.k), ("T", self.time_constant)], "")?;
         if self.time_constant <= 0.0 {
             return Err(format!(
                 "T = {} s is invalid: must be > 0 (T = 0 would be an ideal differentiator, \

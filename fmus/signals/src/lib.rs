@@ -15,16 +15,6 @@ pub use ramp::Ramp;
 pub use sine::Sine;
 pub use square::Square;
 
-/// `Err("name = value is invalid: must be finite")` for the first non-finite value.
-pub fn check_finite(values: &[(&str, f64)]) -> Result<(), String> {
-    for &(name, v) in values {
-        if !v.is_finite() {
-            return Err(format!("{name} = {v} is invalid: must be finite"));
-        }
-    }
-    Ok(())
-}
-
 /// Times this close to an edge (relative to the time scale) count as past it, so that a
 /// communication point computed as `start + k*h` lands on the edge it is meant to hit.
 const EDGE_SLACK: f64 = 1e-10;
@@ -65,18 +55,16 @@ impl Pulse {
 
     /// Parameter check: the message names the variable.
     pub fn validate(&self) -> Result<(), String> {
-        let finite = [
-            ("amplitude", self.amplitude),
-            ("width", self.width),
-            ("period", self.period),
-            ("offset", self.offset),
-            ("startTime", self.start_time),
-        ];
-        for (name, v) in finite {
-            if !v.is_finite() {
-                return Err(format!("{name} = {v} is invalid: must be finite"));
-            }
-        }
+        fmi2_export::checks::all_finite(
+            &[
+                ("amplitude", self.amplitude),
+                ("width", self.width),
+                ("period", self.period),
+                ("offset", self.offset),
+                ("startTime", self.start_time),
+            ],
+            "",
+        )?;
         if self.period <= 0.0 {
             return Err(format!(
                 "period = {} s is invalid: must be > 0",

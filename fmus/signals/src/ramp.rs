@@ -1,6 +1,7 @@
 //! `Modelica.Blocks.Sources.Ramp`.
 
-use crate::{check_finite, EDGE_SLACK};
+use crate::EDGE_SLACK;
+use fmi2_export::checks::all_finite;
 use serde::{Deserialize, Serialize};
 
 /// `Modelica.Blocks.Sources.Ramp`: `offset` until `start_time`, then a straight line rising
@@ -33,12 +34,15 @@ impl Ramp {
 
     /// Parameter check: the message names the variable.
     pub fn validate(&self) -> Result<(), String> {
-        check_finite(&[
-            ("height", self.height),
-            ("duration", self.duration),
-            ("offset", self.offset),
-            ("startTime", self.start_time),
-        ])?;
+        all_finite(
+            &[
+                ("height", self.height),
+                ("duration", self.duration),
+                ("offset", self.offset),
+                ("startTime", self.start_time),
+            ],
+            "",
+        )?;
         if self.duration < 0.0 {
             return Err(format!(
                 "duration = {} s is invalid: must be >= 0 (0 gives a step at startTime)",

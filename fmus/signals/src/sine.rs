@@ -1,6 +1,7 @@
 //! `Modelica.Blocks.Sources.Sine`.
 
-use crate::{check_finite, EDGE_SLACK};
+use crate::EDGE_SLACK;
+use fmi2_export::checks::all_finite;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -44,13 +45,16 @@ impl Sine {
     /// Parameter check: the message names the variable. Any finite frequency is allowed
     /// (f = 0 gives the constant offset + amplitude sin(phase); f < 0 mirrors the wave).
     pub fn validate(&self) -> Result<(), String> {
-        check_finite(&[
-            ("amplitude", self.amplitude),
-            ("f", self.f),
-            ("phase", self.phase),
-            ("offset", self.offset),
-            ("startTime", self.start_time),
-        ])
+        all_finite(
+            &[
+                ("amplitude", self.amplitude),
+                ("f", self.f),
+                ("phase", self.phase),
+                ("offset", self.offset),
+                ("startTime", self.start_time),
+            ],
+            "",
+        )
     }
 }
 

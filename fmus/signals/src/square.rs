@@ -1,7 +1,8 @@
 //! A symmetric square wave (Modelica.Blocks.Sources has no `Square`; this is the +-amplitude
 //! square wave of the Xcos / Simulink signal generators, with Modelica-style parameters).
 
-use crate::{check_finite, EDGE_SLACK};
+use crate::EDGE_SLACK;
+use fmi2_export::checks::all_finite;
 use serde::{Deserialize, Serialize};
 
 /// `offset` before `start_time`; then, in each `period` from `start_time` on,
@@ -34,12 +35,15 @@ impl Square {
 
     /// Parameter check: the message names the variable.
     pub fn validate(&self) -> Result<(), String> {
-        check_finite(&[
-            ("amplitude", self.amplitude),
-            ("period", self.period),
-            ("offset", self.offset),
-            ("startTime", self.start_time),
-        ])?;
+        all_finite(
+            &[
+                ("amplitude", self.amplitude),
+                ("period", self.period),
+                ("offset", self.offset),
+                ("startTime", self.start_time),
+            ],
+            "",
+        )?;
         if self.period <= 0.0 {
             return Err(format!(
                 "period = {} s is invalid: must be > 0",

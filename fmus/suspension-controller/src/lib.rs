@@ -7,6 +7,7 @@
 use control::{
     check_controllable, eigenvalues, fmt_pole, is_stable, lqr, place, Complex, ControlError, Matrix,
 };
+use fmi2_export::checks::finite;
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables};
 use serde::{Deserialize, Serialize};
 use suspension::Ase;
@@ -272,15 +273,8 @@ impl Model for SuspensionController {
 
     fn validate(&self) -> Result<(), String> {
         self.plant().validate()?;
-        let finite = |name: &str, v: f64, unit: &str| {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                Err(format!("{name} = {v}{unit} is invalid: must be finite"))
-            }
-        };
         finite("actuator_gain", self.actuator_gain, "")?;
-        finite("Fc_max", self.fc_max, " N")?;
+        finite("Fc_max", self.fc_max, "N")?;
         if self.fc_max < 0.0 {
             return Err(format!(
                 "Fc_max = {} N is invalid: the force limit must be >= 0 (0 = no limit)",
@@ -310,8 +304,8 @@ impl Model for SuspensionController {
             ControlMode::PolePlacement => {
                 let poles = self.requested_poles();
                 for (i, p) in poles.iter().enumerate() {
-                    finite(&format!("p{}_re", i + 1), p.re, " rad/s")?;
-                    finite(&format!("p{}_im", i + 1), p.im, " rad/s")?;
+                    finite(&format!("p{}_re", i + 1), p.re, "rad/s")?;
+                    finite(&format!("p{}_im", i + 1), p.im, "rad/s")?;
                     if p.re >= 0.0 {
                         return Err(format!(
                             "p{}_re = {} rad/s is invalid: the requested pole p{} = {} must have a negative real part (unstable design)",

@@ -22,6 +22,7 @@
 //! The first column of B is the road rate, the second the control force (as in the Quanser
 //! VI, "the second column in the B matrix corresponds to the control action Fc").
 
+use fmi2_export::checks::{non_negative, positive};
 use nalgebra::{Matrix4, Matrix4x2, Matrix4x3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -42,23 +43,6 @@ pub struct Ase {
     pub bus: f64,
 }
 
-fn check(name: &str, value: f64, unit: &str, what: &str, allow_zero: bool) -> Result<(), String> {
-    let ok = value.is_finite()
-        && if allow_zero {
-            value >= 0.0
-        } else {
-            value > 0.0
-        };
-    if ok {
-        Ok(())
-    } else {
-        let bound = if allow_zero { ">= 0" } else { "> 0" };
-        Err(format!(
-            "{name} = {value} {unit} is invalid: the {what} must be finite and {bound}"
-        ))
-    }
-}
-
 impl Ase {
     /// The order of magnitude of the Quanser Active Suspension rig, as quoted in issue 6 (the
     /// lab manual gives no values): Ms = 2.45 kg, Mus = 1 kg, Ks = 900 N/m, Kus = 2500 N/m,
@@ -75,12 +59,12 @@ impl Ase {
     /// Masses and stiffnesses finite and > 0, dampings finite and >= 0; the message names
     /// the variable (`Ms`, `Mus`, `Ks`, `Kus`, `Bs`, `Bus`).
     pub fn validate(&self) -> Result<(), String> {
-        check("Ms", self.ms, "kg", "sprung mass", false)?;
-        check("Mus", self.mus, "kg", "unsprung mass", false)?;
-        check("Ks", self.ks, "N/m", "suspension stiffness", false)?;
-        check("Kus", self.kus, "N/m", "tyre stiffness", false)?;
-        check("Bs", self.bs, "N.s/m", "suspension damping", true)?;
-        check("Bus", self.bus, "N.s/m", "tyre damping", true)
+        positive("Ms", self.ms, "kg")?;
+        positive("Mus", self.mus, "kg")?;
+        positive("Ks", self.ks, "N/m")?;
+        positive("Kus", self.kus, "N/m")?;
+        non_negative("Bs", self.bs, "N.s/m")?;
+        non_negative("Bus", self.bus, "N.s/m")
     }
 
     /// A of x' = A x + B [zr'; Fc].

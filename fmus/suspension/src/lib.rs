@@ -15,31 +15,11 @@
 //! Everything is `Copy`, allocation-free and statically dispatched because it is evaluated
 //! inside `fmi2DoStep` at very small communication steps.
 
+use fmi2_export::checks::{non_negative, positive};
 use ode::OdeSystem;
 
 pub mod ase;
 pub use ase::Ase;
-
-/// Checks `value` is finite and > 0 (or >= 0 when `allow_zero`), naming it in the error.
-fn check(name: &str, value: f64, unit: &str, what: &str, allow_zero: bool) -> Result<(), String> {
-    if !value.is_finite() {
-        return Err(format!(
-            "{name} = {value} {unit} is invalid: the {what} must be finite"
-        ));
-    }
-    let (ok, bound) = if allow_zero {
-        (value >= 0.0, ">= 0")
-    } else {
-        (value > 0.0, "> 0")
-    };
-    if ok {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name} = {value} {unit} is invalid: the {what} must be {bound}"
-        ))
-    }
-}
 
 /// Single-DOF mass-spring-damper on a moving base (lab experiment 2: m = 450 kg,
 /// k = 26519 N/m, c = 1000 N.s/m).
@@ -89,9 +69,9 @@ impl Sdof {
     /// Parameter check: m > 0, k > 0, c >= 0, all finite. The message names the variable,
     /// e.g. "m = -1 kg is invalid: the mass must be > 0".
     pub fn validate(&self) -> Result<(), String> {
-        check("m", self.m, "kg", "mass", false)?;
-        check("k", self.k, "N/m", "stiffness", false)?;
-        check("c", self.c, "N.s/m", "damping", true)
+        positive("m", self.m, "kg")?;
+        positive("k", self.k, "N/m")?;
+        non_negative("c", self.c, "N.s/m")
     }
 }
 
@@ -210,12 +190,12 @@ impl QuarterCar {
     /// masses > 0, stiffnesses > 0, dampings >= 0, all finite; the message names the
     /// variable and its unit.
     pub fn validate(&self) -> Result<(), String> {
-        check("ms", self.ms, "kg", "sprung mass", false)?;
-        check("mu", self.mu, "kg", "unsprung mass", false)?;
-        check("ks", self.ks, "N/m", "suspension stiffness", false)?;
-        check("cs", self.cs, "N.s/m", "suspension damping", true)?;
-        check("kt", self.kt, "N/m", "tyre stiffness", false)?;
-        check("ct", self.ct, "N.s/m", "tyre damping", true)
+        positive("ms", self.ms, "kg")?;
+        positive("mu", self.mu, "kg")?;
+        positive("ks", self.ks, "N/m")?;
+        non_negative("cs", self.cs, "N.s/m")?;
+        positive("kt", self.kt, "N/m")?;
+        non_negative("ct", self.ct, "N.s/m")
     }
 }
 

@@ -302,7 +302,7 @@ fn sdof_validate_names_the_variable() {
     assert_eq!(Sdof { c: 0.0, ..ok }.validate(), Ok(()));
     assert_eq!(
         Sdof { m: -1.0, ..ok }.validate(),
-        Err("m = -1 kg is invalid: the mass must be > 0".to_string())
+        Err("m = -1 kg is invalid: must be > 0".to_string())
     );
     let cases = [
         (Sdof { m: 0.0, ..ok }, "m = 0 kg"),
@@ -516,7 +516,7 @@ fn quarter_car_validate_names_the_variable() {
     let cases = [
         (
             QuarterCar { ms: -1.0, ..ok },
-            "ms = -1 kg is invalid: the sprung mass must be > 0",
+            "ms = -1 kg is invalid: must be > 0",
         ),
         (QuarterCar { ms: 0.0, ..ok }, "ms = 0 kg is invalid"),
         (QuarterCar { mu: 0.0, ..ok }, "mu = 0 kg is invalid"),

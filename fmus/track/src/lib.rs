@@ -27,6 +27,7 @@
 //! `[n L, (n + 1) L)`), so `s` is the distance driven along the route. An open route (the
 //! straight) continues as straight lines beyond both ends, so every `s` has a point.
 
+use fmi2_export::checks::positive;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -229,16 +230,6 @@ pub struct Route {
     extensions: [Segment; 2],
 }
 
-fn positive(name: &str, value: f64) -> Result<(), String> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name} = {value} m is invalid: must be finite and > 0"
-        ))
-    }
-}
-
 impl Route {
     /// Build a route from `start` through `pieces`. A closed route must end where it began,
     /// with the same heading (modulo 2 pi).
@@ -252,11 +243,11 @@ impl Route {
         for (i, p) in pieces.iter().enumerate() {
             let (length, curvature) = match *p {
                 Piece::Line { length } => {
-                    positive(&format!("piece {}: line length", i + 1), length)?;
+                    positive(&format!("piece {}: line length", i + 1), length, "m")?;
                     (length, 0.0)
                 }
                 Piece::Arc { radius, angle } => {
-                    positive(&format!("piece {}: arc radius", i + 1), radius)?;
+                    positive(&format!("piece {}: arc radius", i + 1), radius, "m")?;
                     if !(angle.is_finite() && angle != 0.0 && angle.abs() <= 2.0 * PI + 1e-12) {
                         return Err(format!(
                             "piece {}: arc angle = {angle} rad is invalid: must be nonzero with |angle| <= 2 pi",
@@ -295,13 +286,13 @@ impl Route {
 
     /// A straight of `length` from the origin along +x (open; continues straight beyond both ends).
     pub fn straight(length: f64) -> Result<Route, String> {
-        positive("straight_length", length)?;
+        positive("straight_length", length, "m")?;
         Self::from_pieces(ORIGIN, &[Piece::Line { length }], false)
     }
 
     /// A full circle of `radius`, counter-clockwise from the origin heading +x (centre (0, R)).
     pub fn circle(radius: f64) -> Result<Route, String> {
-        positive("radius", radius)?;
+        positive("radius", radius, "m")?;
         Self::from_pieces(
             ORIGIN,
             &[Piece::Arc {
@@ -321,7 +312,7 @@ impl Route {
                 "straight_length = {straight_length} m is invalid: must be finite and >= 0"
             ));
         }
-        positive("radius", radius)?;
+        positive("radius", radius, "m")?;
         let half = Piece::Arc { radius, angle: PI };
         let pieces: Vec<Piece> = if straight_length > 0.0 {
             let line = Piece::Line {
@@ -337,7 +328,7 @@ impl Route {
     /// The figure eight: a counter-clockwise circle of `radius` (centre (0, R)) then a clockwise
     /// one (centre (0, -R)), tangent at the origin, where the route starts heading +x.
     pub fn figure8(radius: f64) -> Result<Route, String> {
-        positive("radius", radius)?;
+        positive("radius", radius, "m")?;
         Self::from_pieces(
             ORIGIN,
             &[

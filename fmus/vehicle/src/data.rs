@@ -2,6 +2,7 @@
 //! the environment.
 
 use super::*;
+use fmi2_export::checks::{check, non_negative, positive};
 use serde::{Deserialize, Serialize};
 use tyre::Tyre;
 
@@ -201,14 +202,7 @@ impl VehicleData {
 
     /// Checks the data; the message names the variable as the FMU does.
     pub fn validate(&self) -> Result<(), String> {
-        fn check(name: &str, v: f64, unit: &str, ok: bool, rule: &str) -> Result<(), String> {
-            if v.is_finite() && ok {
-                Ok(())
-            } else {
-                Err(format!("{name} = {v} {unit} is invalid: {rule}"))
-            }
-        }
-        let positive = [
+        let must_be_positive = [
             ("mass", self.mass, "kg"),
             ("Ixx", self.ixx, "kg.m2"),
             ("Iyy", self.iyy, "kg.m2"),
@@ -222,10 +216,10 @@ impl VehicleData {
             ("J_wheel", self.j_wheel, "kg.m2"),
             ("steer_max", self.steer_max, "rad"),
         ];
-        for (name, v, unit) in positive {
-            check(name, v, unit, v > 0.0, "must be finite and > 0")?;
+        for (name, v, unit) in must_be_positive {
+            positive(name, v, unit)?;
         }
-        let non_negative = [
+        let must_be_non_negative = [
             ("c_roll_f", self.c_roll_f, "N.m.s/rad"),
             ("c_roll_r", self.c_roll_r, "N.m.s/rad"),
             ("k_roll_f", self.k_roll_f, "N.m/rad"),
@@ -237,8 +231,8 @@ impl VehicleData {
             ("CdA", self.cda, "m2"),
             ("f_roll", self.f_roll, "1"),
         ];
-        for (name, v, unit) in non_negative {
-            check(name, v, unit, v >= 0.0, "must be finite and >= 0")?;
+        for (name, v, unit) in must_be_non_negative {
+            non_negative(name, v, unit)?;
         }
         for (name, v) in [
             ("drive_front_share", self.drive_front_share),
