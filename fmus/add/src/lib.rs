@@ -26,12 +26,7 @@ pub struct Add {
 impl Model for Add {
     const MODEL_IDENTIFIER: &'static str = "Add";
     const DESCRIPTION: &'static str = "Sum as Modelica.Blocks.Math.Add: y = k1 u1 + k2 u2";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(1.0);
     const DOCUMENTATION: &'static str = "<h2>Add</h2>
 <p>As <code>Modelica.Blocks.Math.Add</code>: <code>y = k1 u1 + k2 u2</code>
 (k1 = k2 = 1: the sum; k2 = -1: the difference).</p>

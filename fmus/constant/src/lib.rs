@@ -17,12 +17,7 @@ pub struct Constant {
 impl Model for Constant {
     const MODEL_IDENTIFIER: &'static str = "Constant";
     const DESCRIPTION: &'static str = "Constant output as Modelica.Blocks.Sources.Constant: y = k";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(1.0);
     const DOCUMENTATION: &'static str = "<h2>Constant</h2>
 <p>As <code>Modelica.Blocks.Sources.Constant</code>: <code>y = k</code> at every time.</p>
 <p><code>k</code> is <i>tunable</i>: a value set between communication steps is the output

@@ -7,7 +7,6 @@ use serde::{Deserialize, Serialize};
 use signals::DerivativeInit;
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     pub enum Init: "Type of initialization (Modelica.Blocks.Types.Init)" {
         NoInit = 1: "No initial equation: x starts at x_start",
         SteadyState = 2: "Steady state: der(x) = 0, i.e. x = u and y = 0 at the start",
@@ -57,12 +56,7 @@ impl Model for Derivative {
     const MODEL_IDENTIFIER: &'static str = "Derivative";
     const DESCRIPTION: &'static str =
         "Approximate derivative as Modelica.Blocks.Continuous.Derivative: y = k s/(T s + 1) u, integrated exactly for an input held over each step";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(1.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {

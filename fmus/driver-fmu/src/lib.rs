@@ -14,7 +14,6 @@ use std::f64::consts::PI;
 use track::Route;
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     pub enum Track: "Test track (route). Every route starts at the origin heading +x: set the Vehicle's x0 = y0 = yaw0 = 0" {
         Oval = 1: "oval, counter-clockwise: straight of straight_length along +x from the origin, left half circle of radius, straight back, left half circle; lap 2 straight_length + 2 pi radius",
         Figure8 = 2: "figure eight: circle of radius counter-clockwise (centre (0, radius)), then clockwise (centre (0, -radius)), tangent at the origin (the crossing); lap 4 pi radius",
@@ -164,12 +163,7 @@ impl Model for Driver {
     const MODEL_IDENTIFIER: &'static str = "Driver";
     const DESCRIPTION: &'static str =
         "CarMaker-style driver (lab experiments 6-9): follows an Oval, Figure8, Straight or Circle route by pure pursuit and runs mini-maneuver steps (maneuver string) with a PI speed controller on throttle and brake";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 30.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(30.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {

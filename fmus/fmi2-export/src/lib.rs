@@ -35,11 +35,11 @@ pub use variables::{
 };
 
 /// Declare a Rust enum usable as an FMI Enumeration variable: `#[repr(i32)]`, the
-/// discriminants are the FMI item values, each item has a description.
+/// discriminants are the FMI item values, each item has a description. It derives serde's
+/// `Serialize` and `Deserialize` (it is part of the FMU state), so the crate depends on serde.
 ///
 /// ```ignore
 /// fmi2_export::enumeration! {
-///     #[derive(Serialize, Deserialize)]
 ///     pub enum Surface: "Road surface" { DryTarmac = 1: "dry asphalt", Ice = 2: "ice" }
 /// }
 /// ```
@@ -49,7 +49,7 @@ macro_rules! enumeration {
         $($item:ident = $value:literal : $item_desc:literal),+ $(,)?
     }) => {
         $(#[$meta])*
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, ::serde::Serialize, ::serde::Deserialize)]
         #[repr(i32)]
         $vis enum $name { $($item = $value),+ }
 

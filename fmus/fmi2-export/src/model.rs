@@ -13,6 +13,19 @@ pub struct DefaultExperiment {
     pub tolerance: Option<f64>,
 }
 
+impl DefaultExperiment {
+    /// The lab's experiment: from 0 to `stop_time` s at a 1 ms communication step, the
+    /// tolerance left to the FMU (its internal solver's default).
+    pub const fn until(stop_time: f64) -> Self {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time,
+            step_size: 1e-3,
+            tolerance: None,
+        }
+    }
+}
+
 /// The experiment as set up by the importer, plus a way to log events.
 pub struct Context<'a> {
     /// `fmi2SetupExperiment`'s tolerance when defined: the model's internal solver should use it.

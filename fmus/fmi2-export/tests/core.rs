@@ -10,7 +10,6 @@ use std::ffi::{CStr, CString};
 use std::os::raw::c_char;
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     enum Shape: "How the lag's input enters" {
         Linear = 1: "u",
         Quadratic = 2: "u^2",

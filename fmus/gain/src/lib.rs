@@ -19,12 +19,7 @@ pub struct Gain {
 impl Model for Gain {
     const MODEL_IDENTIFIER: &'static str = "Gain";
     const DESCRIPTION: &'static str = "Gain as Modelica.Blocks.Math.Gain: y = k u";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(1.0);
     const DOCUMENTATION: &'static str = "<h2>Gain</h2>
 <p>As <code>Modelica.Blocks.Math.Gain</code>: <code>y = k u</code>.</p>
 <p><code>y</code> depends directly on <code>u</code> (declared in <code>ModelStructure</code>):

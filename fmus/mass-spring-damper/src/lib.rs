@@ -65,12 +65,7 @@ impl Model for MassSpringDamper {
     const MODEL_IDENTIFIER: &'static str = "MassSpringDamper";
     const DESCRIPTION: &'static str =
         "Single-DOF mass-spring-damper on a moving base (lab experiment 2): m x'' = -k (x - x_base) - c (v - v_base)";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(5.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {

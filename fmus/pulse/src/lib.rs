@@ -46,12 +46,7 @@ impl Model for Pulse {
     const MODEL_IDENTIFIER: &'static str = "Pulse";
     const DESCRIPTION: &'static str =
         "Pulse train as Modelica.Blocks.Sources.Pulse: offset + amplitude during width % of each period from startTime, nperiod times";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 2.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(2.0);
     const DOCUMENTATION: &'static str = "<h2>Pulse</h2>
 <p>As <code>Modelica.Blocks.Sources.Pulse</code>:
 <code>y = offset + (amplitude if startTime + n period &lt;= t &lt; startTime + n period + width/100 period

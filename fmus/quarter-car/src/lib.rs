@@ -102,12 +102,7 @@ impl Model for QuarterCar {
     const MODEL_IDENTIFIER: &'static str = "QuarterCar";
     const DESCRIPTION: &'static str =
         "Quarter car (lab experiment 3): sprung and unsprung mass on suspension and tyre spring-dampers, driven by the road height";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 3.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(3.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {

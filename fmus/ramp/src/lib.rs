@@ -38,12 +38,7 @@ impl Model for Ramp {
     const MODEL_IDENTIFIER: &'static str = "Ramp";
     const DESCRIPTION: &'static str =
         "Ramp as Modelica.Blocks.Sources.Ramp: offset, rising by height over duration from startTime (duration = 0: a step)";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 3.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(3.0);
     const DOCUMENTATION: &'static str = "<h2>Ramp</h2>
 <p>As <code>Modelica.Blocks.Sources.Ramp</code>:</p>
 <pre>

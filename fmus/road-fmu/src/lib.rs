@@ -5,7 +5,6 @@ use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables,
 use serde::{Deserialize, Serialize};
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     #[allow(clippy::upper_case_acronyms)]
     pub enum RoadProfile: "Road profile" {
         Sine = 1: "h0 sin(2 pi s / L + phase)",
@@ -18,7 +17,6 @@ fmi2_export::enumeration! {
 }
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     pub enum RoadType: "Road-type preset of the Sine profile (lab manual's table, midpoints)" {
         Custom = 1: "h0 and L as set",
         Motorway = 2: "motorway / highway: h0 = 15 mm, L = 12.5 m (10-20 mm, 10-15 m)",
@@ -29,7 +27,6 @@ fmi2_export::enumeration! {
 }
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     pub enum IsoClass: "ISO 8608 road class, G_d(n0 = 0.1 cycles/m) = 16e-6 * 4^(k-1) m3" {
         A = 1: "very good, G_d(n0) = 16e-6 m3",
         B = 2: "good, G_d(n0) = 64e-6 m3",
@@ -211,12 +208,7 @@ impl Model for Road {
     const MODEL_IDENTIFIER: &'static str = "Road";
     const DESCRIPTION: &'static str =
         "Road profile under a tyre at speed v (lab experiment 5): sine with road-type presets, six harmonics, ISO 8608 random road, square, pulse or flat; zr(s), zr_dot = v dzr/ds, s = integral of v dt";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 10.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(10.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {

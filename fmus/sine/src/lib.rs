@@ -42,12 +42,7 @@ impl Model for Sine {
     const MODEL_IDENTIFIER: &'static str = "Sine";
     const DESCRIPTION: &'static str =
         "Sine wave as Modelica.Blocks.Sources.Sine: offset + amplitude sin(2 pi f (time - startTime) + phase) from startTime, offset before";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 2.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(2.0);
     const DOCUMENTATION: &'static str = "<h2>Sine</h2>
 <p>As <code>Modelica.Blocks.Sources.Sine</code>:</p>
 <pre>

@@ -38,12 +38,7 @@ impl Model for Square {
     const MODEL_IDENTIFIER: &'static str = "Square";
     const DESCRIPTION: &'static str =
         "Symmetric square wave (not a Modelica block; as the Xcos/Simulink square generators): offset before startTime, then offset + amplitude for the first half of each period and offset - amplitude for the second";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 2.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(2.0);
     const DOCUMENTATION: &'static str = "<h2>Square</h2>
 <p>Modelica.Blocks.Sources has no <code>Square</code> block (its relatives are
 <code>Pulse</code>, <code>SawTooth</code> and <code>Trapezoid</code>). The lab's \"square\"

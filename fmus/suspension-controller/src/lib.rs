@@ -13,7 +13,6 @@ use serde::{Deserialize, Serialize};
 use suspension::Ase;
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     #[allow(clippy::upper_case_acronyms)]
     pub enum ControlMode: "How the feedback gain K is chosen" {
         Off = 1: "no control: Fc = 0 (the passive suspension)",
@@ -263,12 +262,7 @@ impl Model for SuspensionController {
     const MODEL_IDENTIFIER: &'static str = "SuspensionController";
     const DESCRIPTION: &'static str =
         "Full-state feedback Fc = -K x for the active suspension (lab experiment 10): K off, manual, by pole placement or by LQR on the design model; K and the closed-loop poles as calculated parameters";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(5.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {

@@ -7,7 +7,6 @@ use serde::{Deserialize, Serialize};
 use tyre::{CombinedSlip, MagicFormula, PneumaticTrail, Tyre as Physics};
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions)" {
         DryTarmac = 1: "dry tarmac: B 10, C 1.9, D 1, E 0.97",
         WetTarmac = 2: "wet tarmac: B 12, C 2.3, D 0.82, E 1",
@@ -109,12 +108,7 @@ impl Model for Tyre {
     const MODEL_IDENTIFIER: &'static str = "Tyre";
     const DESCRIPTION: &'static str =
         "Magic Formula tyre (lab experiment 4): Fx, Fy = Fz D sin(C atan(B s - E (B s - atan(B s)))) in kappa and alpha, combined slip, aligning torque; dry/wet tarmac, snow, ice";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(1.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {

@@ -14,7 +14,6 @@ use tyre::Tyre;
 use vehicle::{Environment, Inputs, Simulation, VehicleData};
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     #[allow(non_camel_case_types)]
     pub enum Preset: "Vehicle data set: a built-in one, or Custom for the individual vehicle-data parameters" {
         Audi_R8 = 1: "Audi R8 V10 plus (type 4S, 2015), AWD: the car of lab experiment 7",
@@ -24,7 +23,6 @@ fmi2_export::enumeration! {
 }
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions, all four tyres)" {
         DryTarmac = 1: "dry tarmac: B 10, C 1.9, D 1, E 0.97",
         WetTarmac = 2: "wet tarmac: B 12, C 2.3, D 0.82, E 1",
@@ -34,7 +32,6 @@ fmi2_export::enumeration! {
 }
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     #[allow(clippy::upper_case_acronyms)]
     pub enum Drive: "Driven wheels (open differentials: equal torque left and right)" {
         RWD = 1: "rear-wheel drive",
@@ -492,12 +489,7 @@ impl Model for Vehicle {
     const MODEL_IDENTIFIER: &'static str = "Vehicle";
     const DESCRIPTION: &'static str =
         "CarMaker-style virtual vehicle (lab experiments 6-9): four-wheel handling model with roll, pitch, wheel spin, Magic Formula tyres, load transfer; Audi_R8 / BMW_5 / Custom data sets";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 10.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(10.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {
