@@ -35,20 +35,25 @@ struct Collected([Option<String>; 3]);
 /// # Safety
 /// `ctx` is the `&mut Collected` of [`read_metadata`]; `data` points to `len` bytes.
 unsafe extern "C" fn collect(ctx: *mut c_void, kind: c_int, data: *const u8, len: usize) {
-    // SAFETY: `ctx` is the `Collected` that `read_metadata` passed, alive and not otherwise
-    // borrowed during the call; the library hands `len` valid bytes at `data` (its contract).
-    let (collected, bytes) = unsafe {
-        (
-            &mut *(ctx as *mut Collected),
-            std::slice::from_raw_parts(data, len),
-        )
-    };
-    if let Some(slot) = usize::try_from(kind)
-        .ok()
-        .and_then(|k| collected.0.get_mut(k))
-    {
-        *slot = Some(String::from_utf8_lossy(bytes).into_owned());
-    }
+    // A panic must not unwind into the library's frames: it is dropped here, and the
+    // document it was handling stays missing (reported as incomplete metadata).
+    let _ = std::panic::catch_unwind(|| {
+        // SAFETY: `ctx` is the `Collected` that `read_metadata` passed, alive and not
+        // otherwise borrowed during the call; the library hands `len` valid bytes at `data`
+        // (its contract).
+        let (collected, bytes) = unsafe {
+            (
+                &mut *(ctx as *mut Collected),
+                std::slice::from_raw_parts(data, len),
+            )
+        };
+        if let Some(slot) = usize::try_from(kind)
+            .ok()
+            .and_then(|k| collected.0.get_mut(k))
+        {
+            *slot = Some(String::from_utf8_lossy(bytes).into_owned());
+        }
+    });
 }
 
 fn read_metadata(library: &Path) -> Result<Metadata, String> {
