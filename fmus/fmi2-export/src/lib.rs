@@ -5,16 +5,21 @@
 //! argument checks, logging, panic barrier, FMU state, and a generated `modelDescription.xml`
 //! (checked against the committed copy by a test the macro adds).
 //!
-//! Layout: `variables` (the declaration), `model` (what a model implements), `instance`
-//! (state machine, safe), `abi` (the unsafe C boundary), `xml`/`docs` (generated files),
-//! `package` (the `.fmu` archive).
+//! Layout: `variables` (the declaration), `model` (what a model implements), `checks`
+//! (parameter checks, one message style), `ode_model`
+//! (the core's integration of models that are ODEs), `instance` (state machine, safe), `abi`
+//! (the unsafe C boundary), `xml`/`docs` (generated files), `metadata` (the generated files
+//! handed to the packager by the built library), `package` (the committed copies).
 
 pub mod abi;
+pub mod checks;
 pub mod docs;
 pub mod ffi;
 pub mod instance;
 mod logger;
+pub mod metadata;
 pub mod model;
+pub mod ode_model;
 pub mod package;
 pub mod testing;
 pub mod variables;
@@ -23,17 +28,18 @@ pub mod xml;
 pub use fmi2_export_derive::ModelVariables;
 pub use logger::LOG_CATEGORIES;
 pub use model::{Context, DefaultExperiment, Model, StepOutcome};
+pub use ode_model::{Integrator, OdeModel};
 pub use variables::{
     Causality, EnumType, Enumeration, Initial, ModelVariables, StartValue, VarType, Variability,
     VariableInfo,
 };
 
 /// Declare a Rust enum usable as an FMI Enumeration variable: `#[repr(i32)]`, the
-/// discriminants are the FMI item values, each item has a description.
+/// discriminants are the FMI item values, each item has a description. It derives serde's
+/// `Serialize` and `Deserialize` (it is part of the FMU state), so the crate depends on serde.
 ///
 /// ```ignore
 /// fmi2_export::enumeration! {
-///     #[derive(Serialize, Deserialize)]
 ///     pub enum Surface: "Road surface" { DryTarmac = 1: "dry asphalt", Ice = 2: "ice" }
 /// }
 /// ```
@@ -43,7 +49,7 @@ macro_rules! enumeration {
         $($item:ident = $value:literal : $item_desc:literal),+ $(,)?
     }) => {
         $(#[$meta])*
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, ::serde::Serialize, ::serde::Deserialize)]
         #[repr(i32)]
         $vis enum $name { $($item = $value),+ }
 
@@ -351,6 +357,16 @@ macro_rules! export_fmu {
                 _v: *mut fmi2String,
             ) -> Status {
                 unsafe { abi::get_string_status::<M>(c, kind) }
+            }
+
+            /// For the packager (`fmus/fmu-package`), not for importers: see
+            /// `fmi2_export::metadata`.
+            #[no_mangle]
+            pub unsafe extern "C" fn vdcosim_fmu_metadata(
+                sink: $crate::metadata::Sink,
+                ctx: *mut ::std::ffi::c_void,
+            ) -> c_int {
+                unsafe { $crate::metadata::export::<M>(sink, ctx) }
             }
 
             #[cfg(test)]

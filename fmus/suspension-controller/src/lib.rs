@@ -4,15 +4,15 @@
 //! parameters) is part of the controller's parameters; K is designed at initialization.
 //! Design algorithms: the `control` crate.
 
-use control::ase::Ase;
 use control::{
     check_controllable, eigenvalues, fmt_pole, is_stable, lqr, place, Complex, ControlError, Matrix,
 };
+use fmi2_export::checks::finite;
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables};
 use serde::{Deserialize, Serialize};
+use suspension::Ase;
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     #[allow(clippy::upper_case_acronyms)]
     pub enum ControlMode: "How the feedback gain K is chosen" {
         Off = 1: "no control: Fc = 0 (the passive suspension)",
@@ -262,25 +262,13 @@ impl Model for SuspensionController {
     const MODEL_IDENTIFIER: &'static str = "SuspensionController";
     const DESCRIPTION: &'static str =
         "Full-state feedback Fc = -K x for the active suspension (lab experiment 10): K off, manual, by pole placement or by LQR on the design model; K and the closed-loop poles as calculated parameters";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(5.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {
         self.plant().validate()?;
-        let finite = |name: &str, v: f64, unit: &str| {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                Err(format!("{name} = {v}{unit} is invalid: must be finite"))
-            }
-        };
         finite("actuator_gain", self.actuator_gain, "")?;
-        finite("Fc_max", self.fc_max, " N")?;
+        finite("Fc_max", self.fc_max, "N")?;
         if self.fc_max < 0.0 {
             return Err(format!(
                 "Fc_max = {} N is invalid: the force limit must be >= 0 (0 = no limit)",
@@ -310,8 +298,8 @@ impl Model for SuspensionController {
             ControlMode::PolePlacement => {
                 let poles = self.requested_poles();
                 for (i, p) in poles.iter().enumerate() {
-                    finite(&format!("p{}_re", i + 1), p.re, " rad/s")?;
-                    finite(&format!("p{}_im", i + 1), p.im, " rad/s")?;
+                    finite(&format!("p{}_re", i + 1), p.re, "rad/s")?;
+                    finite(&format!("p{}_im", i + 1), p.im, "rad/s")?;
                     if p.re >= 0.0 {
                         return Err(format!(
                             "p{}_re = {} rad/s is invalid: the requested pole p{} = {} must have a negative real part (unstable design)",

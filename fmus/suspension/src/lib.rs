@@ -8,31 +8,18 @@
 //! the spring preload cancel, so they never appear in the equations of motion (only in
 //! [`QuarterCar::static_wheel_load`], for reporting absolute tyre forces).
 //!
+//! [`ase`] is the two-mass active-suspension plant of lab experiment 10 (Quanser ASE) in the
+//! lab's state-space form: the ActiveSuspension FMU simulates it and the
+//! SuspensionController FMU designs its feedback for it (one parameter block, [`Ase`]).
+//!
 //! Everything is `Copy`, allocation-free and statically dispatched because it is evaluated
 //! inside `fmi2DoStep` at very small communication steps.
 
+use fmi2_export::checks::{non_negative, positive};
 use ode::OdeSystem;
 
-/// Checks `value` is finite and > 0 (or >= 0 when `allow_zero`), naming it in the error.
-fn check(name: &str, value: f64, unit: &str, what: &str, allow_zero: bool) -> Result<(), String> {
-    if !value.is_finite() {
-        return Err(format!(
-            "{name} = {value} {unit} is invalid: the {what} must be finite"
-        ));
-    }
-    let (ok, bound) = if allow_zero {
-        (value >= 0.0, ">= 0")
-    } else {
-        (value > 0.0, "> 0")
-    };
-    if ok {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name} = {value} {unit} is invalid: the {what} must be {bound}"
-        ))
-    }
-}
+pub mod ase;
+pub use ase::Ase;
 
 /// Single-DOF mass-spring-damper on a moving base (lab experiment 2: m = 450 kg,
 /// k = 26519 N/m, c = 1000 N.s/m).
@@ -82,9 +69,9 @@ impl Sdof {
     /// Parameter check: m > 0, k > 0, c >= 0, all finite. The message names the variable,
     /// e.g. "m = -1 kg is invalid: the mass must be > 0".
     pub fn validate(&self) -> Result<(), String> {
-        check("m", self.m, "kg", "mass", false)?;
-        check("k", self.k, "N/m", "stiffness", false)?;
-        check("c", self.c, "N.s/m", "damping", true)
+        positive("m", self.m, "kg")?;
+        positive("k", self.k, "N/m")?;
+        non_negative("c", self.c, "N.s/m")
     }
 }
 
@@ -203,12 +190,12 @@ impl QuarterCar {
     /// masses > 0, stiffnesses > 0, dampings >= 0, all finite; the message names the
     /// variable and its unit.
     pub fn validate(&self) -> Result<(), String> {
-        check("ms", self.ms, "kg", "sprung mass", false)?;
-        check("mu", self.mu, "kg", "unsprung mass", false)?;
-        check("ks", self.ks, "N/m", "suspension stiffness", false)?;
-        check("cs", self.cs, "N.s/m", "suspension damping", true)?;
-        check("kt", self.kt, "N/m", "tyre stiffness", false)?;
-        check("ct", self.ct, "N.s/m", "tyre damping", true)
+        positive("ms", self.ms, "kg")?;
+        positive("mu", self.mu, "kg")?;
+        positive("ks", self.ks, "N/m")?;
+        non_negative("cs", self.cs, "N.s/m")?;
+        positive("kt", self.kt, "N/m")?;
+        non_negative("ct", self.ct, "N.s/m")
     }
 }
 

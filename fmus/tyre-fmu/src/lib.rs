@@ -2,12 +2,11 @@
 //! combined slip and aligning torque, for the lab manual's four surfaces or custom
 //! coefficients. Physics: the `tyre` crate; no states (outputs follow the inputs).
 
-use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
+use fmi2_export::{export_fmu, DefaultExperiment, Model, ModelVariables};
 use serde::{Deserialize, Serialize};
 use tyre::{CombinedSlip, MagicFormula, PneumaticTrail, Tyre as Physics};
 
 fmi2_export::enumeration! {
-    #[derive(Serialize, Deserialize)]
     pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions)" {
         DryTarmac = 1: "dry tarmac: B 10, C 1.9, D 1, E 0.97",
         WetTarmac = 2: "wet tarmac: B 12, C 2.3, D 0.82, E 1",
@@ -71,13 +70,14 @@ pub struct Tyre {
 impl Tyre {
     /// The Magic Formula coefficients in use (both directions).
     pub fn curve(&self) -> MagicFormula {
-        match self.surface {
-            Surface::DryTarmac => MagicFormula::DRY_TARMAC,
-            Surface::WetTarmac => MagicFormula::WET_TARMAC,
-            Surface::Snow => MagicFormula::SNOW,
-            Surface::Ice => MagicFormula::ICE,
-            Surface::Custom => self.custom(),
-        }
+        let lab = match self.surface {
+            Surface::DryTarmac => tyre::Surface::DryTarmac,
+            Surface::WetTarmac => tyre::Surface::WetTarmac,
+            Surface::Snow => tyre::Surface::Snow,
+            Surface::Ice => tyre::Surface::Ice,
+            Surface::Custom => return self.custom(),
+        };
+        lab.curve()
     }
 
     fn custom(&self) -> MagicFormula {
@@ -108,12 +108,7 @@ impl Model for Tyre {
     const MODEL_IDENTIFIER: &'static str = "Tyre";
     const DESCRIPTION: &'static str =
         "Magic Formula tyre (lab experiment 4): Fx, Fy = Fz D sin(C atan(B s - E (B s - atan(B s)))) in kappa and alpha, combined slip, aligning torque; dry/wet tarmac, snow, ice";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        step_size: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(1.0);
     const DOCUMENTATION: &'static str = include_str!("../documentation.html");
 
     fn validate(&self) -> Result<(), String> {
@@ -130,12 +125,7 @@ impl Model for Tyre {
         self.mu_x = f.mu_x;
         self.mu_y = f.mu_y;
     }
-
-    fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
-        // No states: the outputs at the end of the step are those of the held inputs.
-        self.update_outputs(time + step);
-        Ok(StepOutcome::Completed)
-    }
+    // No states: the default do_step gives the outputs of the held inputs at the step's end.
 }
 
 export_fmu!(Tyre);
