@@ -12,7 +12,8 @@
 //! handed to the packager by the built library), `package` (the committed copies).
 
 pub mod abi;
-pub mod checks;
+/// Parameter checks with one message style (the `checks` crate, shared with the physics libraries).
+pub use checks;
 pub mod docs;
 pub mod ffi;
 pub mod instance;

@@ -1,6 +1,6 @@
 //! The deterministic profiles of the lab manual (experiment 5) and the road-type presets.
 
-use fmi2_export::checks::{finite, positive};
+use checks::{finite, positive};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 

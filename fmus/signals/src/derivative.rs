@@ -1,6 +1,6 @@
 //! `Modelica.Blocks.Continuous.Derivative`: the approximate differentiator k s / (T s + 1).
 
-use fmi2_export::checks::all_finite;
+use checks::all_finite;
 use serde::{Deserialize, Serialize};
 
 /// How the state starts (`Modelica.Blocks.Types.Init`, same item numbers).

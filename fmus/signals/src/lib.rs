@@ -55,7 +55,7 @@ impl Pulse {
 
     /// Parameter check: the message names the variable.
     pub fn validate(&self) -> Result<(), String> {
-        fmi2_export::checks::all_finite(
+        checks::all_finite(
             &[
                 ("amplitude", self.amplitude),
                 ("width", self.width),

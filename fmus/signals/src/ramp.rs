@@ -1,7 +1,7 @@
 //! `Modelica.Blocks.Sources.Ramp`.
 
 use crate::EDGE_SLACK;
-use fmi2_export::checks::all_finite;
+use checks::all_finite;
 use serde::{Deserialize, Serialize};
 
 /// `Modelica.Blocks.Sources.Ramp`: `offset` until `start_time`, then a straight line rising

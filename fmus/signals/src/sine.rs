@@ -1,7 +1,7 @@
 //! `Modelica.Blocks.Sources.Sine`.
 
 use crate::EDGE_SLACK;
-use fmi2_export::checks::all_finite;
+use checks::all_finite;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

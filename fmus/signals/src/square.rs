@@ -2,7 +2,7 @@
 //! square wave of the Xcos / Simulink signal generators, with Modelica-style parameters).
 
 use crate::EDGE_SLACK;
-use fmi2_export::checks::all_finite;
+use checks::all_finite;
 use serde::{Deserialize, Serialize};
 
 /// `offset` before `start_time`; then, in each `period` from `start_time` on,

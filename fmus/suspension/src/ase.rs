@@ -22,7 +22,7 @@
 //! The first column of B is the road rate, the second the control force (as in the Quanser
 //! VI, "the second column in the B matrix corresponds to the control action Fc").
 
-use fmi2_export::checks::{non_negative, positive};
+use checks::{non_negative, positive};
 use nalgebra::{Matrix4, Matrix4x2, Matrix4x3, Vector4};
 use serde::{Deserialize, Serialize};
 

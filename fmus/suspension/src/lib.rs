@@ -15,7 +15,7 @@
 //! Everything is `Copy`, allocation-free and statically dispatched because it is evaluated
 //! inside `fmi2DoStep` at very small communication steps.
 
-use fmi2_export::checks::{non_negative, positive};
+use checks::{non_negative, positive};
 use ode::OdeSystem;
 
 pub mod ase;

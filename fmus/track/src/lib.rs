@@ -27,7 +27,7 @@
 //! `[n L, (n + 1) L)`), so `s` is the distance driven along the route. An open route (the
 //! straight) continues as straight lines beyond both ends, so every `s` has a point.
 
-use fmi2_export::checks::positive;
+use checks::positive;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

@@ -2,7 +2,7 @@
 //! the environment.
 
 use super::*;
-use fmi2_export::checks::{check, non_negative, positive};
+use checks::{check, non_negative, positive};
 use serde::{Deserialize, Serialize};
 use tyre::Tyre;
 
