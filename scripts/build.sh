@@ -4,6 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build-fmus.sh
-cargo build --release --locked --quiet -p cosim
+cargo build --release --locked --quiet -p cosim-cli
 echo "target/release/cosim"
 python3 scripts/build-systems.py

@@ -37,7 +37,7 @@ NS_SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 NAMESPACES = f'xmlns:ssd="{NS_SSD}" xmlns:ssc="{NS_SSC}" xmlns:ssv="{NS_SSV}"'
 
 COSIM_HINT = (
-    "build it with `cargo build --release -p cosim` (or scripts/build.sh / scripts/test.sh), "
+    "build it with `cargo build --release -p cosim-cli` (or scripts/build.sh / scripts/test.sh), "
     "or point the environment variable COSIM at the binary"
 )
 TIMEOUT = 120  # seconds per cosim invocation (runs are short; this only catches hangs)

@@ -9,7 +9,7 @@
 
 use cosim::algorithm::{self, Algorithm, RunOptions};
 use cosim::archive::extract_zip;
-use cosim::observer::CsvRecorder;
+use cosim::observer::{CsvWriter, Observer};
 use cosim::ssp::SspPackage;
 use cosim::system::System;
 use libloading::Library;
@@ -241,12 +241,12 @@ fn cosim_run(
         output_interval: if record_every_step { H } else { stop },
         algorithm: Algorithm::GaussSeidel,
         tolerance: None,
-        progress: false,
     };
     let cols = algorithm::columns(sys, only, true).unwrap();
-    let mut rec = CsvRecorder::create(out, &cols, sys.instances.len()).unwrap();
+    let mut csv = CsvWriter::create(out, &cols).unwrap();
     let started = Instant::now();
-    algorithm::run(sys, &opts, &mut rec, None).unwrap();
+    let observers: &mut [&mut dyn Observer] = &mut [&mut csv];
+    algorithm::run(sys, &opts, &cols, observers, None).unwrap();
     started.elapsed().as_secs_f64()
 }
 

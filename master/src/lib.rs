@@ -1,22 +1,24 @@
-//! `cosim`: a co-simulation master for FMI 2.0 Co-Simulation FMUs described in SSP 1.0.
+//! `cosim`: a co-simulation master for FMI 2.0 Co-Simulation FMUs described in SSP 1.0, as a
+//! library without a user interface (the command line is the `cosim-cli` crate).
 //!
-//! Layers, each in its own module: parse (`model_description`, `ssp`) -> resolve (`system`:
-//! instances, connections, parameters, units) -> order and step (`algorithm`) -> observe
-//! (`observer`: CSV, `plot`: PNG). `fmu` imports and drives the FMUs; `input` feeds signals from a file;
-//! `cli` is the command line over all of it.
+//! Layers, each in its own folder: parse ([`xml`], [`fmi::model_description`], [`ssp`]) ->
+//! resolve ([`system`]: instances, connections, parameters, units) -> order and step
+//! ([`algorithm`], over the [`fmi::Instance`] abstraction) -> observe ([`observer`]: CSV,
+//! memory, summaries). [`manipulator`] feeds signals from outside (an input file). Messages
+//! for the user go through the `log` facade (target [`fmi::fmi2::LOG_TARGET`] for what FMUs
+//! say); errors are [`Error`]s, one line each.
 
 pub mod algorithm;
 pub mod archive;
-pub mod cli;
 pub mod error;
-pub mod fmu;
-pub mod info;
-pub mod input;
-pub mod model_description;
+pub mod fmi;
+pub mod manipulator;
 pub mod observer;
-pub mod plot;
 pub mod ssp;
 pub mod system;
 pub mod values;
+pub mod xml;
 
 pub use error::{Error, Result};
+/// The model description, also under its former path.
+pub use fmi::model_description;

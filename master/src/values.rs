@@ -1,7 +1,8 @@
 //! Typed values crossing the master: start values, `--set`, parameter bindings, CSV cells.
 
 use crate::error::{Error, Result};
-use crate::model_description::{ScalarVariable, VarType};
+use crate::fmi::model_description::{ScalarVariable, VarType};
+use crate::fmi::Instance;
 
 /// A value for one variable, in the variable's FMI base type.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,8 +19,9 @@ pub fn parse_value(var: &ScalarVariable, text: &str) -> Result<Value> {
     let t = text.trim();
     let bad = |what: &str| {
         Error::invalid(format!(
-            "\"{text}\" is not {what} (the value of {}, a {:?} variable)",
-            var.name, var.ty
+            "\"{text}\" is not {what} (the value of {}, {} variable)",
+            var.name,
+            with_article(var.ty)
         ))
     };
     Ok(match var.ty {
@@ -79,4 +81,76 @@ pub fn format_real(v: f64, buf: &mut ryu::Buffer) -> &str {
     } else {
         "-inf"
     }
+}
+
+/// The four kinds of values an instance reads and writes in batches (Enumeration travels as
+/// Integer), each with its Rust type: code over values is written once, generic over the
+/// kind, instead of once per FMI type.
+pub trait ValueKind: 'static {
+    type V: Clone + Default + std::fmt::Debug;
+    fn get(inst: &mut dyn Instance, vr: &[u32], out: &mut [Self::V]) -> Result<()>;
+    fn set(inst: &mut dyn Instance, vr: &[u32], values: &[Self::V]) -> Result<()>;
+}
+
+/// Real values (`f64`).
+pub struct RealKind;
+/// Integer and Enumeration values (`i32`).
+pub struct IntegerKind;
+/// Boolean values (`bool`).
+pub struct BooleanKind;
+/// String values.
+pub struct StringKind;
+
+macro_rules! value_kind {
+    ($kind:ident, $v:ty, $get:ident, $set:ident) => {
+        impl ValueKind for $kind {
+            type V = $v;
+            #[inline]
+            fn get(inst: &mut dyn Instance, vr: &[u32], out: &mut [$v]) -> Result<()> {
+                inst.$get(vr, out)
+            }
+            #[inline]
+            fn set(inst: &mut dyn Instance, vr: &[u32], values: &[$v]) -> Result<()> {
+                inst.$set(vr, values)
+            }
+        }
+    };
+}
+value_kind!(RealKind, f64, get_real, set_real);
+value_kind!(IntegerKind, i32, get_integer, set_integer);
+value_kind!(BooleanKind, bool, get_boolean, set_boolean);
+value_kind!(StringKind, String, get_string, set_string);
+
+impl Value {
+    /// Set this value on `vr` of `inst`.
+    pub fn apply(&self, inst: &mut dyn Instance, vr: u32) -> Result<()> {
+        match self {
+            Value::Real(x) => inst.set_real(&[vr], &[*x]),
+            Value::Integer(x) => inst.set_integer(&[vr], &[*x]),
+            Value::Boolean(x) => inst.set_boolean(&[vr], &[*x]),
+            Value::String(x) => inst.set_string(&[vr], std::slice::from_ref(x)),
+        }
+    }
+}
+
+impl std::fmt::Display for Value {
+    /// As a user writes it: `0.05`, `3`, `true`, `"text"`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Real(x) => write!(f, "{x}"),
+            Value::Integer(x) => write!(f, "{x}"),
+            Value::Boolean(x) => write!(f, "{x}"),
+            Value::String(x) => write!(f, "\"{x}\""),
+        }
+    }
+}
+
+/// `word` with its indefinite article, for messages: "an input", "a parameter".
+pub fn with_article(word: impl std::fmt::Display) -> String {
+    let word = word.to_string();
+    let vowel = word
+        .chars()
+        .next()
+        .is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {word}", if vowel { "an" } else { "a" })
 }

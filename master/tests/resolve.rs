@@ -117,8 +117,8 @@ fn connections_are_checked_by_name_kind_and_type() {
             Err(e) => e.to_string(),
         }
     };
-    assert!(bad(("road.y", "car.zs")).contains("is an Output, not an input"));
-    assert!(bad(("car.zr", "road.y")).contains("is an Input, not an output"));
+    assert!(bad(("road.y", "car.zs")).contains("is an output, not an input"));
+    assert!(bad(("car.zr", "road.y")).contains("is an input, not an output"));
     assert!(bad(("road.nperiod", "car.zr")).contains("types differ"));
     assert!(bad(("wheel.y", "car.zr")).contains("there is no component \"wheel\""));
     assert!(bad(("road.z", "car.zr")).contains("has no variable \"z\""));

@@ -1,9 +1,16 @@
-//! FMU import: unpack a `.fmu`, read its modelDescription, load its linux64 binary, and drive
-//! instances through the FMI 2.0 Co-Simulation C API. This and `logger_shim.c` are the only
-//! places in the master that touch raw pointers.
+//! FMI 2.0 Co-Simulation import: unpack a `.fmu`, read its modelDescription, load the binary
+//! for this platform, and drive instances through the C API ([`Fmi2Instance`], an
+//! [`Instance`]). This and `logger_shim.c` are the only places in the master that touch raw
+//! pointers.
 
 use crate::error::{Error, Result};
-use crate::model_description::ModelDescription;
+use crate::fmi::instance::{Instance, StepResult};
+use crate::fmi::model_description::ModelDescription;
+use crate::fmi::platform;
+use fmi_standard::fmi2::ffi::{
+    fmi2CallbackFunctions, fmi2CoSimulation, fmi2LastSuccessfulTime, fmi2Terminated,
+};
+use fmi_standard::fmi2::Status;
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::io::Read;
@@ -12,16 +19,6 @@ use std::sync::{Arc, Mutex};
 
 type Component = *mut c_void;
 type Vr = c_uint;
-
-#[repr(C)]
-struct CallbackFunctions {
-    logger:
-        unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...),
-    allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    free_memory: unsafe extern "C" fn(*mut c_void),
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    component_environment: *mut c_void,
-}
 
 extern "C" {
     fn cosim_fmi2_logger(
@@ -36,23 +33,13 @@ extern "C" {
     fn free(p: *mut c_void);
 }
 
-const OK: c_int = 0;
-const WARNING: c_int = 1;
-const DISCARD: c_int = 2;
-const ERROR: c_int = 3;
-const FATAL: c_int = 4;
+const OK: c_int = Status::Ok as c_int;
+const WARNING: c_int = Status::Warning as c_int;
+const DISCARD: c_int = Status::Discard as c_int;
+const FATAL: c_int = Status::Fatal as c_int;
 
-fn status_name(s: c_int) -> &'static str {
-    match s {
-        OK => "fmi2OK",
-        WARNING => "fmi2Warning",
-        DISCARD => "fmi2Discard",
-        ERROR => "fmi2Error",
-        FATAL => "fmi2Fatal",
-        5 => "fmi2Pending",
-        _ => "an unknown status",
-    }
-}
+/// Where the messages of FMUs go (the `log` target): a front end prints them as they are.
+pub const LOG_TARGET: &str = "fmu";
 
 macro_rules! fmi2_api {
     ($($field:ident : $sym:literal : fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
@@ -82,7 +69,7 @@ macro_rules! fmi2_api {
 
 fmi2_api! {
     get_version: b"fmi2GetVersion\0": fn() -> *const c_char;
-    instantiate: b"fmi2Instantiate\0": fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component;
+    instantiate: b"fmi2Instantiate\0": fn(*const c_char, c_int, *const c_char, *const c_char, *const fmi2CallbackFunctions, c_int, c_int) -> Component;
     free_instance: b"fmi2FreeInstance\0": fn(Component);
     setup_experiment: b"fmi2SetupExperiment\0": fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
     enter_initialization_mode: b"fmi2EnterInitializationMode\0": fn(Component) -> c_int;
@@ -141,20 +128,11 @@ pub struct Fmu {
     api: Option<Arc<Api>>,
 }
 
-/// `file://` URI of a directory, percent-encoding what is not unreserved.
-fn file_uri(path: &Path) -> String {
-    let mut uri = String::from("file://");
-    for b in path.to_string_lossy().bytes() {
-        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
-            uri.push(b as char);
-        } else {
-            uri.push_str(&format!("%{b:02X}"));
-        }
-    }
-    if !uri.ends_with('/') {
-        uri.push('/');
-    }
-    uri
+/// `file://` URI of a directory (the FMU's resources), as `fmi2Instantiate` takes it.
+fn file_uri(path: &Path) -> Result<String> {
+    url::Url::from_directory_path(path)
+        .map(String::from)
+        .map_err(|()| Error::invalid(format!("{}: not an absolute directory", path.display())))
 }
 
 impl Fmu {
@@ -216,7 +194,7 @@ impl Fmu {
             )));
         };
         let id = cs.model_identifier.clone();
-        let resources_uri = file_uri(&dir.path().join("resources"));
+        let resources_uri = file_uri(&dir.path().join("resources"))?;
         Ok(Fmu {
             md,
             path: path.to_path_buf(),
@@ -228,7 +206,7 @@ impl Fmu {
         })
     }
 
-    /// Load the linux64 binary (once).
+    /// Load the binary for this platform (once).
     pub fn load(&mut self) -> Result<()> {
         if self.api.is_some() {
             return Ok(());
@@ -240,7 +218,8 @@ impl Fmu {
             )));
         };
         let (label, id) = (&self.label, &self.model_identifier);
-        let so = dir.join("binaries/linux64").join(format!("{id}.so"));
+        let binary = platform::binary_path(id);
+        let so = dir.join(&binary);
         if !so.is_file() {
             let mut platforms: Vec<String> = std::fs::read_dir(dir.join("binaries"))
                 .map(|d| {
@@ -256,8 +235,9 @@ impl Fmu {
                 format!("it has binaries for: {}", platforms.join(", "))
             };
             return Err(Error::invalid(format!(
-                "{} has no binary for linux64 (binaries/linux64/{id}.so); {has}",
-                label
+                "{} has no binary for {} ({binary}); {has}",
+                label,
+                platform::PLATFORM
             )));
         }
         // The identifier is a C identifier (checked when the description was read); the
@@ -270,7 +250,7 @@ impl Fmu {
             .map(|(so, _)| so)
             .ok_or_else(|| {
                 Error::invalid(format!(
-                    "{label}: binaries/linux64/{id}.so resolves outside the FMU; refusing to load it"
+                    "{label}: {binary} resolves outside the FMU; refusing to load it"
                 ))
             })?;
         // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
@@ -283,7 +263,10 @@ impl Fmu {
             } else {
                 ""
             };
-            Error::Fmu(format!("{label}: cannot load {id}.so: {e}{hint}"))
+            Error::Fmu(format!(
+                "{label}: cannot load {id}{}: {e}{hint}",
+                platform::LIBRARY_SUFFIX
+            ))
         })?;
         let f = Functions::load(&lib, label)?;
         // SAFETY: optional symbols with their FMI 2.0 signatures.
@@ -313,12 +296,8 @@ impl Fmu {
         Ok(())
     }
 
-    pub fn model_identifier(&self) -> &str {
-        &self.model_identifier
-    }
-
     /// Create an instance named `name`.
-    pub fn instantiate(&self, name: &str, logging_on: bool) -> Result<Instance> {
+    pub fn instantiate(&self, name: &str, logging_on: bool) -> Result<Box<dyn Instance>> {
         let Some(api) = &self.api else {
             return Err(Error::invalid(format!(
                 "{}: the binary is not loaded",
@@ -329,12 +308,12 @@ impl Fmu {
             sink,
             held: Mutex::new(Vec::new()),
         });
-        let callbacks = Box::new(CallbackFunctions {
-            logger: cosim_fmi2_logger,
-            allocate_memory: calloc,
-            free_memory: free,
-            step_finished: None,
-            component_environment: &*env as *const LogEnv as *mut c_void,
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(cosim_fmi2_logger),
+            allocateMemory: Some(calloc),
+            freeMemory: Some(free),
+            stepFinished: None,
+            componentEnvironment: &*env as *const LogEnv as *mut c_void,
         });
         let c_name = CString::new(name)
             .map_err(|_| Error::invalid(format!("instance name {name:?} contains NUL")))?;
@@ -345,7 +324,7 @@ impl Fmu {
         let c = unsafe {
             (api.f.instantiate)(
                 c_name.as_ptr(),
-                1, // fmi2CoSimulation
+                fmi2CoSimulation,
                 guid.as_ptr(),
                 uri.as_ptr(),
                 &*callbacks,
@@ -360,13 +339,15 @@ impl Fmu {
                 self.path.display()
             )));
         }
-        Ok(Instance {
+        Ok(Box::new(Fmi2Instance {
             api: api.clone(),
             c,
             name: name.to_string(),
             env,
             _callbacks: callbacks,
-        })
+            booleans: Vec::new(),
+            strings: Vec::new(),
+        }))
     }
 }
 
@@ -405,38 +386,40 @@ unsafe extern "C" fn sink(
         let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
         let (instance, category, message) = (text(instance), text(category), text(message));
         let message = message.replace(['\n', '\r'], " ");
-        if status >= ERROR {
+        if status >= Status::Error as c_int {
             env.held
                 .lock()
                 .unwrap_or_else(|e| e.into_inner())
                 .push(message);
         } else {
-            eprintln!("[{instance}] {} {category}: {message}", status_name(status));
+            let level = if status == OK {
+                log::Level::Info
+            } else {
+                log::Level::Warn
+            };
+            log::log!(target: LOG_TARGET, level, "[{instance}] {} {category}: {message}", Status::name_of_raw(status));
         }
     });
 }
 
-/// How a step ended.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum StepResult {
-    Completed,
-    /// The FMU ended the simulation (fmi2Discard with the terminated status), at this time.
-    Terminated(f64),
-}
-
-/// One instance of an FMU. Freed on drop.
-pub struct Instance {
+/// One instance of an FMI 2.0 Co-Simulation FMU. Freed on drop.
+pub struct Fmi2Instance {
     api: Arc<Api>,
     c: Component,
-    pub name: String,
+    name: String,
     env: Box<LogEnv>,
-    _callbacks: Box<CallbackFunctions>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+    /// fmi2Boolean values of the current boolean call (reused: no allocation per call)
+    booleans: Vec<c_int>,
+    /// the pointers of the current string call
+    strings: Vec<*const c_char>,
 }
 
-// An instance is used by one thread at a time; FMI 2.0 allows moving it between threads.
-unsafe impl Send for Instance {}
+// SAFETY: an instance is used by one thread at a time; FMI 2.0 allows moving it between
+// threads (the raw pointers are the FMU's and ours, owned by this value).
+unsafe impl Send for Fmi2Instance {}
 
-impl Instance {
+impl Fmi2Instance {
     /// Map a status to a result; fmi2Error/fmi2Fatal/fmi2Pending name the instance and call.
     /// fmi2OK is the hot path (every call of every step): everything else is out of line.
     #[inline(always)]
@@ -462,13 +445,59 @@ impl Instance {
             _ => Err(Error::Fmu(format!(
                 "{}: {call} returned {}{}",
                 self.name,
-                status_name(status),
+                Status::name_of_raw(status),
                 self.env.take_held()
             ))),
         }
     }
 
-    pub fn setup_experiment(
+    /// What a non-OK status of fmi2DoStep means.
+    #[cold]
+    #[inline(never)]
+    fn step_outcome(&mut self, status: c_int, t: f64, h: f64) -> Result<StepResult> {
+        if self.check("fmi2DoStep", status)? != DISCARD {
+            return Ok(StepResult::Completed);
+        }
+        self.ended(t, h)
+    }
+
+    /// After fmi2Discard: did the FMU end the simulation (and when), or refuse the step?
+    fn ended(&mut self, t: f64, h: f64) -> Result<StepResult> {
+        let mut end = t;
+        if let Some(f) = self.api.opt.get_real_status {
+            let mut last = t;
+            // SAFETY: valid instance; `last` is a valid fmi2Real to write.
+            if unsafe { f(self.c, fmi2LastSuccessfulTime, &mut last) } == OK && last.is_finite() {
+                end = last;
+            }
+        }
+        if let Some(f) = self.api.opt.get_boolean_status {
+            let mut terminated: c_int = 0;
+            // A Discard without fmi2Terminated means the step could not be completed.
+            // SAFETY: valid instance; `terminated` is a valid fmi2Boolean to write.
+            if unsafe { f(self.c, fmi2Terminated, &mut terminated) } == OK && terminated == 0 {
+                return Err(Error::Fmu(format!(
+                    "{}: fmi2DoStep returned fmi2Discard at t = {t} (step size {h} refused){}",
+                    self.name,
+                    self.env.take_held()
+                )));
+            }
+        }
+        // Messages held back with a Discard are worth showing.
+        let said = self.env.take_held();
+        if !said.is_empty() {
+            log::warn!(target: LOG_TARGET, "[{}] simulation ended by the FMU{said}", self.name);
+        }
+        Ok(StepResult::Terminated(end))
+    }
+}
+
+impl Instance for Fmi2Instance {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
         start: f64,
@@ -488,146 +517,127 @@ impl Instance {
         self.check("fmi2SetupExperiment", s).map(drop)
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Result<()> {
+    fn enter_initialization_mode(&mut self) -> Result<()> {
+        // SAFETY: valid instance.
         let s = unsafe { (self.api.f.enter_initialization_mode)(self.c) };
         self.check("fmi2EnterInitializationMode", s).map(drop)
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+    fn exit_initialization_mode(&mut self) -> Result<()> {
+        // SAFETY: valid instance.
         let s = unsafe { (self.api.f.exit_initialization_mode)(self.c) };
         self.check("fmi2ExitInitializationMode", s).map(drop)
     }
 
-    pub fn terminate(&mut self) -> Result<()> {
+    fn terminate(&mut self) -> Result<()> {
+        // SAFETY: valid instance.
         let s = unsafe { (self.api.f.terminate)(self.c) };
         self.check("fmi2Terminate", s).map(drop)
     }
 
     #[inline]
-    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
-        debug_assert_eq!(vr.len(), out.len());
+    fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
+        assert_eq!(vr.len(), out.len());
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.get_real)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", s).map(drop)
     }
 
     #[inline]
-    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
-        debug_assert_eq!(vr.len(), values.len());
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
+        assert_eq!(vr.len(), values.len());
+        // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_real)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
         self.check("fmi2SetReal", s).map(drop)
     }
 
-    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
+    fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
+        assert_eq!(vr.len(), out.len());
+        // SAFETY: both arrays hold vr.len() elements.
         let s =
             unsafe { (self.api.f.get_integer)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
         self.check("fmi2GetInteger", s).map(drop)
     }
 
-    pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
+        assert_eq!(vr.len(), values.len());
+        // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_integer)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
         self.check("fmi2SetInteger", s).map(drop)
     }
 
-    /// Booleans as fmi2Boolean (0 / non-zero).
-    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
-        let s =
-            unsafe { (self.api.f.get_boolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetBoolean", s).map(drop)
+    fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
+        assert_eq!(vr.len(), out.len());
+        self.booleans.resize(vr.len(), 0);
+        // SAFETY: both arrays hold vr.len() elements.
+        let s = unsafe {
+            (self.api.f.get_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_mut_ptr())
+        };
+        self.check("fmi2GetBoolean", s)?;
+        for (o, &b) in out.iter_mut().zip(&self.booleans) {
+            *o = b != 0;
+        }
+        Ok(())
     }
 
-    pub fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
-        let s = unsafe { (self.api.f.set_boolean)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
+    fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
+        assert_eq!(vr.len(), values.len());
+        self.booleans.clear();
+        self.booleans.extend(values.iter().map(|&b| b as c_int));
+        // SAFETY: both arrays hold vr.len() elements.
+        let s = unsafe {
+            (self.api.f.set_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_ptr())
+        };
         self.check("fmi2SetBoolean", s).map(drop)
     }
 
-    pub fn get_string(&mut self, vr: &[u32]) -> Result<Vec<String>> {
-        let mut ptrs = vec![std::ptr::null::<c_char>(); vr.len()];
-        let s =
-            unsafe { (self.api.f.get_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) };
+    fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<()> {
+        assert_eq!(vr.len(), out.len());
+        self.strings.clear();
+        self.strings.resize(vr.len(), std::ptr::null());
+        // SAFETY: both arrays hold vr.len() elements.
+        let s = unsafe {
+            (self.api.f.get_string)(self.c, vr.as_ptr(), vr.len(), self.strings.as_mut_ptr())
+        };
         self.check("fmi2GetString", s)?;
-        Ok(ptrs
-            .iter()
-            .map(|&p| {
-                if p.is_null() {
-                    String::new()
-                } else {
-                    // SAFETY: the FMU returned NUL-terminated strings valid until its next call.
-                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-                }
-            })
-            .collect())
+        for (o, &p) in out.iter_mut().zip(&self.strings) {
+            o.clear();
+            if !p.is_null() {
+                // SAFETY: the FMU returned NUL-terminated strings valid until its next call
+                // (checked non-null above).
+                o.push_str(&unsafe { CStr::from_ptr(p) }.to_string_lossy());
+            }
+        }
+        Ok(())
     }
 
-    pub fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()> {
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()> {
+        assert_eq!(vr.len(), values.len());
         let owned: Vec<CString> = values
             .iter()
             .map(|v| CString::new(v.as_str()))
             .collect::<std::result::Result<_, _>>()
             .map_err(|_| Error::invalid(format!("{}: a string value contains NUL", self.name)))?;
         let ptrs: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: both arrays hold vr.len() elements; the strings live until the call returns.
         let s = unsafe { (self.api.f.set_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
         self.check("fmi2SetString", s).map(drop)
     }
 
-    /// One communication step; fmi2Discard means the FMU ended the simulation.
+    /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.
     #[inline]
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult> {
-        match self.do_step_status(t, h) {
-            OK => Ok(StepResult::Completed),
-            s => self.step_outcome(s, t, h),
-        }
-    }
-
-    /// The raw status of fmi2DoStep; anything but fmi2OK (0) goes to [`Self::step_outcome`].
-    /// Split so that the master's step loop carries no `Result` on its fast path.
-    #[inline(always)]
-    pub fn do_step_status(&mut self, t: f64, h: f64) -> c_int {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult> {
         // SAFETY: valid instance; plain values.
-        unsafe { (self.api.f.do_step)(self.c, t, h, 1) }
-    }
-
-    /// What a non-OK status of fmi2DoStep means.
-    #[cold]
-    #[inline(never)]
-    pub fn step_outcome(&mut self, status: c_int, t: f64, h: f64) -> Result<StepResult> {
-        if self.check("fmi2DoStep", status)? != DISCARD {
-            return Ok(StepResult::Completed);
+        let status = unsafe { (self.api.f.do_step)(self.c, t, h, 1) };
+        if status == OK {
+            Ok(StepResult::Completed)
+        } else {
+            self.step_outcome(status, t, h)
         }
-        self.ended(t, h)
-    }
-
-    /// After fmi2Discard: did the FMU end the simulation (and when), or refuse the step?
-    fn ended(&mut self, t: f64, h: f64) -> Result<StepResult> {
-        let mut end = t;
-        if let Some(f) = self.api.opt.get_real_status {
-            let mut last = t;
-            // 2 = fmi2LastSuccessfulTime
-            if unsafe { f(self.c, 2, &mut last) } == OK && last.is_finite() {
-                end = last;
-            }
-        }
-        if let Some(f) = self.api.opt.get_boolean_status {
-            let mut terminated: c_int = 0;
-            // 3 = fmi2Terminated; a Discard without it means the step could not be completed.
-            if unsafe { f(self.c, 3, &mut terminated) } == OK && terminated == 0 {
-                return Err(Error::Fmu(format!(
-                    "{}: fmi2DoStep returned fmi2Discard at t = {t} (step size {h} refused){}",
-                    self.name,
-                    self.env.take_held()
-                )));
-            }
-        }
-        // Messages held back with a Discard are worth showing.
-        let said = self.env.take_held();
-        if !said.is_empty() {
-            eprintln!("[{}] simulation ended by the FMU{said}", self.name);
-        }
-        Ok(StepResult::Terminated(end))
     }
 }
 
-impl Drop for Instance {
+impl Drop for Fmi2Instance {
     fn drop(&mut self) {
         if !self.api.fatal.load(std::sync::atomic::Ordering::Relaxed) {
             // SAFETY: created by fmi2Instantiate, freed exactly once.
@@ -635,7 +645,7 @@ impl Drop for Instance {
         }
         let said = self.env.take_held();
         if !said.is_empty() {
-            eprintln!("[{}]{said}", self.name);
+            log::warn!(target: LOG_TARGET, "[{}]{said}", self.name);
         }
     }
 }

@@ -1,8 +1,8 @@
 //! `cosim info`: what an FMU or a system contains, as plain text.
 
-use crate::error::Result;
-use crate::model_description::{ModelDescription, StartValue};
-use crate::system::System;
+use cosim::fmi::model_description::{ModelDescription, StartValue};
+use cosim::system::System;
+use cosim::Result;
 use std::fmt::Write;
 
 fn opt(v: Option<f64>) -> String {
@@ -86,9 +86,9 @@ pub fn describe_fmu(path: &str, md: &ModelDescription) -> String {
             };
             [
                 v.name.clone(),
-                format!("{:?}", v.causality),
-                format!("{:?}", v.variability),
-                format!("{:?}", v.ty),
+                v.causality.to_string(),
+                v.variability.to_string(),
+                v.ty.to_string(),
                 v.unit.clone().unwrap_or_default(),
                 start,
                 v.description.clone().unwrap_or_default(),
@@ -172,7 +172,7 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
     }
     let _ = writeln!(s, "  parameter values ({}):", sys.start_values.len());
     for (e, v) in &sys.start_values {
-        let _ = writeln!(s, "    {} = {:?}", sys.qualified(*e), v);
+        let _ = writeln!(s, "    {} = {v}", sys.qualified(*e));
     }
     for (i, f) in sys.fmus.iter().enumerate() {
         let users: Vec<&str> = sys

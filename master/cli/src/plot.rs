@@ -3,8 +3,8 @@
 //! units where known (`--units-from` an FMU or system). The font is embedded (DejaVu Sans),
 //! so plotting needs nothing from the system.
 
-use crate::algorithm::glob_match;
-use crate::error::{Error, Result};
+use cosim::observer::select::glob_match;
+use cosim::{Error, Result};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::collections::HashMap;

@@ -1,16 +1,33 @@
-//! The command line: `cosim run`, `cosim simulate`, `cosim info`.
+//! The command line: `cosim run`, `cosim simulate`, `cosim info`, `cosim plot`.
 
-use crate::algorithm::{self, Algorithm, RunOptions, RunSummary};
-use crate::error::{Error, Result};
-use crate::fmu::Fmu;
 use crate::info;
-use crate::input::InputTable;
-use crate::observer::CsvRecorder;
-use crate::ssp::SspPackage;
-use crate::system::System;
-use crate::values::{parse_value, split_assignment};
-use clap::{Args, Parser, Subcommand};
+use crate::progress::ProgressBar;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use cosim::algorithm::{self, RunOptions, RunSummary};
+use cosim::fmi::Fmu;
+use cosim::manipulator::{InputTable, Manipulator};
+use cosim::observer::{CsvWriter, Observer};
+use cosim::ssp::SspPackage;
+use cosim::system::System;
+use cosim::values::{parse_value, split_assignment};
+use cosim::{Error, Result};
 use std::path::{Path, PathBuf};
+
+/// `--algorithm`: the library's [`algorithm::Algorithm`], spelled the same.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Algorithm {
+    GaussSeidel,
+    Jacobi,
+}
+
+impl From<Algorithm> for algorithm::Algorithm {
+    fn from(a: Algorithm) -> Self {
+        match a {
+            Algorithm::GaussSeidel => algorithm::Algorithm::GaussSeidel,
+            Algorithm::Jacobi => algorithm::Algorithm::Jacobi,
+        }
+    }
+}
 
 #[derive(Parser, Debug)]
 #[command(
@@ -128,7 +145,7 @@ pub enum Command {
     },
 }
 
-fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> RunOptions {
+fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> (RunOptions, bool) {
     let de = sys.default_experiment;
     let fmu_step = sys
         .fmus
@@ -139,7 +156,7 @@ fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> RunOptions {
     let start = t.start_time.or(de.start_time).unwrap_or(0.0);
     let stop = t.stop_time.or(de.stop_time).unwrap_or(start + 1.0);
     let step = t.step_size.or(de.step_size).or(fmu_step).unwrap_or(1e-3);
-    RunOptions {
+    let opts = RunOptions {
         start,
         stop,
         step,
@@ -147,10 +164,10 @@ fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> RunOptions {
             .output_interval
             .or(sys.results.output_interval)
             .unwrap_or(step),
-        algorithm,
+        algorithm: algorithm.into(),
         tolerance: t.tolerance,
-        progress: !t.quiet,
-    }
+    };
+    (opts, !t.quiet)
 }
 
 fn default_output(name: &str) -> PathBuf {
@@ -197,25 +214,31 @@ fn report(path: &Path, columns: usize, start: f64, summary: &RunSummary) -> Stri
 
 fn execute(
     sys: &System,
-    opts: &RunOptions,
+    (opts, progress): &(RunOptions, bool),
     output: &Path,
     record: &[String],
     qualified: bool,
-    manipulator: Option<&mut dyn algorithm::Manipulator>,
+    manipulator: Option<&mut dyn Manipulator>,
 ) -> Result<String> {
     // everything that can be checked before a file is written
     algorithm::grid(opts)?;
     algorithm::initialization_order(sys)?;
-    let columns = algorithm::columns(sys, record, qualified)?;
-    let mut recorder = CsvRecorder::create(output, &columns, sys.instances.len())?;
-    let summary = algorithm::run(sys, opts, &mut recorder, manipulator).map_err(|e| match e {
-        Error::Fmu(m) => Error::Fmu(format!(
-            "{m}; results up to the failure are in {}",
-            output.display()
-        )),
-        other => other,
-    })?;
-    Ok(report(recorder.path(), columns.len(), opts.start, &summary))
+    let columns = cosim::observer::columns(sys, record, qualified)?;
+    let mut csv = CsvWriter::create(output, &columns)?;
+    let mut bar = ProgressBar::new();
+    let mut observers: Vec<&mut dyn Observer> = vec![&mut csv];
+    if *progress {
+        observers.push(&mut bar);
+    }
+    let summary =
+        algorithm::run(sys, opts, &columns, &mut observers, manipulator).map_err(|e| match e {
+            Error::Fmu(m) => Error::Fmu(format!(
+                "{m}; results up to the failure are in {}",
+                output.display()
+            )),
+            other => other,
+        })?;
+    Ok(report(csv.path(), columns.len(), opts.start, &summary))
 }
 
 /// Open an SSP system; `load`: load the FMUs' binaries too (not needed to describe it).
@@ -292,7 +315,7 @@ pub fn run(cli: Cli) -> Result<String> {
                 let e = sys.endpoint(&inst, name, &format!("--start-value {a}"))?;
                 let v = parse_value(sys.variable(e), value)
                     .map_err(|err| Error::invalid(format!("--start-value {a}: {err}")))?;
-                sys.start_values.push((e, v));
+                sys.set_value(e, v);
             }
             let mut input = match &input_file {
                 Some(p) => Some(InputTable::read(p, sys.md(0))?),
@@ -306,7 +329,7 @@ pub fn run(cli: Cli) -> Result<String> {
                 &output,
                 &record,
                 false,
-                input.as_mut().map(|i| i as &mut dyn algorithm::Manipulator),
+                input.as_mut().map(|i| i as &mut dyn Manipulator),
             )
         }
         Command::Plot {

@@ -3,10 +3,10 @@
 //! inputs interpolated linearly, discrete ones held; at a repeated time (a jump) the value
 //! after the jump; before the first / after the last row the first / last value.
 
-use crate::algorithm::Manipulator;
+use super::Manipulator;
 use crate::error::{Error, Result};
-use crate::fmu::Instance;
-use crate::model_description::{Causality, ModelDescription, VarType, Variability};
+use crate::fmi::model_description::{Causality, ModelDescription, VarType, Variability};
+use crate::fmi::Instance;
 use std::path::Path;
 
 struct Signal {
@@ -54,10 +54,10 @@ impl InputTable {
             };
             if v.causality != Causality::Input {
                 return Err(Error::invalid(format!(
-                    "{}: column \"{name}\" is not an input of {} (it is {:?})",
+                    "{}: column \"{name}\" is not an input of {} (it is {})",
                     path.display(),
                     md.model_name,
-                    v.causality
+                    crate::values::with_article(v.causality)
                 )));
             }
             if v.ty == VarType::String {
@@ -149,7 +149,7 @@ impl InputTable {
 }
 
 impl Manipulator for InputTable {
-    fn apply(&mut self, t: f64, instances: &mut [Instance]) -> Result<()> {
+    fn apply(&mut self, t: f64, instances: &mut [Box<dyn Instance>]) -> Result<()> {
         let inst = &mut instances[0];
         for s in &self.signals {
             let v = self.value(s, t);
@@ -158,7 +158,7 @@ impl Manipulator for InputTable {
                 VarType::Integer | VarType::Enumeration => {
                     inst.set_integer(&[s.vr], &[v.round() as i32])?
                 }
-                VarType::Boolean => inst.set_boolean(&[s.vr], &[(v != 0.0) as i32])?,
+                VarType::Boolean => inst.set_boolean(&[s.vr], &[v != 0.0])?,
                 VarType::String => {}
             }
         }

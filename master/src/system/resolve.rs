@@ -1,184 +1,19 @@
-//! Resolve: from an SSP (or a single FMU) to instances, typed connections between variables,
-//! unit conversions and start values, checked before anything runs.
+//! Resolution of an SSP, in phases: components (FMUs opened once per file), connector
+//! declarations, connections (causality, types, transformations, units), then parameter
+//! bindings (the components', then the system's, which win).
 
+use super::units::{base_of, unit_conversion};
+use super::{Endpoint, InstanceDecl, Link, System};
 use crate::error::{Error, Result};
-use crate::fmu::Fmu;
-use crate::model_description::{
-    BaseUnit, Causality, DefaultExperiment, ModelDescription, ScalarVariable, VarType,
-};
+use crate::fmi::model_description::{Causality, VarType};
+use crate::fmi::Fmu;
 use crate::ssp::{self, ParameterSet, ParameterValue, SspPackage, Transformation};
-use crate::values::{parse_value, split_assignment, Value};
+use crate::values::{parse_value, with_article, Value};
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// A variable of an instance: indices into `System::instances` and its FMU's variables.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct Endpoint {
-    pub inst: usize,
-    pub var: usize,
-}
-
-/// A resolved connection. Real values arrive as `factor * value + offset` (the connection's
-/// LinearTransformation followed by unit conversion); other types are copied.
-#[derive(Debug, Clone)]
-pub struct Link {
-    pub from: Endpoint,
-    pub to: Endpoint,
-    pub ty: VarType,
-    pub factor: f64,
-    pub offset: f64,
-}
-
-pub struct InstanceDecl {
-    pub name: String,
-    /// Where the FMU came from, as the system names it.
-    pub source: String,
-    /// Index into `System::fmus`.
-    pub fmu: usize,
-}
-
-pub struct System {
-    pub name: String,
-    /// Each distinct FMU file, loaded once and shared by its instances.
-    pub fmus: Vec<Arc<Fmu>>,
-    pub instances: Vec<InstanceDecl>,
-    pub links: Vec<Link>,
-    /// Applied in order before initialization (later ones win).
-    pub start_values: Vec<(Endpoint, Value)>,
-    pub default_experiment: DefaultExperiment,
-    /// what a run records when the command line does not say (the SSD's results annotation)
-    pub results: ssp::ResultSettings,
-}
-
-fn base_of(md: &ModelDescription, units: &[ssp::SspUnit], name: &str) -> Option<BaseUnit> {
-    units
-        .iter()
-        .find(|u| u.name == name)
-        .map(|u| u.base_unit.clone())
-        .or_else(|| md.unit(name).and_then(|u| u.base_unit.clone()))
-}
-
-/// `(factor, offset)` taking a value in unit `from` to unit `to`.
-fn unit_conversion(
-    from: (&str, Option<BaseUnit>),
-    to: (&str, Option<BaseUnit>),
-    what: &str,
-) -> Result<(f64, f64)> {
-    if from.0 == to.0 {
-        return Ok((1.0, 0.0));
-    }
-    match (from.1, to.1) {
-        (Some(a), Some(b)) if a.exponents == b.exponents => {
-            // SI value = factor * v + offset on each side
-            Ok((a.factor / b.factor, (a.offset - b.offset) / b.factor))
-        }
-        (Some(_), Some(_)) => Err(Error::invalid(format!(
-            "{what}: units \"{}\" and \"{}\" measure different quantities",
-            from.0, to.0
-        ))),
-        _ => Err(Error::invalid(format!(
-            "{what}: cannot convert \"{}\" to \"{}\": a unit is not defined in UnitDefinitions or ssd:Units",
-            from.0, to.0
-        ))),
-    }
-}
-
 impl System {
-    pub fn md(&self, inst: usize) -> &ModelDescription {
-        &self.fmus[self.instances[inst].fmu].md
-    }
-
-    pub fn fmu(&self, inst: usize) -> &Fmu {
-        &self.fmus[self.instances[inst].fmu]
-    }
-
-    pub fn variable(&self, e: Endpoint) -> &ScalarVariable {
-        &self.md(e.inst).variables[e.var]
-    }
-
-    /// `instance.variable` as used in result columns.
-    pub fn qualified(&self, e: Endpoint) -> String {
-        format!("{}.{}", self.instances[e.inst].name, self.variable(e).name)
-    }
-
-    pub fn instance_index(&self, name: &str) -> Option<usize> {
-        self.instances.iter().position(|i| i.name == name)
-    }
-
-    /// The variable `var` of instance `inst`, or an error naming what is missing.
-    pub fn endpoint(&self, inst: &str, var: &str, context: &str) -> Result<Endpoint> {
-        let Some(i) = self.instance_index(inst) else {
-            let names: Vec<&str> = self.instances.iter().map(|i| i.name.as_str()).collect();
-            return Err(Error::invalid(format!(
-                "{context}: there is no component \"{inst}\" (components: {})",
-                names.join(", ")
-            )));
-        };
-        let md = self.md(i);
-        match md.variables.iter().position(|v| v.name == var) {
-            Some(v) => Ok(Endpoint { inst: i, var: v }),
-            None => Err(Error::invalid(format!(
-                "{context}: component \"{inst}\" ({}) has no variable \"{var}\"",
-                md.model_name
-            ))),
-        }
-    }
-
-    /// A system of one FMU (for `cosim simulate`), the instance named after the model.
-    pub fn single(fmu: Fmu) -> System {
-        let name = fmu.md.model_name.clone();
-        let de = fmu.md.default_experiment;
-        let source = fmu.path.display().to_string();
-        System {
-            name: name.clone(),
-            fmus: vec![Arc::new(fmu)],
-            instances: vec![InstanceDecl {
-                name,
-                source,
-                fmu: 0,
-            }],
-            links: Vec::new(),
-            start_values: Vec::new(),
-            default_experiment: de,
-            results: ssp::ResultSettings::default(),
-        }
-    }
-
-    /// Check that `var` may get a start value before initialization.
-    fn check_settable(&self, e: Endpoint, context: &str) -> Result<()> {
-        let v = self.variable(e);
-        use crate::model_description::{Initial, Variability};
-        let ok = v.variability != Variability::Constant
-            && (v.causality == Causality::Input
-                || matches!(
-                    v.effective_initial(),
-                    Some(Initial::Exact | Initial::Approx)
-                ));
-        if ok {
-            Ok(())
-        } else {
-            Err(Error::invalid(format!(
-                "{context}: {} ({:?}, {:?}) cannot be given a value",
-                self.qualified(e),
-                v.causality,
-                v.variability
-            )))
-        }
-    }
-
-    /// `--set INSTANCE.VAR=VALUE`.
-    pub fn set(&mut self, assignment: &str) -> Result<()> {
-        let (inst, var, value) = split_assignment(assignment, true)?;
-        let ctx = format!("--set {assignment}");
-        let e = self.endpoint(inst.unwrap_or_default(), var, &ctx)?;
-        self.check_settable(e, &ctx)?;
-        let v = parse_value(self.variable(e), value)
-            .map_err(|err| Error::invalid(format!("{ctx}: {err}")))?;
-        self.start_values.push((e, v));
-        Ok(())
-    }
-
     /// Apply a parameter set whose names are `prefix` + variable (component bindings) or
     /// `component.variable` (system bindings, `inst` = None).
     fn bind(
@@ -208,7 +43,7 @@ impl System {
             let e = match found {
                 Ok(e) => e,
                 Err(err) => {
-                    eprintln!("warning: {err}; ignored");
+                    log::warn!("{err}; ignored");
                     continue;
                 }
             };
@@ -216,9 +51,9 @@ impl System {
             let var = self.variable(e);
             let mismatch = |want: &str| {
                 Error::invalid(format!(
-                    "{ctx}: {} is a {:?} variable, the binding gives {want}",
+                    "{ctx}: {} is {} variable, the binding gives {want}",
                     self.qualified(e),
-                    var.ty
+                    with_article(var.ty)
                 ))
             };
             let value = match (&p.value, var.ty) {
@@ -248,7 +83,7 @@ impl System {
                 (ParameterValue::Enumeration(s), VarType::Enumeration) => {
                     parse_value(var, s).map_err(|err| Error::invalid(format!("{ctx}: {err}")))?
                 }
-                (v, _) => return Err(mismatch(&format!("{v:?}"))),
+                (v, _) => return Err(mismatch(&v.to_string())),
             };
             self.start_values.push((e, value));
         }
@@ -267,6 +102,7 @@ impl System {
             instances: Vec::new(),
             links: Vec::new(),
             start_values: Vec::new(),
+            overrides: Vec::new(),
             default_experiment: st.default_experiment,
             results: st.results.clone(),
         };
@@ -338,8 +174,9 @@ impl System {
                     );
                     if !matches {
                         return Err(Error::invalid(format!(
-                            "{ctx}: declared {ty:?} but the FMU variable is {:?}",
-                            v.ty
+                            "{ctx}: declared {} but the FMU variable is {}",
+                            ty.name(),
+                            with_article(v.ty)
                         )));
                     }
                     if let ssp::ConnectorType::Real { unit: Some(u) } = ty {
@@ -376,8 +213,8 @@ impl System {
                 None => match via_system.get(c.start_connector.as_str()) {
                     Some(&src) => src,
                     None => {
-                        eprintln!(
-                            "warning: {ctx}: system input \"{}\" is not driven; the input keeps its start value",
+                        log::warn!(
+                            "{ctx}: system input \"{}\" is not driven; the input keeps its start value",
                             c.start_connector
                         );
                         continue;
@@ -395,21 +232,21 @@ impl System {
                     | Causality::Local
             ) {
                 return Err(Error::invalid(format!(
-                    "{ctx}: the start {} is an {:?}, not an output",
+                    "{ctx}: the start {} is {}, not an output",
                     sys.qualified(from),
-                    fv.causality
+                    with_article(fv.causality)
                 )));
             }
             if tv.causality != Causality::Input {
                 return Err(Error::invalid(format!(
-                    "{ctx}: the end {} is an {:?}, not an input",
+                    "{ctx}: the end {} is {}, not an input",
                     sys.qualified(to),
-                    tv.causality
+                    with_article(tv.causality)
                 )));
             }
             if fv.ty != tv.ty {
                 return Err(Error::invalid(format!(
-                    "{ctx}: types differ: {} is {:?}, {} is {:?}",
+                    "{ctx}: types differ: {} is {}, {} is {}",
                     sys.qualified(from),
                     fv.ty,
                     sys.qualified(to),

@@ -1,0 +1,389 @@
+//! Order and step: initialization in dependency order, then a fixed-step master, Gauss-Seidel
+//! (feedthrough-aware topological order, newest values) or Jacobi (all from the same instant).
+//! The instances are [`Instance`] trait objects; values cross connections through the typed
+//! port table ([`ports`]); what is recorded goes to [`Observer`]s.
+
+mod order;
+mod ports;
+
+pub use crate::manipulator::Manipulator;
+pub use crate::observer::select::{columns, glob_match};
+pub use order::{initialization_order, step_order};
+
+use crate::error::{Error, Result};
+use crate::fmi::{Instance, StepResult};
+use crate::observer::{Column, Observer, Sampler};
+use crate::system::System;
+use std::time::Instant;
+
+/// The co-simulation algorithm, spelled as on the command line (`gauss-seidel`, `jacobi`).
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    strum::Display,
+    strum::EnumString,
+    strum::VariantNames,
+    strum::EnumIter,
+)]
+#[strum(serialize_all = "kebab-case")]
+pub enum Algorithm {
+    GaussSeidel,
+    Jacobi,
+}
+
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+    /// Multiple of `step` at which rows are written.
+    pub output_interval: f64,
+    pub algorithm: Algorithm,
+    /// Passed to every FMU's fmi2SetupExperiment (None: the FMUs' own default).
+    pub tolerance: Option<f64>,
+}
+
+/// How a run ended (what was recorded went to the observers either way).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSummary {
+    pub rows: usize,
+    pub end_time: f64,
+    /// Set when an FMU ended the simulation early: (instance, time).
+    pub terminated_by: Option<(String, f64)>,
+    /// Wall-clock time of the stepping (after initialization, before the final flush).
+    pub stepping: std::time::Duration,
+}
+
+/// A running system: the instances with their ports.
+pub struct Run {
+    pub instances: Vec<Box<dyn Instance>>,
+    ports: Vec<ports::InstancePorts>,
+    order: Vec<usize>,
+    algorithm: Algorithm,
+    /// The first instance that ended the simulation, and when.
+    pub ended: Option<(usize, f64)>,
+}
+
+/// Copy one connection's current source value into its destination.
+fn transfer(
+    sys: &System,
+    instances: &mut [Box<dyn Instance>],
+    l: &crate::system::Link,
+) -> Result<()> {
+    use crate::fmi::model_description::VarType;
+    use crate::values::Value;
+    let vr_from = sys.variable(l.from).value_reference;
+    let vr_to = sys.variable(l.to).value_reference;
+    let from = instances[l.from.inst].as_mut();
+    let value = match l.ty {
+        VarType::Real => {
+            let mut v = [0.0];
+            from.get_real(&[vr_from], &mut v)?;
+            Value::Real(l.factor * v[0] + l.offset)
+        }
+        VarType::Integer | VarType::Enumeration => {
+            let mut v = [0];
+            from.get_integer(&[vr_from], &mut v)?;
+            Value::Integer(v[0])
+        }
+        VarType::Boolean => {
+            let mut v = [false];
+            from.get_boolean(&[vr_from], &mut v)?;
+            Value::Boolean(v[0])
+        }
+        VarType::String => {
+            let mut v = [String::new()];
+            from.get_string(&[vr_from], &mut v)?;
+            let [v] = v;
+            Value::String(v)
+        }
+    };
+    value.apply(instances[l.to.inst].as_mut(), vr_to)
+}
+
+impl Run {
+    /// Instantiate, apply start values, initialize in dependency order.
+    pub fn initialize<'m>(
+        sys: &System,
+        opts: &RunOptions,
+        manipulator: Option<&mut (dyn Manipulator + 'm)>,
+    ) -> Result<Run> {
+        let init_order = initialization_order(sys)?;
+        let mut instances = Vec::with_capacity(sys.instances.len());
+        for d in &sys.instances {
+            instances.push(sys.fmus[d.fmu].instantiate(&d.name, false)?);
+        }
+        for inst in &mut instances {
+            inst.setup_experiment(opts.tolerance, opts.start, Some(opts.stop))?;
+        }
+        for (e, v) in sys.all_start_values() {
+            v.apply(instances[e.inst].as_mut(), sys.variable(*e).value_reference)?;
+        }
+        if let Some(m) = manipulator {
+            m.apply(opts.start, &mut instances)?;
+        }
+        for inst in &mut instances {
+            inst.enter_initialization_mode()?;
+        }
+        for &i in &init_order {
+            transfer(sys, &mut instances, &sys.links[i])?;
+        }
+        for inst in &mut instances {
+            inst.exit_initialization_mode()?;
+        }
+        let mut run = Run {
+            instances,
+            ports: ports::build(sys),
+            order: step_order(sys),
+            algorithm: opts.algorithm,
+            ended: None,
+        };
+        for i in 0..run.instances.len() {
+            run.read_outputs(i)?;
+        }
+        Ok(run)
+    }
+
+    #[inline]
+    fn read_outputs(&mut self, i: usize) -> Result<()> {
+        self.ports[i].read_outputs(self.instances[i].as_mut())
+    }
+
+    #[inline]
+    fn write_inputs(&mut self, i: usize) -> Result<()> {
+        ports::write_inputs(&mut self.ports, i, self.instances[i].as_mut())
+    }
+
+    /// One macro step from `t` to `t + h`. An FMU that ends the simulation is noted in
+    /// `ended` (the first one, with its time); the step is still completed by the others.
+    #[inline]
+    pub fn step(&mut self, t: f64, h: f64) -> Result<()> {
+        match self.algorithm {
+            Algorithm::GaussSeidel => {
+                for k in 0..self.order.len() {
+                    let i = self.order[k];
+                    if self.ports[i].has_inputs {
+                        self.write_inputs(i)?;
+                    }
+                    self.advance(i, t, h)?;
+                    if self.ports[i].has_outputs {
+                        self.read_outputs(i)?;
+                    }
+                }
+            }
+            Algorithm::Jacobi => {
+                for i in 0..self.instances.len() {
+                    if self.ports[i].has_inputs {
+                        self.write_inputs(i)?;
+                    }
+                }
+                for i in 0..self.instances.len() {
+                    self.advance(i, t, h)?;
+                }
+                for i in 0..self.instances.len() {
+                    if self.ports[i].has_outputs {
+                        self.read_outputs(i)?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// One step of instance `i`.
+    #[inline(always)]
+    fn advance(&mut self, i: usize, t: f64, h: f64) -> Result<()> {
+        if let StepResult::Terminated(at) = self.instances[i].do_step(t, h)? {
+            self.ended.get_or_insert((i, at));
+        }
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<()> {
+        for inst in &mut self.instances {
+            inst.terminate()?;
+        }
+        Ok(())
+    }
+}
+
+/// The communication grid: `n` steps of `step` (the last one shortened to land on `stop`),
+/// a row every `every` steps.
+#[derive(Debug)]
+pub struct Grid {
+    pub n: usize,
+    pub every: usize,
+}
+
+pub fn grid(opts: &RunOptions) -> Result<Grid> {
+    let RunOptions {
+        start,
+        stop,
+        step,
+        output_interval,
+        ..
+    } = *opts;
+    for (name, v) in [
+        ("start time", start),
+        ("stop time", stop),
+        ("step size", step),
+    ] {
+        if !v.is_finite() {
+            return Err(Error::invalid(format!("the {name} {v} is not finite")));
+        }
+    }
+    if step <= 0.0 {
+        return Err(Error::invalid(format!(
+            "the step size must be > 0 (got {step})"
+        )));
+    }
+    if stop < start {
+        return Err(Error::invalid(format!(
+            "the stop time {stop} is before the start time {start}"
+        )));
+    }
+    let ratio = output_interval / step;
+    let every = ratio.round();
+    if !(every >= 1.0 && (ratio - every).abs() <= 1e-9 * every) {
+        return Err(Error::invalid(format!(
+            "the output interval {output_interval} must be a whole multiple of the step size {step}"
+        )));
+    }
+    let steps = (stop - start) / step;
+    let whole = steps.round();
+    let n = if (steps - whole).abs() <= 1e-9 * whole.max(1.0) {
+        whole
+    } else {
+        steps.ceil()
+    };
+    Ok(Grid {
+        n: n as usize,
+        every: every as usize,
+    })
+}
+
+/// Run to the end, handing the recorded `columns` to the `observers` at the start and every
+/// output interval; on failure the observers still finish (the CSV so far is flushed) and
+/// the error names the instance and call.
+pub fn run(
+    sys: &System,
+    opts: &RunOptions,
+    columns: &[Column],
+    observers: &mut [&mut dyn Observer],
+    manipulator: Option<&mut dyn Manipulator>,
+) -> Result<RunSummary> {
+    let result = observers
+        .iter_mut()
+        .try_for_each(|o| o.start(columns))
+        .and_then(|()| run_to_end(sys, opts, columns, observers, manipulator));
+    let mut finished = Ok(());
+    for o in observers.iter_mut() {
+        let f = o.finish();
+        if finished.is_ok() {
+            finished = f;
+        }
+    }
+    let summary = result?;
+    finished?;
+    Ok(summary)
+}
+
+fn run_to_end(
+    sys: &System,
+    opts: &RunOptions,
+    columns: &[Column],
+    observers: &mut [&mut dyn Observer],
+    mut manipulator: Option<&mut dyn Manipulator>,
+) -> Result<RunSummary> {
+    let g = grid(opts)?;
+    let mut sampler = Sampler::new(columns, sys.instances.len());
+    let mut run = Run::initialize(sys, opts, manipulator.as_deref_mut())?;
+    sampler.sample(opts.start, &mut run.instances, observers)?;
+    let started = Instant::now();
+    let (start, step, stop, n) = (opts.start, opts.step, opts.stop, g.n);
+    let mut t = start;
+    // countdowns instead of a division per step: this loop is the master's hot path
+    let mut until_row = g.every;
+    let mut until_progress = 4096usize;
+    let mut terminated_by = None;
+    for k in 0..n {
+        // (i64 -> f64 is one instruction; usize -> f64 is a dozen)
+        let next = if k + 1 == n {
+            stop
+        } else {
+            start + (k as i64 + 1) as f64 * step
+        };
+        if let Some(m) = manipulator.as_deref_mut() {
+            m.apply(t, &mut run.instances)?;
+        }
+        run.step(t, next - t)?;
+        if let Some((i, at)) = run.ended {
+            // a last row only for a step the FMU completed: it may have stopped at t already
+            if at > t + 1e-12 * t.abs().max(1.0) {
+                t = at.min(next);
+                sampler.sample(t, &mut run.instances, observers)?;
+            }
+            terminated_by = Some((sys.instances[i].name.clone(), at));
+            break;
+        }
+        t = next;
+        until_row -= 1;
+        if until_row == 0 || k + 1 == n {
+            sampler.sample(t, &mut run.instances, observers)?;
+            until_row = g.every;
+        }
+        until_progress -= 1;
+        if until_progress == 0 {
+            until_progress = 4096;
+            for o in observers.iter_mut() {
+                o.progress(k + 1, n);
+            }
+        }
+    }
+    let stepping = started.elapsed();
+    // also when an FMU asked to end the simulation: end it on every instance (as fmpy does)
+    run.terminate()?;
+    Ok(RunSummary {
+        rows: sampler.rows(),
+        end_time: t,
+        terminated_by,
+        stepping,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts(start: f64, stop: f64, step: f64, interval: f64) -> RunOptions {
+        RunOptions {
+            start,
+            stop,
+            step,
+            output_interval: interval,
+            algorithm: Algorithm::GaussSeidel,
+            tolerance: None,
+        }
+    }
+
+    #[test]
+    fn grid_counts_steps_and_rows() {
+        let g = grid(&opts(0.0, 3.0, 1e-3, 1e-3)).unwrap();
+        assert_eq!((g.n, g.every), (3000, 1));
+        let g = grid(&opts(0.0, 1.0, 0.1, 0.5)).unwrap();
+        assert_eq!((g.n, g.every), (10, 5));
+        // not a whole number of steps: the last one is shortened
+        let g = grid(&opts(0.0, 1.05, 0.1, 0.1)).unwrap();
+        assert_eq!(g.n, 11);
+        assert!(grid(&opts(0.0, 1.0, 0.1, 0.15))
+            .unwrap_err()
+            .to_string()
+            .contains("whole multiple"));
+        assert!(grid(&opts(1.0, 0.0, 0.1, 0.1)).is_err());
+        assert!(grid(&opts(0.0, 1.0, 0.0, 0.1)).is_err());
+        assert!(grid(&opts(0.0, f64::NAN, 0.1, 0.1)).is_err());
+    }
+}

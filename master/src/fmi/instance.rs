@@ -1,0 +1,47 @@
+//! The instance abstraction: what the algorithm, the observers and the manipulators need of a
+//! running model, whatever implements it (FMI 2.0 Co-Simulation in process today).
+//!
+//! Values travel in batches of value references, one call per type and instance; the step
+//! loop makes one call through the trait object per instance and batch.
+
+use crate::error::Result;
+
+/// How a step ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepResult {
+    Completed,
+    /// The model ended the simulation (FMI 2.0: fmi2Discard with the terminated status), at
+    /// this time.
+    Terminated(f64),
+}
+
+/// A running model instance. Errors name the instance and the call.
+pub trait Instance: Send {
+    /// The instance name (as in the system).
+    fn name(&self) -> &str;
+
+    /// Tolerance (None: the model's own), start and stop time.
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<()>;
+    fn enter_initialization_mode(&mut self) -> Result<()>;
+    fn exit_initialization_mode(&mut self) -> Result<()>;
+    fn terminate(&mut self) -> Result<()>;
+
+    fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()>;
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()>;
+    /// Integer and Enumeration variables.
+    fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()>;
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()>;
+    fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()>;
+    fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()>;
+    /// Strings are copied out: `out[k]` is overwritten.
+    fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<()>;
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()>;
+
+    /// One communication step from `t` to `t + h`.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult>;
+}

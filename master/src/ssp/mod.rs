@@ -1,0 +1,270 @@
+//! SSP 1.0: system structure descriptions (`.ssd`), parameter values (`.ssv`) and packages (`.ssp`).
+//!
+//! [`parse_ssd`] and [`parse_ssv`] read the XML; elements are matched on their local names, so any
+//! namespace prefix (or none) works. [`SspPackage::open`] opens a `.ssp` archive, a bare `.ssd`
+//! file or a directory holding `SystemStructure.ssd`, loads the external `.ssv` files of the
+//! parameter bindings and checks that every component's source exists.
+//!
+//! What the master does not support is refused with [`Error::Invalid`] naming the file and line:
+//! nested systems, signal dictionaries, parameter mappings, binary parameter values, parameter
+//! bindings of another type or with `sourceBase="component"`.
+
+mod package;
+mod ssd;
+mod ssv;
+mod uri;
+
+pub use package::SspPackage;
+pub use ssd::parse_ssd;
+pub use ssv::parse_ssv;
+
+use crate::error::Error;
+use crate::fmi::model_description::{BaseUnit, DefaultExperiment};
+use crate::xml::Element;
+
+/// The name of the system structure description in an SSP (archive or directory).
+pub const SYSTEM_STRUCTURE: &str = "SystemStructure.ssd";
+
+/// The only parameter binding type supported (SSP 1.0's default).
+pub const PARAMETER_SET_TYPE: &str = "application/x-ssp-parameter-set";
+
+/// `ssd:Connector@kind`, spelled as in the SSD.
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    strum::Display,
+    strum::EnumString,
+    strum::IntoStaticStr,
+    strum::VariantNames,
+)]
+#[strum(serialize_all = "camelCase")]
+pub enum ConnectorKind {
+    Input,
+    Output,
+    Inout,
+    Parameter,
+    CalculatedParameter,
+    Local,
+}
+
+impl ConnectorKind {
+    /// The spelling in the SSD.
+    pub fn as_str(self) -> &'static str {
+        self.into()
+    }
+}
+
+/// The type child of a connector (`ssc:Real`, ...).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ConnectorType {
+    Real {
+        unit: Option<String>,
+    },
+    Integer,
+    Boolean,
+    String,
+    /// `name` refers to an `ssc:Enumeration` of the SSD
+    Enumeration {
+        name: Option<String>,
+    },
+    Binary,
+}
+
+impl ConnectorType {
+    /// The type as the SSD spells it (`Real`, without the `ssc:` prefix).
+    pub fn name(&self) -> &'static str {
+        match self {
+            ConnectorType::Real { .. } => "Real",
+            ConnectorType::Integer => "Integer",
+            ConnectorType::Boolean => "Boolean",
+            ConnectorType::String => "String",
+            ConnectorType::Enumeration { .. } => "Enumeration",
+            ConnectorType::Binary => "Binary",
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Connector {
+    pub name: String,
+    pub kind: ConnectorKind,
+    /// `None` when the connector has no type element (the type then comes from the FMU)
+    pub ty: Option<ConnectorType>,
+    pub line: usize,
+}
+
+/// The transformation of a connection.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Transformation {
+    /// `ssc:LinearTransformation`: end = factor * start + offset (defaults 1 and 0)
+    Linear { factor: f64, offset: f64 },
+    /// another `ssc:*Transformation` (BooleanMapping, IntegerMapping, EnumerationMapping...): its
+    /// local element name, for the resolver to report as unsupported
+    Other(String),
+}
+
+#[derive(Debug, Clone)]
+pub struct Connection {
+    /// `None`: a connector of the system itself
+    pub start_element: Option<String>,
+    pub start_connector: String,
+    /// `None`: a connector of the system itself
+    pub end_element: Option<String>,
+    pub end_connector: String,
+    pub suppress_unit_conversion: bool,
+    pub transformation: Option<Transformation>,
+    pub line: usize,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParameterValue {
+    Real {
+        value: f64,
+        unit: Option<String>,
+    },
+    Integer(i64),
+    Boolean(bool),
+    String(String),
+    /// the item name
+    Enumeration(String),
+}
+
+impl std::fmt::Display for ParameterValue {
+    /// As a user writes it, with its type: `a Real 0.05 m`, `an Integer 3`, `a String "x"`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParameterValue::Real { value, unit: None } => write!(f, "a Real {value}"),
+            ParameterValue::Real {
+                value,
+                unit: Some(u),
+            } => write!(f, "a Real {value} {u}"),
+            ParameterValue::Integer(v) => write!(f, "an Integer {v}"),
+            ParameterValue::Boolean(v) => write!(f, "a Boolean {v}"),
+            ParameterValue::String(v) => write!(f, "a String \"{v}\""),
+            ParameterValue::Enumeration(v) => write!(f, "an Enumeration {v}"),
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Parameter {
+    pub name: String,
+    pub value: ParameterValue,
+    pub line: usize,
+}
+
+/// An `ssv:ParameterSet` (a `.ssv` file or inline in `ssd:ParameterValues`).
+#[derive(Debug, Clone)]
+pub struct ParameterSet {
+    pub name: Option<String>,
+    pub parameters: Vec<Parameter>,
+    /// its `ssv:Units`
+    pub units: Vec<SspUnit>,
+}
+
+#[derive(Debug, Clone)]
+pub struct ParameterBinding {
+    /// external `.ssv`, as written (relative to the SSD); `None` for inline values (an empty
+    /// `source=""` counts as absent)
+    pub source: Option<String>,
+    /// as written; `None` when absent
+    pub prefix: Option<String>,
+    /// inline `ssd:ParameterValues/ssv:ParameterSet`, or the external file once loaded by
+    /// [`SspPackage::open`] (`None` for an external binding straight from [`parse_ssd`])
+    pub values: Option<ParameterSet>,
+    pub line: usize,
+}
+
+#[derive(Debug, Clone)]
+pub struct Component {
+    pub name: String,
+    /// as written (see [`SspPackage::source_path`] for the file)
+    pub source: String,
+    /// `type` as written (SSP's default when absent: "application/x-fmu-sharedlibrary")
+    pub component_type: Option<String>,
+    /// as written: "any" (the default), "CoSimulation" or "ModelExchange"
+    pub implementation: Option<String>,
+    pub connectors: Vec<Connector>,
+    pub parameter_bindings: Vec<ParameterBinding>,
+    pub line: usize,
+}
+
+impl Component {
+    pub fn connector(&self, name: &str) -> Option<&Connector> {
+        self.connectors.iter().find(|c| c.name == name)
+    }
+}
+
+/// An `ssc:Unit`.
+#[derive(Debug, Clone)]
+pub struct SspUnit {
+    pub name: String,
+    pub base_unit: BaseUnit,
+}
+
+#[derive(Debug, Clone)]
+pub struct System {
+    pub name: String,
+    pub connectors: Vec<Connector>,
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    pub parameter_bindings: Vec<ParameterBinding>,
+}
+
+#[derive(Debug, Clone)]
+pub struct SystemStructure {
+    pub name: String,
+    pub version: String,
+    pub system: System,
+    /// start/stop from `ssd:DefaultExperiment`; tolerance and step size are always `None`
+    pub default_experiment: DefaultExperiment,
+    /// what to record by default: the [`RESULTS_ANNOTATION`] of `ssd:DefaultExperiment`
+    pub results: ResultSettings,
+    /// `ssd:Units`
+    pub units: Vec<SspUnit>,
+}
+
+/// The type of the `ssc:Annotation` in `ssd:DefaultExperiment` that says what a run records
+/// by default (as a CarMaker TestRun names its output quantities; SSP 1.0 leaves results to
+/// the tool, and tools put such settings in their own annotation there, as OMSimulator does):
+///
+/// ```xml
+/// <ssd:DefaultExperiment startTime="0" stopTime="60">
+///   <ssd:Annotations>
+///     <ssc:Annotation type="org.vdcosim.results">
+///       <Results outputInterval="0.01">
+///         <Record variables="car.Brake.*"/>
+///         <Record variables="car.Car.v"/>
+///       </Results>
+///     </ssc:Annotation>
+///   </ssd:Annotations>
+/// </ssd:DefaultExperiment>
+/// ```
+///
+/// `outputInterval` (s, optional) and the `Record` globs on `instance.variable` stand in for
+/// `--output-interval` and `--record` when those are not given.
+pub const RESULTS_ANNOTATION: &str = "org.vdcosim.results";
+
+/// A system's default result settings (see [`RESULTS_ANNOTATION`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ResultSettings {
+    pub output_interval: Option<f64>,
+    pub record: Vec<String>,
+}
+
+impl SystemStructure {
+    pub fn unit(&self, name: &str) -> Option<&SspUnit> {
+        self.units.iter().find(|u| u.name == name)
+    }
+}
+
+/// An `Error::Invalid` naming file and line.
+pub(super) fn unsupported(file: &str, el: &Element, message: impl std::fmt::Display) -> Error {
+    Error::invalid(format!("{file}:{}: {message}", el.line))
+}
+
+#[cfg(test)]
+mod tests;

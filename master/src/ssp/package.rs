@@ -1,0 +1,160 @@
+//! Opening an SSP: a `.ssp` archive, a bare `.ssd` or a directory, with its `.ssv` files.
+
+use std::fs;
+use std::io;
+use std::path::{Path, PathBuf};
+
+use super::uri::resolve_reference;
+use super::*;
+use crate::error::{Error, Result};
+
+/// An SSP opened from disk.
+#[derive(Debug)]
+pub struct SspPackage {
+    pub structure: SystemStructure,
+    /// absolute directory the SSD's relative references resolve against (for an archive: the
+    /// private directory it was extracted to, removed when the package is dropped)
+    pub root: PathBuf,
+    /// set for a `.ssp` archive: its references must stay inside it (no absolute paths, no
+    /// `..` out of it, no symbolic link leading out), so an archive reaches no other file
+    confined: bool,
+    _temp: Option<tempfile::TempDir>,
+}
+
+impl SspPackage {
+    /// Opens a `.ssp` archive (extracted to a private temporary directory), a bare `.ssd` file
+    /// (by its extension), or a directory containing `SystemStructure.ssd`. External `.ssv`
+    /// parameter bindings are loaded into their `values`, and every component's source is
+    /// checked to exist (see [`SspPackage::source_path`]).
+    pub fn open(path: &Path) -> Result<SspPackage> {
+        let meta = fs::metadata(path).map_err(|e| Error::io(path, e))?;
+        // `label` joins a path inside the package to what errors call it
+        let (ssd_path, root, temp, label_base) = if meta.is_dir() {
+            let ssd = path.join(SYSTEM_STRUCTURE);
+            if !ssd.is_file() {
+                return Err(Error::invalid(format!(
+                    "{} has no {SYSTEM_STRUCTURE} (a directory SSP needs it at the top level)",
+                    path.display()
+                )));
+            }
+            (ssd, path.to_path_buf(), None, path.to_path_buf())
+        } else if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("ssd"))
+        {
+            let dir = match path.parent() {
+                Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+                _ => PathBuf::from("."),
+            };
+            (path.to_path_buf(), dir.clone(), None, dir)
+        } else {
+            let temp = tempfile::Builder::new()
+                .prefix("cosim-ssp-")
+                .tempdir()
+                .map_err(|e| Error::io(std::env::temp_dir(), e))?;
+            crate::archive::extract_zip(
+                path,
+                &path.display().to_string(),
+                temp.path(),
+                "an SSP archive",
+            )?;
+            let ssd = temp.path().join(SYSTEM_STRUCTURE);
+            if !ssd.is_file() {
+                return Err(Error::invalid(format!(
+                    "{} has no {SYSTEM_STRUCTURE} (an SSP archive needs it at the top level)",
+                    path.display()
+                )));
+            }
+            (
+                ssd,
+                temp.path().to_path_buf(),
+                Some(temp),
+                path.to_path_buf(),
+            )
+        };
+        let root = root.canonicalize().map_err(|e| Error::io(&root, e))?;
+        let confined = temp.is_some();
+        let label = |p: &Path| -> String {
+            match p.strip_prefix(&root) {
+                Ok(rel) => label_base.join(rel).display().to_string(),
+                Err(_) => p.display().to_string(),
+            }
+        };
+        let ssd_path = root.join(ssd_path.file_name().expect("a file name"));
+        let mut structure = parse_ssd(&read_text(&ssd_path)?, &label(&ssd_path))?;
+
+        let ssd_label = label(&ssd_path);
+        let system = &mut structure.system;
+        let bindings = system.parameter_bindings.iter_mut().chain(
+            system
+                .components
+                .iter_mut()
+                .flat_map(|c| c.parameter_bindings.iter_mut()),
+        );
+        for binding in bindings {
+            let (Some(source), None) = (&binding.source, &binding.values) else {
+                continue;
+            };
+            let file = resolve_reference(&root, source, confined).map_err(|why| {
+                Error::invalid(format!(
+                    "{ssd_label}:{}: parameter binding source \"{source}\": {why}",
+                    binding.line
+                ))
+            })?;
+            if !file.is_file() {
+                return Err(Error::invalid(format!(
+                    "{ssd_label}:{}: parameter binding source \"{source}\" not found (looked for {})",
+                    binding.line,
+                    file.display()
+                )));
+            }
+            binding.values = Some(parse_ssv(&read_text(&file)?, &label(&file))?);
+        }
+
+        let package = SspPackage {
+            structure,
+            root,
+            confined,
+            _temp: temp,
+        };
+        for component in &package.structure.system.components {
+            package.source_path(component)?;
+        }
+        Ok(package)
+    }
+
+    /// The absolute path of a component's source: a reference relative to [`SspPackage::root`]
+    /// (`resources/X.fmu`, `./resources/X.fmu`, percent-encoded or not), an absolute path, or a
+    /// `file:` URI. Errors when it names another scheme or no existing file.
+    pub fn source_path(&self, component: &Component) -> Result<PathBuf> {
+        let source = &component.source;
+        let path = resolve_reference(&self.root, source, self.confined).map_err(|why| {
+            Error::invalid(format!(
+                "component \"{}\" (line {}): source \"{source}\": {why}",
+                component.name, component.line
+            ))
+        })?;
+        if !path.is_file() {
+            return Err(Error::invalid(format!(
+                "component \"{}\" (line {}): source \"{source}\" not found (looked for {})",
+                component.name,
+                component.line,
+                path.display()
+            )));
+        }
+        Ok(path)
+    }
+}
+
+fn read_text(path: &Path) -> Result<String> {
+    let bytes = fs::read(path).map_err(|e| Error::io(path, e))?;
+    String::from_utf8(bytes).map_err(|_| {
+        Error::io(
+            path,
+            io::Error::new(io::ErrorKind::InvalidData, "not UTF-8 text"),
+        )
+    })
+}
+
+#[cfg(test)]
+mod tests;

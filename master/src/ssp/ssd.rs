@@ -1,0 +1,329 @@
+//! The system structure description (`.ssd`): system, components, connectors, connections,
+//! parameter bindings, units and the default experiment.
+
+use super::ssv::{parse_parameter_set, parse_units};
+use super::*;
+use crate::error::Result;
+use crate::xml::{self, Ctx, Element};
+
+/// Parses an SSP 1.0 system structure description; `file` names the source in errors.
+pub fn parse_ssd(xml: &str, file: &str) -> Result<SystemStructure> {
+    let root = xml::parse(xml, file)?;
+    let cx = Ctx { file };
+    if root.name != "SystemStructureDescription" {
+        return Err(cx.error(
+            &root,
+            format!(
+                "expected <ssd:SystemStructureDescription> as the root element, found <{}>",
+                root.name
+            ),
+        ));
+    }
+    let what = "<ssd:SystemStructureDescription>";
+    let version = cx.required(&root, "version", what)?.to_string();
+    let name = cx.required(&root, "name", what)?.to_string();
+    let system_el = root.child("System").ok_or_else(|| {
+        cx.error(
+            &root,
+            format!("system structure \"{name}\" has no <ssd:System>"),
+        )
+    })?;
+    let system = parse_system(&cx, system_el)?;
+    let default_experiment = match root.child("DefaultExperiment") {
+        Some(el) => DefaultExperiment {
+            start_time: cx.real(el, "startTime", "<ssd:DefaultExperiment>")?,
+            stop_time: cx.real(el, "stopTime", "<ssd:DefaultExperiment>")?,
+            tolerance: None,
+            step_size: None,
+        },
+        None => DefaultExperiment::default(),
+    };
+    let results = match root.child("DefaultExperiment") {
+        Some(el) => parse_results(&cx, el)?,
+        None => ResultSettings::default(),
+    };
+    let units = parse_units(&cx, root.child("Units"))?;
+    Ok(SystemStructure {
+        name,
+        version,
+        system,
+        default_experiment,
+        results,
+        units,
+    })
+}
+
+fn parse_results(cx: &Ctx, experiment: &Element) -> Result<ResultSettings> {
+    let ours = experiment
+        .children_named("Annotations")
+        .flat_map(|a| a.children_named("Annotation"))
+        .filter(|a| a.attr("type") == Some(RESULTS_ANNOTATION));
+    let mut settings = ResultSettings::default();
+    for annotation in ours {
+        let what = format!("<ssc:Annotation type=\"{RESULTS_ANNOTATION}\">");
+        let results = annotation
+            .child("Results")
+            .ok_or_else(|| cx.error(annotation, format!("{what} has no <Results>")))?;
+        if let Some(dt) = cx.real(results, "outputInterval", "<Results>")? {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(cx.error(
+                    results,
+                    format!("<Results>: outputInterval=\"{dt}\" must be a finite number > 0"),
+                ));
+            }
+            settings.output_interval = Some(dt);
+        }
+        for r in results.children_named("Record") {
+            let pattern = cx.required(r, "variables", "<Record>")?.trim();
+            if pattern.is_empty() {
+                return Err(cx.error(r, "<Record>: variables=\"\" names nothing"));
+            }
+            settings.record.push(pattern.to_string());
+        }
+    }
+    Ok(settings)
+}
+
+fn parse_system(cx: &Ctx, el: &Element) -> Result<System> {
+    let name = cx.required(el, "name", "<ssd:System>")?.to_string();
+    let connectors = parse_connectors(cx, el)?;
+    let mut components = Vec::new();
+    for elements in el.children_named("Elements") {
+        for child in &elements.children {
+            match child.name.as_str() {
+                "Component" => {
+                    let component = parse_component(cx, child)?;
+                    if let Some(first) = components
+                        .iter()
+                        .find(|c: &&Component| c.name == component.name)
+                    {
+                        return Err(cx.error(
+                            child,
+                            format!(
+                                "system \"{name}\" has two elements named \"{}\" (first on line {})",
+                                component.name, first.line
+                            ),
+                        ));
+                    }
+                    components.push(component);
+                }
+                "System" => {
+                    let inner = child.attr("name").unwrap_or("(unnamed)");
+                    return Err(unsupported(
+                        cx.file,
+                        child,
+                        format_args!(
+                            "system \"{name}\" contains the system \"{inner}\": nested systems are not supported (flatten it into the top-level ssd:System)"
+                        ),
+                    ));
+                }
+                "SignalDictionaryReference" => {
+                    let inner = child.attr("name").unwrap_or("(unnamed)");
+                    return Err(unsupported(
+                        cx.file,
+                        child,
+                        format_args!(
+                            "system \"{name}\": signal dictionary reference \"{inner}\": signal dictionaries are not supported"
+                        ),
+                    ));
+                }
+                _ => {} // annotations, vendor extensions
+            }
+        }
+    }
+    let mut connections = Vec::new();
+    for list in el.children_named("Connections") {
+        for c in list.children_named("Connection") {
+            connections.push(parse_connection(cx, c)?);
+        }
+    }
+    let parameter_bindings = parse_bindings(cx, el)?;
+    Ok(System {
+        name,
+        connectors,
+        components,
+        connections,
+        parameter_bindings,
+    })
+}
+
+fn parse_connectors(cx: &Ctx, owner: &Element) -> Result<Vec<Connector>> {
+    let mut connectors: Vec<Connector> = Vec::new();
+    for list in owner.children_named("Connectors") {
+        for el in list.children_named("Connector") {
+            let connector = parse_connector(cx, el)?;
+            if let Some(first) = connectors.iter().find(|c| c.name == connector.name) {
+                return Err(cx.error(
+                    el,
+                    format!(
+                        "two connectors named \"{}\" (first on line {})",
+                        connector.name, first.line
+                    ),
+                ));
+            }
+            connectors.push(connector);
+        }
+    }
+    Ok(connectors)
+}
+
+fn parse_connector(cx: &Ctx, el: &Element) -> Result<Connector> {
+    let name = cx.required(el, "name", "<ssd:Connector>")?.to_string();
+    let what = format!("connector \"{name}\"");
+    let kind_str = cx.required(el, "kind", &what)?;
+    let kind = kind_str.trim().parse::<ConnectorKind>().map_err(|_| {
+        cx.error(
+            el,
+            format!(
+                "{what}: kind=\"{kind_str}\" is not one of {}",
+                <ConnectorKind as strum::VariantNames>::VARIANTS.join(", ")
+            ),
+        )
+    })?;
+    let mut ty = None;
+    for child in &el.children {
+        let t = match child.name.as_str() {
+            "Real" => ConnectorType::Real {
+                unit: child.attr("unit").map(str::to_string),
+            },
+            "Integer" => ConnectorType::Integer,
+            "Boolean" => ConnectorType::Boolean,
+            "String" => ConnectorType::String,
+            "Enumeration" => ConnectorType::Enumeration {
+                name: child.attr("name").map(str::to_string),
+            },
+            "Binary" => ConnectorType::Binary,
+            _ => continue, // geometry, annotations
+        };
+        if ty.is_some() {
+            return Err(cx.error(child, format!("{what} has two type elements")));
+        }
+        ty = Some(t);
+    }
+    Ok(Connector {
+        name,
+        kind,
+        ty,
+        line: el.line,
+    })
+}
+
+fn parse_component(cx: &Ctx, el: &Element) -> Result<Component> {
+    let name = cx.required(el, "name", "<ssd:Component>")?.to_string();
+    let what = format!("component \"{name}\"");
+    let source = cx.required(el, "source", &what)?.to_string();
+    Ok(Component {
+        source,
+        component_type: el.attr("type").map(str::to_string),
+        implementation: el.attr("implementation").map(str::to_string),
+        connectors: parse_connectors(cx, el)?,
+        parameter_bindings: parse_bindings(cx, el)?,
+        line: el.line,
+        name,
+    })
+}
+
+fn parse_bindings(cx: &Ctx, owner: &Element) -> Result<Vec<ParameterBinding>> {
+    let mut bindings = Vec::new();
+    for list in owner.children_named("ParameterBindings") {
+        for el in list.children_named("ParameterBinding") {
+            bindings.push(parse_binding(cx, el)?);
+        }
+    }
+    Ok(bindings)
+}
+
+fn parse_binding(cx: &Ctx, el: &Element) -> Result<ParameterBinding> {
+    let source = el
+        .attr("source")
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(str::to_string);
+    if let Some(ty) = el.attr("type") {
+        if ty.trim() != PARAMETER_SET_TYPE {
+            return Err(unsupported(
+                cx.file,
+                el,
+                format_args!("parameter binding of type \"{ty}\" is not supported (only \"{PARAMETER_SET_TYPE}\", SSV files)"),
+            ));
+        }
+    }
+    if el.attr("sourceBase").map(str::trim) == Some("component") {
+        return Err(unsupported(
+            cx.file,
+            el,
+            "parameter binding with sourceBase=\"component\" is not supported (only sources relative to the SSD)",
+        ));
+    }
+    if let Some(mapping) = el.child("ParameterMapping") {
+        return Err(unsupported(
+            cx.file,
+            mapping,
+            "parameter mappings (ssd:ParameterMapping) are not supported",
+        ));
+    }
+    let values = match el.child("ParameterValues") {
+        Some(pv) => {
+            let set = pv
+                .child("ParameterSet")
+                .ok_or_else(|| cx.error(pv, "<ssd:ParameterValues> has no <ssv:ParameterSet>"))?;
+            Some(parse_parameter_set(cx, set)?)
+        }
+        None => None,
+    };
+    match (&source, &values) {
+        (Some(src), Some(_)) => Err(cx.error(
+            el,
+            format!("parameter binding has both source=\"{src}\" and inline <ssd:ParameterValues>; give one"),
+        )),
+        (None, None) => Err(cx.error(
+            el,
+            "parameter binding has neither a source attribute nor inline <ssd:ParameterValues>",
+        )),
+        _ => Ok(ParameterBinding {
+            source,
+            prefix: el.attr("prefix").map(str::to_string),
+            values,
+            line: el.line,
+        }),
+    }
+}
+
+fn parse_connection(cx: &Ctx, el: &Element) -> Result<Connection> {
+    let what = "<ssd:Connection>";
+    let element = |key: &str| {
+        el.attr(key)
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .map(str::to_string)
+    };
+    let mut transformation = None;
+    for child in &el.children {
+        let t = if child.name == "LinearTransformation" {
+            let twhat = "<ssc:LinearTransformation>";
+            Transformation::Linear {
+                factor: cx.real(child, "factor", twhat)?.unwrap_or(1.0),
+                offset: cx.real(child, "offset", twhat)?.unwrap_or(0.0),
+            }
+        } else if child.name.ends_with("Transformation") {
+            Transformation::Other(child.name.clone())
+        } else {
+            continue; // geometry, annotations
+        };
+        if transformation.is_some() {
+            return Err(cx.error(child, "connection has two transformations"));
+        }
+        transformation = Some(t);
+    }
+    Ok(Connection {
+        start_element: element("startElement"),
+        start_connector: cx.required(el, "startConnector", what)?.to_string(),
+        end_element: element("endElement"),
+        end_connector: cx.required(el, "endConnector", what)?.to_string(),
+        suppress_unit_conversion: cx
+            .boolean(el, "suppressUnitConversion", what)?
+            .unwrap_or(false),
+        transformation,
+        line: el.line,
+    })
+}
