@@ -1,20 +1,14 @@
-//! Resolution and ordering on real FMUs (target/fmus/, built by scripts/build.sh): algebraic
-//! loops found by name, feedthrough-aware Gauss-Seidel order, connection checks.
+//! Resolution and ordering on real FMUs (target/fmus/ from scripts/build.sh, else built by
+//! the tests themselves, see common/): algebraic loops found by name, feedthrough-aware
+//! Gauss-Seidel order, connection checks.
 
 use cosim::algorithm::{initialization_order, step_order};
 use cosim::ssp::SspPackage;
 use cosim::system::System;
-use std::path::{Path, PathBuf};
 
-fn fmus() -> PathBuf {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmus");
-    assert!(
-        dir.join("MassSpringDamper.fmu").is_file(),
-        "{} has no FMUs: run `bash scripts/build.sh` first",
-        dir.display()
-    );
-    dir
-}
+mod common;
+
+use common::fmus;
 
 /// A system directory with `components` (name, FMU file) and `connections` (a.x -> b.y),
 /// unit conversion suppressed (the loops below connect accelerations to positions).
