@@ -88,7 +88,7 @@ impl fmt::Display for Violation {
             }
             Violation::ContinuousNonReal { ty } => write!(
                 f,
-                "a {ty} variable cannot be continuous: FMI 2.0 (section 2.2.7) allows variability=\"continuous\" only for Real"
+                "a variable of type {ty} cannot be continuous: FMI 2.0 (section 2.2.7) allows variability=\"continuous\" only for Real"
             ),
         }
     }

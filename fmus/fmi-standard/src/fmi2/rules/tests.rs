@@ -269,3 +269,13 @@ fn absent_dependencies_mean_every_known() {
         [1, 4]
     );
 }
+
+#[test]
+fn violation_messages() {
+    let e = check_variable(ScalarType::Integer, C::Output, V::Continuous, None).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "a variable of type Integer cannot be continuous: FMI 2.0 (section 2.2.7) allows \
+         variability=\"continuous\" only for Real"
+    );
+}
