@@ -13,15 +13,12 @@ use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-static TYPES_PLATFORM: &CStr = c"default";
-static VERSION: &CStr = c"2.0";
-
 pub fn get_types_platform() -> *const c_char {
-    TYPES_PLATFORM.as_ptr()
+    fmi2TypesPlatform.as_ptr()
 }
 
 pub fn get_version() -> *const c_char {
-    VERSION.as_ptr()
+    fmi2Version.as_ptr()
 }
 
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {

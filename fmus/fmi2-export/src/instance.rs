@@ -5,6 +5,7 @@ use crate::ffi::Status;
 use crate::logger::Logger;
 use crate::model::{Context, Model, StepOutcome};
 use crate::variables::{Causality, VarType, VariableInfo};
+use fmi_standard::fmi2::Phase;
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 
@@ -318,12 +319,12 @@ impl<M: Model> Instance<M> {
                     ),
                 ));
             }
-            let settable = match self.state {
-                Instantiated => info.settable_instantiated(),
-                InitializationMode => info.settable_initialization(),
-                _ => info.settable_step(),
+            let phase = match self.state {
+                Instantiated => Phase::Instantiated,
+                InitializationMode => Phase::InitializationMode,
+                _ => Phase::StepMode,
             };
-            if !settable {
+            if !info.settable(phase) {
                 return Err(self.refuse(
                     function,
                     format!(

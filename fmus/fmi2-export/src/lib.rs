@@ -21,6 +21,8 @@ pub mod variables;
 pub mod xml;
 
 pub use fmi2_export_derive::ModelVariables;
+/// The FMI vocabulary (C types, attributes, the standard's rules) the core is built on.
+pub use fmi_standard;
 pub use logger::LOG_CATEGORIES;
 pub use model::{Context, DefaultExperiment, Model, StepOutcome};
 pub use variables::{

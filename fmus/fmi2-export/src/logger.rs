@@ -43,7 +43,7 @@ impl Logger {
             cb(
                 self.env,
                 self.instance_name.as_ptr(),
-                status as i32,
+                status.raw(),
                 cat.as_ptr(),
                 msg.as_ptr(),
             )

@@ -1,34 +1,8 @@
 //! The variable table a model declares (through `#[derive(ModelVariables)]`), and the rules
-//! of FMI 2.0 that follow from causality, variability and initial.
+//! of FMI 2.0 that follow from causality, variability and initial (from `fmi_standard`).
 
-/// FMI 2.0 `causality`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-/// FMI 2.0 `variability`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 `initial`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
+use fmi_standard::fmi2::{rules, Phase, ScalarType};
+pub use fmi_standard::fmi2::{Causality, Initial, Variability};
 
 /// An enumeration type (`TypeDefinitions/SimpleType/Enumeration`).
 #[derive(Debug)]
@@ -63,35 +37,28 @@ pub enum VarType {
     Enumeration(&'static EnumType),
 }
 
-/// The get/set function family of a variable (`fmi2GetReal`, ...; enumerations are Integers).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Family {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
 impl VarType {
-    /// The get/set function family.
+    /// The get/set function family (`fmi2GetReal`, ...; enumerations are Integers).
     #[inline]
-    pub fn family(&self) -> Family {
+    pub fn family(&self) -> ScalarType {
+        self.scalar_type().function_type()
+    }
+
+    /// The type element of the modelDescription (`<Real>`, ..., `<Enumeration>`).
+    #[inline]
+    pub fn scalar_type(&self) -> ScalarType {
         match self {
-            VarType::Real => Family::Real,
-            VarType::Integer | VarType::Enumeration(_) => Family::Integer,
-            VarType::Boolean => Family::Boolean,
-            VarType::String => Family::String,
+            VarType::Real => ScalarType::Real,
+            VarType::Integer => ScalarType::Integer,
+            VarType::Boolean => ScalarType::Boolean,
+            VarType::String => ScalarType::String,
+            VarType::Enumeration(_) => ScalarType::Enumeration,
         }
     }
 
     /// The name of the get/set function family (`fmi2GetReal` for Real, ...).
     pub fn fmi_name(&self) -> &'static str {
-        match self {
-            VarType::Real => "Real",
-            VarType::Integer | VarType::Enumeration(_) => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-        }
+        self.family().as_str()
     }
 }
 
@@ -138,41 +105,34 @@ impl VariableInfo {
         })
     }
 
-    /// The `initial` in force (FMI 2.0 section 2.2.7, table of defaults); `None` where the
-    /// attribute is not allowed (inputs, independent, constants carry no `initial`).
+    /// The `initial` in force: the declared one, else the FMI 2.0 default for causality and
+    /// variability (section 2.2.7, [`rules::default_initial`]); `None` where the attribute is
+    /// not allowed (inputs, independent).
     pub fn initial(&self) -> Option<Initial> {
-        if let Some(i) = self.initial {
-            return Some(i);
-        }
-        match (self.causality, self.variability()) {
-            (Causality::Input | Causality::Independent, _) => None,
-            (_, Variability::Constant) => None,
-            (Causality::Parameter, _) => Some(Initial::Exact),
-            (Causality::CalculatedParameter | Causality::Output | Causality::Local, _) => {
-                Some(Initial::Calculated)
-            }
-        }
+        rules::effective_initial(self.causality, self.variability(), self.initial)
     }
 
-    /// Whether `fmi2Set*` may set this variable in the Instantiated state (FMI 2.0 CS
-    /// state table, note 1: variability != constant and initial exact or approx; inputs too).
-    pub fn settable_instantiated(&self) -> bool {
-        self.variability() != Variability::Constant
-            && (self.causality == Causality::Input
-                || matches!(self.initial(), Some(Initial::Exact | Initial::Approx)))
+    /// Whether the declaration is one FMI 2.0 allows ([`rules::check_variable`]): the
+    /// causality × variability combination, a declared `initial`, continuous only for Reals.
+    pub fn check(&self) -> Result<(), fmi_standard::fmi2::Violation> {
+        rules::check_variable(
+            self.ty.scalar_type(),
+            self.causality,
+            self.variability(),
+            self.initial,
+        )
     }
 
-    /// Whether it may be set in Initialization Mode (note 2: initial exact, or an input).
-    pub fn settable_initialization(&self) -> bool {
-        self.variability() != Variability::Constant
-            && (self.causality == Causality::Input || self.initial() == Some(Initial::Exact))
-    }
-
-    /// Whether it may be set between steps (note 3: inputs and tunable parameters).
-    pub fn settable_step(&self) -> bool {
-        self.causality == Causality::Input
-            || (self.causality == Causality::Parameter
-                && self.variability() == Variability::Tunable)
+    /// Whether `fmi2Set*` may set this variable in `phase`: FMI 2.0's rule
+    /// ([`rules::may_set`], the CS state table), and inputs also before initialization
+    /// (FMI 2.0 leaves them out there, FMI 3.0 allows them; importers such as fmpy set
+    /// input start values then).
+    pub fn settable(&self, phase: Phase) -> bool {
+        let variability = self.variability();
+        rules::may_set(phase, self.causality, variability, self.initial())
+            || (phase == Phase::Instantiated
+                && self.causality == Causality::Input
+                && variability != Variability::Constant)
     }
 
     /// FMI 2.0 value reference: the position in the declaration, from 1.

@@ -2,7 +2,8 @@
 
 use crate::logger::LOG_CATEGORIES;
 use crate::model::Model;
-use crate::variables::{Causality, EnumType, Initial, StartValue, VarType, Variability};
+use crate::variables::{Causality, EnumType, StartValue, VarType};
+use fmi_standard::fmi2::rules::{self, StartRule};
 use std::fmt::Write;
 
 /// SI decomposition of the units the models use: (name, [kg, m, s, A, K, mol, cd, rad], factor).
@@ -57,35 +58,6 @@ pub fn escape(s: &str) -> String {
 /// Shortest decimal that round-trips (Rust's `{}` for f64 does exactly that).
 fn real(v: f64) -> String {
     format!("{v}")
-}
-
-fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial_name(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
 }
 
 fn unit_definition(name: &str) -> String {
@@ -196,6 +168,9 @@ fn body<M: Model>(guid: &str) -> String {
 
     x.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
+        if let Err(e) = v.check() {
+            panic!("{}: variable \"{}\": {e}", M::MODEL_IDENTIFIER, v.name);
+        }
         let vr = i + 1;
         let _ = writeln!(x, "    <!-- {vr} -->");
         let _ = write!(
@@ -209,11 +184,11 @@ fn body<M: Model>(guid: &str) -> String {
         let _ = write!(
             x,
             " causality=\"{}\" variability=\"{}\"",
-            causality_name(v.causality),
-            variability_name(v.variability())
+            v.causality,
+            v.variability()
         );
         if let Some(init) = v.initial() {
-            let _ = write!(x, " initial=\"{}\"", initial_name(init));
+            let _ = write!(x, " initial=\"{init}\"");
         }
         x.push_str(">\n");
         let mut attrs = String::new();
@@ -234,8 +209,8 @@ fn body<M: Model>(guid: &str) -> String {
                 let _ = write!(attrs, " {key}=\"{shown}\"");
             }
         }
-        // Start values go where FMI 2.0 allows them: not on initial="calculated".
-        if v.initial() != Some(Initial::Calculated) {
+        // Start values go where FMI 2.0 allows them: initial exact or approx, and inputs.
+        if rules::start_rule(v.causality, v.initial()) == StartRule::Required {
             match v.start {
                 Some(StartValue::Real(s)) => {
                     let _ = write!(attrs, " start=\"{}\"", real(s));
@@ -252,17 +227,14 @@ fn body<M: Model>(guid: &str) -> String {
                 None => {}
             }
         }
-        let tag = match v.ty {
-            VarType::Enumeration(_) => "Enumeration",
-            other => other.fmi_name(),
-        };
+        let tag = v.ty.scalar_type();
         let _ = writeln!(x, "      <{tag}{attrs}/>\n    </ScalarVariable>");
     }
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
     let outputs: Vec<usize> = (0..vars.len())
-        .filter(|&i| vars[i].causality == Causality::Output)
+        .filter(|&i| rules::is_output_unknown(vars[i].causality))
         .collect();
     if !outputs.is_empty() {
         x.push_str("    <Outputs>\n");
@@ -292,12 +264,7 @@ fn body<M: Model>(guid: &str) -> String {
         x.push_str("    </Outputs>\n");
     }
     let initial_unknowns: Vec<usize> = (0..vars.len())
-        .filter(|&i| {
-            let v = &vars[i];
-            v.causality == Causality::CalculatedParameter
-                || (v.causality == Causality::Output
-                    && matches!(v.initial(), Some(Initial::Approx | Initial::Calculated)))
-        })
+        .filter(|&i| rules::is_initial_unknown(vars[i].causality, vars[i].initial(), false))
         .collect();
     if !initial_unknowns.is_empty() {
         // No `dependencies`: each may depend on every parameter and input (FMI 2.0 default).
