@@ -12,6 +12,8 @@ use cosim::archive::extract_zip;
 use cosim::observer::CsvRecorder;
 use cosim::ssp::SspPackage;
 use cosim::system::System;
+use fmi_standard::fmi2::ffi::*;
+use fmi_standard::fmi2::Status;
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
 use std::io::Write;
@@ -21,27 +23,19 @@ use std::time::Instant;
 const REPEAT: usize = 5;
 const H: f64 = 1e-4;
 
-type Component = *mut c_void;
-
-#[repr(C)]
-struct Callbacks {
-    logger: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
-    allocate: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    free: unsafe extern "C" fn(*mut c_void),
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    env: *mut c_void,
-}
-
-unsafe extern "C" fn quiet_logger(
-    _: *mut c_void,
-    _: *const c_char,
-    _: c_int,
-    _: *const c_char,
-    _: *const c_char,
-) {
-}
+type Component = fmi2Component;
+const OK: fmi2Status = Status::Ok as fmi2Status;
 
 extern "C" {
+    /// cosim's C logger (logger_shim.c); with a NULL environment it prints nothing.
+    fn cosim_fmi2_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
     fn calloc(n: usize, size: usize) -> *mut c_void;
     fn free(p: *mut c_void);
 }
@@ -50,23 +44,15 @@ extern "C" {
 struct Raw {
     _lib: Library,
     _dir: tempfile::TempDir,
-    instantiate: unsafe extern "C" fn(
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const Callbacks,
-        c_int,
-        c_int,
-    ) -> Component,
-    setup: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
-    enter: unsafe extern "C" fn(Component) -> c_int,
-    exit: unsafe extern "C" fn(Component) -> c_int,
-    set_real: unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> c_int,
-    get_real: unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> c_int,
-    set_integer: unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> c_int,
-    do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
-    free_instance: unsafe extern "C" fn(Component),
+    instantiate: fmi2InstantiateTYPE,
+    setup: fmi2SetupExperimentTYPE,
+    enter: fmi2EnterInitializationModeTYPE,
+    exit: fmi2ExitInitializationModeTYPE,
+    set_real: fmi2SetRealTYPE,
+    get_real: fmi2GetRealTYPE,
+    set_integer: fmi2SetIntegerTYPE,
+    do_step: fmi2DoStepTYPE,
+    free_instance: fmi2FreeInstanceTYPE,
     guid: CString,
     md: cosim::model_description::ModelDescription,
 }
@@ -113,12 +99,12 @@ impl Raw {
     }
 
     /// Instantiate and set up the experiment as cosim does (start 0, stop time defined).
-    fn new_instance(&self, cb: &Callbacks, stop: f64) -> Component {
+    fn new_instance(&self, cb: &fmi2CallbackFunctions, stop: f64) -> Component {
         let name = CString::new("bench").unwrap();
         let c = unsafe {
             (self.instantiate)(
                 name.as_ptr(),
-                1,
+                fmi2CoSimulation,
                 self.guid.as_ptr(),
                 std::ptr::null(),
                 cb,
@@ -127,18 +113,18 @@ impl Raw {
             )
         };
         assert!(!c.is_null());
-        unsafe { assert_eq!((self.setup)(c, 0, 0.0, 0.0, 1, stop), 0) };
+        unsafe { assert_eq!((self.setup)(c, fmi2False, 0.0, 0.0, fmi2True, stop), OK) };
         c
     }
 }
 
-fn callbacks() -> Callbacks {
-    Callbacks {
-        logger: quiet_logger,
-        allocate: calloc,
-        free,
-        step_finished: None,
-        env: std::ptr::null_mut(),
+fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: Some(cosim_fmi2_logger),
+        allocateMemory: Some(calloc),
+        freeMemory: Some(free),
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
     }
 }
 
@@ -149,11 +135,11 @@ fn hand_loop(road: &Raw, car: &Raw, steps: usize, record: Option<&Path>) -> f64 
     let stop = steps as f64 * H;
     let (r, c) = (road.new_instance(&cb, stop), car.new_instance(&cb, stop));
     let set = |raw: &Raw, inst, name: &str, v: f64| unsafe {
-        assert_eq!((raw.set_real)(inst, &raw.vr(name), 1, &v), 0)
+        assert_eq!((raw.set_real)(inst, &raw.vr(name), 1, &v), OK)
     };
     set(road, r, "amplitude", 0.05);
     set(road, r, "startTime", 0.5);
-    unsafe { assert_eq!((road.set_integer)(r, &road.vr("nperiod"), 1, &1), 0) };
+    unsafe { assert_eq!((road.set_integer)(r, &road.vr("nperiod"), 1, &1), OK) };
     let (y, zr) = (road.vr("y"), car.vr("zr"));
     let (road_out, car_out) = (road.outputs(), car.outputs());
     let mut rv = vec![0.0; road_out.len()];
@@ -164,21 +150,21 @@ fn hand_loop(road: &Raw, car: &Raw, steps: usize, record: Option<&Path>) -> f64 
     let mut line = Vec::with_capacity(256);
     let started = Instant::now();
     unsafe {
-        assert_eq!((road.enter)(r), 0);
-        assert_eq!((car.enter)(c), 0);
+        assert_eq!((road.enter)(r), OK);
+        assert_eq!((car.enter)(c), OK);
         let mut v = 0.0;
         (road.get_real)(r, &y, 1, &mut v);
         (car.set_real)(c, &zr, 1, &v);
-        assert_eq!((road.exit)(r), 0);
-        assert_eq!((car.exit)(c), 0);
+        assert_eq!((road.exit)(r), OK);
+        assert_eq!((car.exit)(c), OK);
         for k in 0..steps {
             let t = k as f64 * H;
-            if (road.do_step)(r, t, H, 1) != 0 {
+            if (road.do_step)(r, t, H, fmi2True) != OK {
                 panic!("road step failed");
             }
             (road.get_real)(r, &y, 1, &mut v);
             (car.set_real)(c, &zr, 1, &v);
-            if (car.do_step)(c, t, H, 1) != 0 {
+            if (car.do_step)(c, t, H, fmi2True) != OK {
                 panic!("car step failed");
             }
             if let Some(w) = out.as_mut() {
@@ -216,7 +202,7 @@ fn hand_loop_trivial(road: &Raw, steps: usize) -> f64 {
         (road.enter)(r);
         (road.exit)(r);
         for k in 0..steps {
-            if (road.do_step)(r, k as f64 * H, H, 1) != 0 {
+            if (road.do_step)(r, k as f64 * H, H, fmi2True) != OK {
                 panic!("step failed");
             }
         }

@@ -4,6 +4,10 @@
 
 use crate::error::{Error, Result};
 use crate::model_description::ModelDescription;
+use fmi_standard::fmi2::ffi::{
+    fmi2CallbackFunctions, fmi2CoSimulation, fmi2LastSuccessfulTime, fmi2Status, fmi2Terminated,
+};
+use fmi_standard::fmi2::Status;
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::io::Read;
@@ -12,16 +16,6 @@ use std::sync::{Arc, Mutex};
 
 type Component = *mut c_void;
 type Vr = c_uint;
-
-#[repr(C)]
-struct CallbackFunctions {
-    logger:
-        unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...),
-    allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    free_memory: unsafe extern "C" fn(*mut c_void),
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    component_environment: *mut c_void,
-}
 
 extern "C" {
     fn cosim_fmi2_logger(
@@ -36,23 +30,8 @@ extern "C" {
     fn free(p: *mut c_void);
 }
 
-const OK: c_int = 0;
-const WARNING: c_int = 1;
-const DISCARD: c_int = 2;
-const ERROR: c_int = 3;
-const FATAL: c_int = 4;
-
-fn status_name(s: c_int) -> &'static str {
-    match s {
-        OK => "fmi2OK",
-        WARNING => "fmi2Warning",
-        DISCARD => "fmi2Discard",
-        ERROR => "fmi2Error",
-        FATAL => "fmi2Fatal",
-        5 => "fmi2Pending",
-        _ => "an unknown status",
-    }
-}
+/// fmi2OK as the functions return it (compared raw on the hot path).
+const OK: fmi2Status = Status::Ok as fmi2Status;
 
 macro_rules! fmi2_api {
     ($($field:ident : $sym:literal : fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
@@ -82,7 +61,7 @@ macro_rules! fmi2_api {
 
 fmi2_api! {
     get_version: b"fmi2GetVersion\0": fn() -> *const c_char;
-    instantiate: b"fmi2Instantiate\0": fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component;
+    instantiate: b"fmi2Instantiate\0": fn(*const c_char, c_int, *const c_char, *const c_char, *const fmi2CallbackFunctions, c_int, c_int) -> Component;
     free_instance: b"fmi2FreeInstance\0": fn(Component);
     setup_experiment: b"fmi2SetupExperiment\0": fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
     enter_initialization_mode: b"fmi2EnterInitializationMode\0": fn(Component) -> c_int;
@@ -329,12 +308,12 @@ impl Fmu {
             sink,
             held: Mutex::new(Vec::new()),
         });
-        let callbacks = Box::new(CallbackFunctions {
-            logger: cosim_fmi2_logger,
-            allocate_memory: calloc,
-            free_memory: free,
-            step_finished: None,
-            component_environment: &*env as *const LogEnv as *mut c_void,
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(cosim_fmi2_logger),
+            allocateMemory: Some(calloc),
+            freeMemory: Some(free),
+            stepFinished: None,
+            componentEnvironment: &*env as *const LogEnv as *mut c_void,
         });
         let c_name = CString::new(name)
             .map_err(|_| Error::invalid(format!("instance name {name:?} contains NUL")))?;
@@ -345,7 +324,7 @@ impl Fmu {
         let c = unsafe {
             (api.f.instantiate)(
                 c_name.as_ptr(),
-                1, // fmi2CoSimulation
+                fmi2CoSimulation,
                 guid.as_ptr(),
                 uri.as_ptr(),
                 &*callbacks,
@@ -405,13 +384,16 @@ unsafe extern "C" fn sink(
         let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
         let (instance, category, message) = (text(instance), text(category), text(message));
         let message = message.replace(['\n', '\r'], " ");
-        if status >= ERROR {
+        if status >= Status::Error.raw() {
             env.held
                 .lock()
                 .unwrap_or_else(|e| e.into_inner())
                 .push(message);
         } else {
-            eprintln!("[{instance}] {} {category}: {message}", status_name(status));
+            eprintln!(
+                "[{instance}] {} {category}: {message}",
+                Status::name_of_raw(status)
+            );
         }
     });
 }
@@ -430,7 +412,7 @@ pub struct Instance {
     c: Component,
     pub name: String,
     env: Box<LogEnv>,
-    _callbacks: Box<CallbackFunctions>,
+    _callbacks: Box<fmi2CallbackFunctions>,
 }
 
 // An instance is used by one thread at a time; FMI 2.0 allows moving it between threads.
@@ -451,18 +433,19 @@ impl Instance {
     #[cold]
     #[inline(never)]
     fn check_other(&self, call: &'static str, status: c_int) -> Result<c_int> {
-        if status == FATAL {
+        let known = Status::from_raw(status);
+        if known == Some(Status::Fatal) {
             self.api
                 .fatal
                 .store(true, std::sync::atomic::Ordering::Relaxed);
         }
-        match status {
-            WARNING => Ok(status),
-            DISCARD if call == "fmi2DoStep" => Ok(status),
+        match known {
+            Some(Status::Warning) => Ok(status),
+            Some(Status::Discard) if call == "fmi2DoStep" => Ok(status),
             _ => Err(Error::Fmu(format!(
                 "{}: {call} returned {}{}",
                 self.name,
-                status_name(status),
+                Status::name_of_raw(status),
                 self.env.take_held()
             ))),
         }
@@ -591,7 +574,7 @@ impl Instance {
     #[cold]
     #[inline(never)]
     pub fn step_outcome(&mut self, status: c_int, t: f64, h: f64) -> Result<StepResult> {
-        if self.check("fmi2DoStep", status)? != DISCARD {
+        if self.check("fmi2DoStep", status)? != Status::Discard.raw() {
             return Ok(StepResult::Completed);
         }
         self.ended(t, h)
@@ -602,15 +585,14 @@ impl Instance {
         let mut end = t;
         if let Some(f) = self.api.opt.get_real_status {
             let mut last = t;
-            // 2 = fmi2LastSuccessfulTime
-            if unsafe { f(self.c, 2, &mut last) } == OK && last.is_finite() {
+            if unsafe { f(self.c, fmi2LastSuccessfulTime, &mut last) } == OK && last.is_finite() {
                 end = last;
             }
         }
         if let Some(f) = self.api.opt.get_boolean_status {
             let mut terminated: c_int = 0;
-            // 3 = fmi2Terminated; a Discard without it means the step could not be completed.
-            if unsafe { f(self.c, 3, &mut terminated) } == OK && terminated == 0 {
+            // A Discard without fmi2Terminated means the step could not be completed.
+            if unsafe { f(self.c, fmi2Terminated, &mut terminated) } == OK && terminated == 0 {
                 return Err(Error::Fmu(format!(
                     "{}: fmi2DoStep returned fmi2Discard at t = {t} (step size {h} refused){}",
                     self.name,
