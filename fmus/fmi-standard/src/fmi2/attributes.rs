@@ -106,6 +106,12 @@ macro_rules! as_str {
             pub fn as_str(self) -> &'static str {
                 self.into()
             }
+
+            /// Every spelling, in the schema's order (for "is not one of ..." messages),
+            /// without the caller importing strum's `VariantNames`.
+            pub fn spellings() -> &'static [&'static str] {
+                <Self as VariantNames>::VARIANTS
+            }
         }
     )*};
 }
@@ -161,6 +167,11 @@ mod tests {
             "calculatedParameter"
         );
         assert_eq!(ScalarType::Enumeration.as_str(), "Enumeration");
+        assert_eq!(Initial::spellings(), ["exact", "approx", "calculated"]);
+        assert_eq!(
+            Causality::spellings().join(", "),
+            "parameter, calculatedParameter, input, output, local, independent"
+        );
     }
 
     #[test]
