@@ -18,6 +18,7 @@
 //! }
 //! ```
 
+use fmi_standard::fmi2::{Causality, Initial, Variability};
 use proc_macro::TokenStream;
 use proc_macro2::TokenStream as Tokens;
 use quote::{format_ident, quote};
@@ -47,9 +48,9 @@ struct Var {
     kind: Kind,
     name: String,
     description: String,
-    causality: Option<String>,
-    variability: Option<String>,
-    initial: Option<String>,
+    causality: Option<Causality>,
+    variability: Option<Variability>,
+    initial: Option<Initial>,
     unit: Option<String>,
     display_unit: Option<String>,
     min: Option<Expr>,
@@ -59,21 +60,32 @@ struct Var {
     depends_on: Option<(Vec<String>, proc_macro2::Span)>,
 }
 
-const CAUSALITIES: &[(&str, &str)] = &[
-    ("parameter", "Parameter"),
-    ("calculated_parameter", "CalculatedParameter"),
-    ("input", "Input"),
-    ("output", "Output"),
-    ("local", "Local"),
-    ("independent", "Independent"),
-];
-const VARIABILITIES: &[(&str, &str)] = &[
-    ("constant", "Constant"),
-    ("fixed", "Fixed"),
-    ("tunable", "Tunable"),
-    ("discrete", "Discrete"),
-    ("continuous", "Continuous"),
-];
+/// The causality a key of `#[fmi(...)]` names: its modelDescription spelling in snake_case
+/// (`parameter`, `calculated_parameter`, ...).
+fn causality_key(key: &str) -> Option<Causality> {
+    Causality::spellings()
+        .iter()
+        .find(|s| snake_case(s) == key)
+        .and_then(|s| s.parse().ok())
+}
+
+/// The Rust identifier of an attribute's variant (its Debug name), for the generated code.
+fn variant(value: impl std::fmt::Debug) -> proc_macro2::Ident {
+    format_ident!("{}", format!("{value:?}"))
+}
+
+fn snake_case(camel: &str) -> String {
+    let mut out = String::with_capacity(camel.len() + 4);
+    for c in camel.chars() {
+        if c.is_ascii_uppercase() {
+            out.push('_');
+            out.push(c.to_ascii_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
 
 fn kind_of(ty: &Type) -> Kind {
     if let Type::Path(p) = ty {
@@ -137,18 +149,18 @@ fn parse_var(field: &syn::Field) -> syn::Result<Option<Var>> {
             .get_ident()
             .map(|i| i.to_string())
             .unwrap_or_default();
-        if let Some((_, c)) = CAUSALITIES.iter().find(|(k, _)| *k == key) {
+        if let Some(c) = causality_key(&key) {
             if v.causality.is_some() {
                 return Err(meta.error("causality given twice"));
             }
-            v.causality = Some(c.to_string());
+            v.causality = Some(c);
             return Ok(());
         }
-        if let Some((_, c)) = VARIABILITIES.iter().find(|(k, _)| *k == key) {
+        if let Ok(x) = key.parse::<Variability>() {
             if v.variability.is_some() {
                 return Err(meta.error("variability given twice"));
             }
-            v.variability = Some(c.to_string());
+            v.variability = Some(x);
             return Ok(());
         }
         let string = |meta: &syn::meta::ParseNestedMeta| -> syn::Result<String> {
@@ -160,14 +172,10 @@ fn parse_var(field: &syn::Field) -> syn::Result<Option<Var>> {
             "unit" => v.unit = Some(string(&meta)?),
             "display_unit" => v.display_unit = Some(string(&meta)?),
             "initial" => {
-                let s = string(&meta)?;
-                let variant = match s.as_str() {
-                    "exact" => "Exact",
-                    "approx" => "Approx",
-                    "calculated" => "Calculated",
-                    _ => return Err(meta.error("initial must be exact, approx or calculated")),
+                let Ok(initial) = string(&meta)?.parse::<Initial>() else {
+                    return Err(meta.error("initial must be exact, approx or calculated"));
                 };
-                v.initial = Some(variant.to_string());
+                v.initial = Some(initial);
             }
             "min" => v.min = Some(meta.value()?.parse()?),
             "max" => v.max = Some(meta.value()?.parse()?),
@@ -258,17 +266,18 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     let infos = vars.iter().map(|v| {
         let name = &v.name;
         let description = &v.description;
-        let causality = format_ident!("{}", v.causality.as_deref().unwrap());
+        // The variants' Debug names are their Rust identifiers.
+        let causality = variant(v.causality.unwrap());
         let variability = match &v.variability {
             Some(x) => {
-                let x = format_ident!("{}", x);
+                let x = variant(x);
                 quote!(::core::option::Option::Some(#krate::Variability::#x))
             }
             None => quote!(::core::option::Option::None),
         };
         let initial = match &v.initial {
             Some(x) => {
-                let x = format_ident!("{}", x);
+                let x = variant(x);
                 quote!(::core::option::Option::Some(#krate::Initial::#x))
             }
             None => quote!(::core::option::Option::None),
@@ -430,4 +439,28 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             }
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn attribute_keys_are_the_spellings_in_snake_case() {
+        let keys = [
+            ("parameter", Causality::Parameter),
+            ("calculated_parameter", Causality::CalculatedParameter),
+            ("input", Causality::Input),
+            ("output", Causality::Output),
+            ("local", Causality::Local),
+            ("independent", Causality::Independent),
+        ];
+        for (key, c) in keys {
+            assert_eq!(causality_key(key), Some(c));
+            assert_eq!(variant(c).to_string(), format!("{c:?}"));
+        }
+        assert_eq!(causality_key("calculatedParameter"), None);
+        assert_eq!(causality_key("fixed"), None);
+        assert_eq!("tunable".parse::<Variability>(), Ok(Variability::Tunable));
+    }
 }
