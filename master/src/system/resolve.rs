@@ -13,6 +13,9 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
+/// How messages name the system structure description.
+const FILE: &str = "SystemStructure.ssd";
+
 impl System {
     /// Apply a parameter set whose names are `prefix` + variable (component bindings) or
     /// `component.variable` (system bindings, `inst` = None).
@@ -91,11 +94,10 @@ impl System {
     }
 
     /// Resolve an opened SSP: open its FMUs (loading their binaries when `load`), check every
-    /// connection and binding.
+    /// connection and binding. In phases: components, connector declarations, connections,
+    /// parameter bindings.
     pub fn from_ssp(pkg: &SspPackage, load: bool) -> Result<System> {
         let st = &pkg.structure;
-        let file = "SystemStructure.ssd";
-        let mut loaded: HashMap<PathBuf, usize> = HashMap::new();
         let mut sys = System {
             name: st.system.name.clone(),
             fmus: Vec::new(),
@@ -106,8 +108,19 @@ impl System {
             default_experiment: st.default_experiment,
             results: st.results.clone(),
         };
+        sys.add_components(pkg, load)?;
+        let connector_units = sys.check_connectors(st)?;
+        sys.add_connections(st, &connector_units)?;
+        sys.apply_bindings(st)?;
+        Ok(sys)
+    }
+
+    /// The components, each FMU file opened once.
+    fn add_components(&mut self, pkg: &SspPackage, load: bool) -> Result<()> {
+        let (st, file) = (&pkg.structure, FILE);
+        let mut loaded: HashMap<PathBuf, usize> = HashMap::new();
         for c in &st.system.components {
-            if sys.instance_index(&c.name).is_some() {
+            if self.instance_index(&c.name).is_some() {
                 return Err(Error::invalid(format!(
                     "{file}:{}: two components are named \"{}\"",
                     c.line, c.name
@@ -138,9 +151,9 @@ impl System {
                         }
                         other => other,
                     })?;
-                    sys.fmus.push(Arc::new(f));
-                    loaded.insert(key, sys.fmus.len() - 1);
-                    sys.fmus.len() - 1
+                    self.fmus.push(Arc::new(f));
+                    loaded.insert(key, self.fmus.len() - 1);
+                    self.fmus.len() - 1
                 }
             };
             if c.implementation.as_deref() == Some("ModelExchange") {
@@ -149,20 +162,29 @@ impl System {
                     c.line, c.name
                 )));
             }
-            sys.instances.push(InstanceDecl {
+            self.instances.push(InstanceDecl {
                 name: c.name.clone(),
                 source: c.source.clone(),
                 fmu,
             });
         }
 
-        // Connector declarations must name real variables of the right kind and type.
+        Ok(())
+    }
+
+    /// Connector declarations must name real variables of the right type; returns the
+    /// connectors' declared units by (instance, variable name).
+    fn check_connectors(
+        &self,
+        st: &ssp::SystemStructure,
+    ) -> Result<HashMap<(usize, String), String>> {
+        let file = FILE;
         let mut connector_unit: HashMap<(usize, String), String> = HashMap::new();
         for (i, c) in st.system.components.iter().enumerate() {
             for con in &c.connectors {
                 let ctx = format!("{file}:{}: connector \"{}.{}\"", con.line, c.name, con.name);
-                let e = sys.endpoint(&c.name, &con.name, &ctx)?;
-                let v = sys.variable(e);
+                let e = self.endpoint(&c.name, &con.name, &ctx)?;
+                let v = self.variable(e);
                 if let Some(ty) = &con.ty {
                     let matches = matches!(
                         (ty, v.ty),
@@ -186,6 +208,16 @@ impl System {
             }
         }
 
+        Ok(connector_unit)
+    }
+
+    /// The connections: causality, types, transformations and unit conversion.
+    fn add_connections(
+        &mut self,
+        st: &ssp::SystemStructure,
+        connector_unit: &HashMap<(usize, String), String>,
+    ) -> Result<()> {
+        let file = FILE;
         // Connections through the system's own connectors are followed to their source.
         let mut via_system: HashMap<&str, (&str, &str)> = HashMap::new();
         for c in &st.system.connections {
@@ -221,9 +253,9 @@ impl System {
                     }
                 },
             };
-            let from = sys.endpoint(start_el, start_con, &ctx)?;
-            let to = sys.endpoint(end_el, &c.end_connector, &ctx)?;
-            let (fv, tv) = (sys.variable(from), sys.variable(to));
+            let from = self.endpoint(start_el, start_con, &ctx)?;
+            let to = self.endpoint(end_el, &c.end_connector, &ctx)?;
+            let (fv, tv) = (self.variable(from), self.variable(to));
             if !matches!(
                 fv.causality,
                 Causality::Output
@@ -233,31 +265,31 @@ impl System {
             ) {
                 return Err(Error::invalid(format!(
                     "{ctx}: the start {} is {}, not an output",
-                    sys.qualified(from),
+                    self.qualified(from),
                     with_article(fv.causality)
                 )));
             }
             if tv.causality != Causality::Input {
                 return Err(Error::invalid(format!(
                     "{ctx}: the end {} is {}, not an input",
-                    sys.qualified(to),
+                    self.qualified(to),
                     with_article(tv.causality)
                 )));
             }
             if fv.ty != tv.ty {
                 return Err(Error::invalid(format!(
                     "{ctx}: types differ: {} is {}, {} is {}",
-                    sys.qualified(from),
+                    self.qualified(from),
                     fv.ty,
-                    sys.qualified(to),
+                    self.qualified(to),
                     tv.ty
                 )));
             }
-            if let Some(prev) = sys.links.iter().find(|l| l.to == to) {
+            if let Some(prev) = self.links.iter().find(|l| l.to == to) {
                 return Err(Error::invalid(format!(
                     "{ctx}: {} is already driven by {}",
-                    sys.qualified(to),
-                    sys.qualified(prev.from)
+                    self.qualified(to),
+                    self.qualified(prev.from)
                 )));
             }
             let (mut factor, mut offset) = (1.0, 0.0);
@@ -283,20 +315,20 @@ impl System {
             if fv.ty == VarType::Real && !c.suppress_unit_conversion {
                 let unit_of = |e: Endpoint| -> Option<String> {
                     connector_unit
-                        .get(&(e.inst, sys.variable(e).name.clone()))
+                        .get(&(e.inst, self.variable(e).name.clone()))
                         .cloned()
-                        .or_else(|| sys.variable(e).unit.clone())
+                        .or_else(|| self.variable(e).unit.clone())
                 };
                 if let (Some(fu), Some(tu)) = (unit_of(from), unit_of(to)) {
-                    let fb = base_of(sys.md(from.inst), &st.units, &fu);
-                    let tb = base_of(sys.md(to.inst), &st.units, &tu);
+                    let fb = base_of(self.md(from.inst), &st.units, &fu);
+                    let tb = base_of(self.md(to.inst), &st.units, &tu);
                     let (uf, uo) = unit_conversion((&fu, fb), (&tu, tb), &ctx)?;
                     // transformation first (in the start connector's unit), then the unit change
                     offset = uf * offset + uo;
                     factor *= uf;
                 }
             }
-            sys.links.push(Link {
+            self.links.push(Link {
                 from,
                 to,
                 ty: fv.ty,
@@ -305,13 +337,19 @@ impl System {
             });
         }
 
+        Ok(())
+    }
+
+    /// Parameter bindings: each component's, then the system's.
+    fn apply_bindings(&mut self, st: &ssp::SystemStructure) -> Result<()> {
+        let file = FILE;
         // Parameter bindings: each component's, then the system's, which take precedence
         // (SSP 1.0: bindings higher in the hierarchy win); within a level, later ones win.
         for (i, c) in st.system.components.iter().enumerate() {
             for b in &c.parameter_bindings {
                 if let Some(set) = &b.values {
                     let units = st.units.clone();
-                    sys.bind(
+                    self.bind(
                         Some(i),
                         set,
                         b.prefix.as_deref().unwrap_or(""),
@@ -324,7 +362,7 @@ impl System {
         for b in &st.system.parameter_bindings {
             if let Some(set) = &b.values {
                 let units = st.units.clone();
-                sys.bind(
+                self.bind(
                     None,
                     set,
                     b.prefix.as_deref().unwrap_or(""),
@@ -333,6 +371,6 @@ impl System {
                 )?;
             }
         }
-        Ok(sys)
+        Ok(())
     }
 }
