@@ -165,6 +165,15 @@ impl Run {
             Algorithm::GaussSeidel => {
                 for k in 0..self.order.len() {
                     let i = self.order[k];
+                    if self.ports[i].real_only {
+                        let r =
+                            ports::step_real(&mut self.ports, i, self.instances[i].as_mut(), t, h)
+                                .map_err(|e| *e)?;
+                        if let StepResult::Terminated(at) = r {
+                            self.ended.get_or_insert((i, at));
+                        }
+                        continue;
+                    }
                     if self.ports[i].has_inputs {
                         self.write_inputs(i)?;
                     }
@@ -196,7 +205,7 @@ impl Run {
     /// One step of instance `i`.
     #[inline(always)]
     fn advance(&mut self, i: usize, t: f64, h: f64) -> Result<()> {
-        if let StepResult::Terminated(at) = self.instances[i].do_step(t, h)? {
+        if let StepResult::Terminated(at) = self.instances[i].do_step(t, h).map_err(|e| *e)? {
             self.ended.get_or_insert((i, at));
         }
         Ok(())

@@ -3,7 +3,7 @@
 
 use crate::error::Result;
 use crate::fmi::model_description::VarType;
-use crate::fmi::Instance;
+use crate::fmi::{Instance, StepOutcome};
 use crate::system::System;
 use crate::values::{BooleanKind, IntegerKind, RealKind, StringKind, ValueKind};
 
@@ -109,6 +109,9 @@ pub(super) struct InstancePorts {
     /// Whether there is anything to set / read at all (skipped otherwise).
     pub has_inputs: bool,
     pub has_outputs: bool,
+    /// Whether only Reals cross this instance's connections (one call per step:
+    /// [`step_real`]).
+    pub real_only: bool,
 }
 
 impl InstancePorts {
@@ -169,6 +172,12 @@ pub(super) fn build(sys: &System) -> Vec<InstancePorts> {
             && p.integer.in_vr.is_empty()
             && p.boolean.in_vr.is_empty()
             && p.string.in_vr.is_empty());
+        p.real_only = p.integer.in_vr.is_empty()
+            && p.integer.out_vr.is_empty()
+            && p.boolean.in_vr.is_empty()
+            && p.boolean.out_vr.is_empty()
+            && p.string.in_vr.is_empty()
+            && p.string.out_vr.is_empty();
         p.has_outputs = !(p.real.out_vr.is_empty()
             && p.integer.out_vr.is_empty()
             && p.boolean.out_vr.is_empty()
@@ -177,19 +186,31 @@ pub(super) fn build(sys: &System) -> Vec<InstancePorts> {
     ports
 }
 
-/// Gather instance `i`'s inputs of one kind from the cached outputs of their sources and set
-/// them (a self-connection reads this instance's own cached outputs).
-#[inline]
-fn write_kind<K: Transfer>(
+/// Instance `i`'s Gauss-Seidel step when only Reals cross its connections: inputs gathered
+/// from the cached outputs of their sources, then one call that sets them, steps and reads
+/// the outputs.
+#[inline(always)]
+pub(super) fn step_real(
     ports: &mut [InstancePorts],
     i: usize,
     inst: &mut dyn Instance,
-) -> Result<()> {
+    t: f64,
+    h: f64,
+) -> StepOutcome {
+    gather::<RealKind>(ports, i);
+    let p = &mut ports[i].real;
+    inst.step_real(&p.in_vr, &p.input, t, h, &p.out_vr, &mut p.out)
+}
+
+/// Gather instance `i`'s inputs of one kind from the cached outputs of their sources (a
+/// self-connection reads this instance's own cached outputs); false when it has none.
+#[inline(always)]
+fn gather<K: Transfer>(ports: &mut [InstancePorts], i: usize) -> bool {
     let (before, rest) = ports.split_at_mut(i);
     let (p, after) = rest.split_first_mut().expect("instance index");
     let own = K::table_mut(p);
     if own.in_vr.is_empty() {
-        return Ok(());
+        return false;
     }
     for k in 0..own.in_src.len() {
         let s = own.in_src[k];
@@ -202,7 +223,21 @@ fn write_kind<K: Transfer>(
         };
         own.input[k] = v;
     }
-    K::set(inst, &own.in_vr, &own.input)
+    true
+}
+
+/// Gather instance `i`'s inputs of one kind and set them.
+#[inline]
+fn write_kind<K: Transfer>(
+    ports: &mut [InstancePorts],
+    i: usize,
+    inst: &mut dyn Instance,
+) -> Result<()> {
+    if gather::<K>(ports, i) {
+        let own = K::table(&ports[i]);
+        K::set(inst, &own.in_vr, &own.input)?;
+    }
+    Ok(())
 }
 
 /// Set instance `i`'s inputs from the cached outputs of their sources.

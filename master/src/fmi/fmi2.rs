@@ -4,7 +4,7 @@
 //! pointers.
 
 use crate::error::{Error, Result};
-use crate::fmi::instance::{Instance, StepResult};
+use crate::fmi::instance::{Instance, StepOutcome, StepResult};
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::platform;
 use fmi_standard::fmi2::ffi::{
@@ -276,10 +276,18 @@ impl Fmu {
                 get_real_status: lib.get(b"fmi2GetRealStatus\0").ok().map(|s| *s),
             }
         };
-        // SAFETY: fmi2GetVersion returns a static NUL-terminated string.
-        let version = unsafe { CStr::from_ptr((f.get_version)()) }
-            .to_string_lossy()
-            .into_owned();
+        // SAFETY: an FMI 2.0 function without arguments.
+        let version = unsafe { (f.get_version)() };
+        let version = if version.is_null() {
+            return Err(Error::invalid(format!(
+                "{label}: fmi2GetVersion returned NULL, not a version"
+            )));
+        } else {
+            // SAFETY: checked non-null; fmi2GetVersion returns a static NUL-terminated string.
+            unsafe { CStr::from_ptr(version) }
+                .to_string_lossy()
+                .into_owned()
+        };
         if !version.starts_with("2.") {
             return Err(Error::invalid(format!(
                 "{}: the binary implements FMI {version}, not 2.0",
@@ -626,13 +634,13 @@ impl Instance for Fmi2Instance {
 
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.
     #[inline]
-    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult> {
+    fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
         // SAFETY: valid instance; plain values.
         let status = unsafe { (self.api.f.do_step)(self.c, t, h, 1) };
         if status == OK {
             Ok(StepResult::Completed)
         } else {
-            self.step_outcome(status, t, h)
+            self.step_outcome(status, t, h).map_err(Box::new)
         }
     }
 }

@@ -4,7 +4,11 @@
 //! Values travel in batches of value references, one call per type and instance; the step
 //! loop makes one call through the trait object per instance and batch.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
+
+/// What a step returns: small (the error boxed), so that the step loop's fast path gets it
+/// back in registers.
+pub type StepOutcome = std::result::Result<StepResult, Box<Error>>;
 
 /// How a step ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,5 +47,29 @@ pub trait Instance: Send {
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()>;
 
     /// One communication step from `t` to `t + h`.
-    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult>;
+    fn do_step(&mut self, t: f64, h: f64) -> StepOutcome;
+
+    /// A master's whole step of an instance whose connections carry Reals only: set
+    /// `inputs` on `in_vr`, step from `t` to `t + h`, read `out_vr` into `outputs` (a part
+    /// with no value references is skipped). One call through the trait object per instance
+    /// and step; the default (monomorphized for each implementation) calls the methods above.
+    #[inline]
+    fn step_real(
+        &mut self,
+        in_vr: &[u32],
+        inputs: &[f64],
+        t: f64,
+        h: f64,
+        out_vr: &[u32],
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        if !in_vr.is_empty() {
+            self.set_real(in_vr, inputs).map_err(Box::new)?;
+        }
+        let result = self.do_step(t, h)?;
+        if !out_vr.is_empty() {
+            self.get_real(out_vr, outputs).map_err(Box::new)?;
+        }
+        Ok(result)
+    }
 }

@@ -8,4 +8,4 @@ pub mod model_description;
 pub mod platform;
 
 pub use fmi2::Fmu;
-pub use instance::{Instance, StepResult};
+pub use instance::{Instance, StepOutcome, StepResult};
