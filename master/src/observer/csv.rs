@@ -110,3 +110,62 @@ impl Observer for CsvWriter {
         self.out.flush().map_err(|e| Error::io(&self.path, e))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn col(name: &str, ty: VarType) -> Column {
+        Column {
+            name: name.into(),
+            inst: 0,
+            vr: 0,
+            ty,
+        }
+    }
+
+    #[test]
+    fn writes_header_and_rows_as_a_user_reads_them() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("sub/out.csv");
+        let columns = [
+            col("a.x", VarType::Real),
+            col("a.n", VarType::Integer),
+            col("a.on", VarType::Boolean),
+            col("a.s", VarType::String),
+            col("a,odd", VarType::Enumeration),
+        ];
+        let mut w = CsvWriter::create(&path, &columns).unwrap();
+        let texts = |s: &str| {
+            vec![
+                String::new(),
+                String::new(),
+                String::new(),
+                s.to_string(),
+                String::new(),
+            ]
+        };
+        let t = texts("plain");
+        w.observe(&Row {
+            time: 0.0,
+            numbers: &[0.1, -3.0, 1.0, f64::NAN, 2.0],
+            texts: &t,
+        })
+        .unwrap();
+        let t = texts("say \"hi\", twice");
+        w.observe(&Row {
+            time: 0.25,
+            numbers: &[f64::INFINITY, 7.0, 0.0, f64::NAN, 0.0],
+            texts: &t,
+        })
+        .unwrap();
+        w.finish().unwrap();
+        assert_eq!(w.path(), path);
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "time,a.x,a.n,a.on,a.s,\"a,odd\"\n\
+             0.0,0.1,-3,1,plain,2\n\
+             0.25,inf,7,0,\"say \"\"hi\"\", twice\",0\n"
+        );
+    }
+}
