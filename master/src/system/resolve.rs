@@ -1,184 +1,22 @@
-//! Resolve: from an SSP (or a single FMU) to instances, typed connections between variables,
-//! unit conversions and start values, checked before anything runs.
+//! Resolution of an SSP, in phases: components (FMUs opened once per file), connector
+//! declarations, connections (causality, types, transformations, units), then parameter
+//! bindings (the components', then the system's, which win).
 
+use super::units::{base_of, unit_conversion};
+use super::{Endpoint, InstanceDecl, Link, System};
 use crate::error::{Error, Result};
-use crate::fmu::Fmu;
-use crate::model_description::{
-    BaseUnit, Causality, DefaultExperiment, ModelDescription, ScalarVariable, VarType,
-};
+use crate::fmi::model_description::{Causality, VarType};
+use crate::fmi::Fmu;
 use crate::ssp::{self, ParameterSet, ParameterValue, SspPackage, Transformation};
-use crate::values::{parse_value, split_assignment, Value};
+use crate::values::{parse_value, with_article, Value};
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// A variable of an instance: indices into `System::instances` and its FMU's variables.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct Endpoint {
-    pub inst: usize,
-    pub var: usize,
-}
-
-/// A resolved connection. Real values arrive as `factor * value + offset` (the connection's
-/// LinearTransformation followed by unit conversion); other types are copied.
-#[derive(Debug, Clone)]
-pub struct Link {
-    pub from: Endpoint,
-    pub to: Endpoint,
-    pub ty: VarType,
-    pub factor: f64,
-    pub offset: f64,
-}
-
-pub struct InstanceDecl {
-    pub name: String,
-    /// Where the FMU came from, as the system names it.
-    pub source: String,
-    /// Index into `System::fmus`.
-    pub fmu: usize,
-}
-
-pub struct System {
-    pub name: String,
-    /// Each distinct FMU file, loaded once and shared by its instances.
-    pub fmus: Vec<Arc<Fmu>>,
-    pub instances: Vec<InstanceDecl>,
-    pub links: Vec<Link>,
-    /// Applied in order before initialization (later ones win).
-    pub start_values: Vec<(Endpoint, Value)>,
-    pub default_experiment: DefaultExperiment,
-    /// what a run records when the command line does not say (the SSD's results annotation)
-    pub results: ssp::ResultSettings,
-}
-
-fn base_of(md: &ModelDescription, units: &[ssp::SspUnit], name: &str) -> Option<BaseUnit> {
-    units
-        .iter()
-        .find(|u| u.name == name)
-        .map(|u| u.base_unit.clone())
-        .or_else(|| md.unit(name).and_then(|u| u.base_unit.clone()))
-}
-
-/// `(factor, offset)` taking a value in unit `from` to unit `to`.
-fn unit_conversion(
-    from: (&str, Option<BaseUnit>),
-    to: (&str, Option<BaseUnit>),
-    what: &str,
-) -> Result<(f64, f64)> {
-    if from.0 == to.0 {
-        return Ok((1.0, 0.0));
-    }
-    match (from.1, to.1) {
-        (Some(a), Some(b)) if a.exponents == b.exponents => {
-            // SI value = factor * v + offset on each side
-            Ok((a.factor / b.factor, (a.offset - b.offset) / b.factor))
-        }
-        (Some(_), Some(_)) => Err(Error::invalid(format!(
-            "{what}: units \"{}\" and \"{}\" measure different quantities",
-            from.0, to.0
-        ))),
-        _ => Err(Error::invalid(format!(
-            "{what}: cannot convert \"{}\" to \"{}\": a unit is not defined in UnitDefinitions or ssd:Units",
-            from.0, to.0
-        ))),
-    }
-}
+/// How messages name the system structure description.
+const FILE: &str = "SystemStructure.ssd";
 
 impl System {
-    pub fn md(&self, inst: usize) -> &ModelDescription {
-        &self.fmus[self.instances[inst].fmu].md
-    }
-
-    pub fn fmu(&self, inst: usize) -> &Fmu {
-        &self.fmus[self.instances[inst].fmu]
-    }
-
-    pub fn variable(&self, e: Endpoint) -> &ScalarVariable {
-        &self.md(e.inst).variables[e.var]
-    }
-
-    /// `instance.variable` as used in result columns.
-    pub fn qualified(&self, e: Endpoint) -> String {
-        format!("{}.{}", self.instances[e.inst].name, self.variable(e).name)
-    }
-
-    pub fn instance_index(&self, name: &str) -> Option<usize> {
-        self.instances.iter().position(|i| i.name == name)
-    }
-
-    /// The variable `var` of instance `inst`, or an error naming what is missing.
-    pub fn endpoint(&self, inst: &str, var: &str, context: &str) -> Result<Endpoint> {
-        let Some(i) = self.instance_index(inst) else {
-            let names: Vec<&str> = self.instances.iter().map(|i| i.name.as_str()).collect();
-            return Err(Error::invalid(format!(
-                "{context}: there is no component \"{inst}\" (components: {})",
-                names.join(", ")
-            )));
-        };
-        let md = self.md(i);
-        match md.variables.iter().position(|v| v.name == var) {
-            Some(v) => Ok(Endpoint { inst: i, var: v }),
-            None => Err(Error::invalid(format!(
-                "{context}: component \"{inst}\" ({}) has no variable \"{var}\"",
-                md.model_name
-            ))),
-        }
-    }
-
-    /// A system of one FMU (for `cosim simulate`), the instance named after the model.
-    pub fn single(fmu: Fmu) -> System {
-        let name = fmu.md.model_name.clone();
-        let de = fmu.md.default_experiment;
-        let source = fmu.path.display().to_string();
-        System {
-            name: name.clone(),
-            fmus: vec![Arc::new(fmu)],
-            instances: vec![InstanceDecl {
-                name,
-                source,
-                fmu: 0,
-            }],
-            links: Vec::new(),
-            start_values: Vec::new(),
-            default_experiment: de,
-            results: ssp::ResultSettings::default(),
-        }
-    }
-
-    /// Check that `var` may get a start value before initialization.
-    fn check_settable(&self, e: Endpoint, context: &str) -> Result<()> {
-        let v = self.variable(e);
-        use crate::model_description::{Initial, Variability};
-        let ok = v.variability != Variability::Constant
-            && (v.causality == Causality::Input
-                || matches!(
-                    v.effective_initial(),
-                    Some(Initial::Exact | Initial::Approx)
-                ));
-        if ok {
-            Ok(())
-        } else {
-            Err(Error::invalid(format!(
-                "{context}: {} ({:?}, {:?}) cannot be given a value",
-                self.qualified(e),
-                v.causality,
-                v.variability
-            )))
-        }
-    }
-
-    /// `--set INSTANCE.VAR=VALUE`.
-    pub fn set(&mut self, assignment: &str) -> Result<()> {
-        let (inst, var, value) = split_assignment(assignment, true)?;
-        let ctx = format!("--set {assignment}");
-        let e = self.endpoint(inst.unwrap_or_default(), var, &ctx)?;
-        self.check_settable(e, &ctx)?;
-        let v = parse_value(self.variable(e), value)
-            .map_err(|err| Error::invalid(format!("{ctx}: {err}")))?;
-        self.start_values.push((e, v));
-        Ok(())
-    }
-
     /// Apply a parameter set whose names are `prefix` + variable (component bindings) or
     /// `component.variable` (system bindings, `inst` = None).
     fn bind(
@@ -208,7 +46,7 @@ impl System {
             let e = match found {
                 Ok(e) => e,
                 Err(err) => {
-                    eprintln!("warning: {err}; ignored");
+                    log::warn!("{err}; ignored");
                     continue;
                 }
             };
@@ -216,9 +54,9 @@ impl System {
             let var = self.variable(e);
             let mismatch = |want: &str| {
                 Error::invalid(format!(
-                    "{ctx}: {} is a {:?} variable, the binding gives {want}",
+                    "{ctx}: {} is {} variable, the binding gives {want}",
                     self.qualified(e),
-                    var.ty
+                    with_article(var.ty)
                 ))
             };
             let value = match (&p.value, var.ty) {
@@ -248,7 +86,7 @@ impl System {
                 (ParameterValue::Enumeration(s), VarType::Enumeration) => {
                     parse_value(var, s).map_err(|err| Error::invalid(format!("{ctx}: {err}")))?
                 }
-                (v, _) => return Err(mismatch(&format!("{v:?}"))),
+                (v, _) => return Err(mismatch(&v.to_string())),
             };
             self.start_values.push((e, value));
         }
@@ -256,22 +94,33 @@ impl System {
     }
 
     /// Resolve an opened SSP: open its FMUs (loading their binaries when `load`), check every
-    /// connection and binding.
+    /// connection and binding. In phases: components, connector declarations, connections,
+    /// parameter bindings.
     pub fn from_ssp(pkg: &SspPackage, load: bool) -> Result<System> {
         let st = &pkg.structure;
-        let file = "SystemStructure.ssd";
-        let mut loaded: HashMap<PathBuf, usize> = HashMap::new();
         let mut sys = System {
             name: st.system.name.clone(),
             fmus: Vec::new(),
             instances: Vec::new(),
             links: Vec::new(),
             start_values: Vec::new(),
+            overrides: Vec::new(),
             default_experiment: st.default_experiment,
             results: st.results.clone(),
         };
+        sys.add_components(pkg, load)?;
+        let connector_units = sys.check_connectors(st)?;
+        sys.add_connections(st, &connector_units)?;
+        sys.apply_bindings(st)?;
+        Ok(sys)
+    }
+
+    /// The components, each FMU file opened once.
+    fn add_components(&mut self, pkg: &SspPackage, load: bool) -> Result<()> {
+        let (st, file) = (&pkg.structure, FILE);
+        let mut loaded: HashMap<PathBuf, usize> = HashMap::new();
         for c in &st.system.components {
-            if sys.instance_index(&c.name).is_some() {
+            if self.instance_index(&c.name).is_some() {
                 return Err(Error::invalid(format!(
                     "{file}:{}: two components are named \"{}\"",
                     c.line, c.name
@@ -302,9 +151,9 @@ impl System {
                         }
                         other => other,
                     })?;
-                    sys.fmus.push(Arc::new(f));
-                    loaded.insert(key, sys.fmus.len() - 1);
-                    sys.fmus.len() - 1
+                    self.fmus.push(Arc::new(f));
+                    loaded.insert(key, self.fmus.len() - 1);
+                    self.fmus.len() - 1
                 }
             };
             if c.implementation.as_deref() == Some("ModelExchange") {
@@ -313,20 +162,29 @@ impl System {
                     c.line, c.name
                 )));
             }
-            sys.instances.push(InstanceDecl {
+            self.instances.push(InstanceDecl {
                 name: c.name.clone(),
                 source: c.source.clone(),
                 fmu,
             });
         }
 
-        // Connector declarations must name real variables of the right kind and type.
+        Ok(())
+    }
+
+    /// Connector declarations must name real variables of the right type; returns the
+    /// connectors' declared units by (instance, variable name).
+    fn check_connectors(
+        &self,
+        st: &ssp::SystemStructure,
+    ) -> Result<HashMap<(usize, String), String>> {
+        let file = FILE;
         let mut connector_unit: HashMap<(usize, String), String> = HashMap::new();
         for (i, c) in st.system.components.iter().enumerate() {
             for con in &c.connectors {
                 let ctx = format!("{file}:{}: connector \"{}.{}\"", con.line, c.name, con.name);
-                let e = sys.endpoint(&c.name, &con.name, &ctx)?;
-                let v = sys.variable(e);
+                let e = self.endpoint(&c.name, &con.name, &ctx)?;
+                let v = self.variable(e);
                 if let Some(ty) = &con.ty {
                     let matches = matches!(
                         (ty, v.ty),
@@ -338,8 +196,9 @@ impl System {
                     );
                     if !matches {
                         return Err(Error::invalid(format!(
-                            "{ctx}: declared {ty:?} but the FMU variable is {:?}",
-                            v.ty
+                            "{ctx}: declared {} but the FMU variable is {}",
+                            ty.name(),
+                            with_article(v.ty)
                         )));
                     }
                     if let ssp::ConnectorType::Real { unit: Some(u) } = ty {
@@ -349,6 +208,16 @@ impl System {
             }
         }
 
+        Ok(connector_unit)
+    }
+
+    /// The connections: causality, types, transformations and unit conversion.
+    fn add_connections(
+        &mut self,
+        st: &ssp::SystemStructure,
+        connector_unit: &HashMap<(usize, String), String>,
+    ) -> Result<()> {
+        let file = FILE;
         // Connections through the system's own connectors are followed to their source.
         let mut via_system: HashMap<&str, (&str, &str)> = HashMap::new();
         for c in &st.system.connections {
@@ -376,17 +245,17 @@ impl System {
                 None => match via_system.get(c.start_connector.as_str()) {
                     Some(&src) => src,
                     None => {
-                        eprintln!(
-                            "warning: {ctx}: system input \"{}\" is not driven; the input keeps its start value",
+                        log::warn!(
+                            "{ctx}: system input \"{}\" is not driven; the input keeps its start value",
                             c.start_connector
                         );
                         continue;
                     }
                 },
             };
-            let from = sys.endpoint(start_el, start_con, &ctx)?;
-            let to = sys.endpoint(end_el, &c.end_connector, &ctx)?;
-            let (fv, tv) = (sys.variable(from), sys.variable(to));
+            let from = self.endpoint(start_el, start_con, &ctx)?;
+            let to = self.endpoint(end_el, &c.end_connector, &ctx)?;
+            let (fv, tv) = (self.variable(from), self.variable(to));
             if !matches!(
                 fv.causality,
                 Causality::Output
@@ -395,32 +264,32 @@ impl System {
                     | Causality::Local
             ) {
                 return Err(Error::invalid(format!(
-                    "{ctx}: the start {} is an {:?}, not an output",
-                    sys.qualified(from),
-                    fv.causality
+                    "{ctx}: the start {} is {}, not an output",
+                    self.qualified(from),
+                    with_article(fv.causality)
                 )));
             }
             if tv.causality != Causality::Input {
                 return Err(Error::invalid(format!(
-                    "{ctx}: the end {} is an {:?}, not an input",
-                    sys.qualified(to),
-                    tv.causality
+                    "{ctx}: the end {} is {}, not an input",
+                    self.qualified(to),
+                    with_article(tv.causality)
                 )));
             }
             if fv.ty != tv.ty {
                 return Err(Error::invalid(format!(
-                    "{ctx}: types differ: {} is {:?}, {} is {:?}",
-                    sys.qualified(from),
+                    "{ctx}: types differ: {} is {}, {} is {}",
+                    self.qualified(from),
                     fv.ty,
-                    sys.qualified(to),
+                    self.qualified(to),
                     tv.ty
                 )));
             }
-            if let Some(prev) = sys.links.iter().find(|l| l.to == to) {
+            if let Some(prev) = self.links.iter().find(|l| l.to == to) {
                 return Err(Error::invalid(format!(
                     "{ctx}: {} is already driven by {}",
-                    sys.qualified(to),
-                    sys.qualified(prev.from)
+                    self.qualified(to),
+                    self.qualified(prev.from)
                 )));
             }
             let (mut factor, mut offset) = (1.0, 0.0);
@@ -446,20 +315,20 @@ impl System {
             if fv.ty == VarType::Real && !c.suppress_unit_conversion {
                 let unit_of = |e: Endpoint| -> Option<String> {
                     connector_unit
-                        .get(&(e.inst, sys.variable(e).name.clone()))
+                        .get(&(e.inst, self.variable(e).name.clone()))
                         .cloned()
-                        .or_else(|| sys.variable(e).unit.clone())
+                        .or_else(|| self.variable(e).unit.clone())
                 };
                 if let (Some(fu), Some(tu)) = (unit_of(from), unit_of(to)) {
-                    let fb = base_of(sys.md(from.inst), &st.units, &fu);
-                    let tb = base_of(sys.md(to.inst), &st.units, &tu);
+                    let fb = base_of(self.md(from.inst), &st.units, &fu);
+                    let tb = base_of(self.md(to.inst), &st.units, &tu);
                     let (uf, uo) = unit_conversion((&fu, fb), (&tu, tb), &ctx)?;
                     // transformation first (in the start connector's unit), then the unit change
                     offset = uf * offset + uo;
                     factor *= uf;
                 }
             }
-            sys.links.push(Link {
+            self.links.push(Link {
                 from,
                 to,
                 ty: fv.ty,
@@ -468,13 +337,19 @@ impl System {
             });
         }
 
+        Ok(())
+    }
+
+    /// Parameter bindings: each component's, then the system's.
+    fn apply_bindings(&mut self, st: &ssp::SystemStructure) -> Result<()> {
+        let file = FILE;
         // Parameter bindings: each component's, then the system's, which take precedence
         // (SSP 1.0: bindings higher in the hierarchy win); within a level, later ones win.
         for (i, c) in st.system.components.iter().enumerate() {
             for b in &c.parameter_bindings {
                 if let Some(set) = &b.values {
                     let units = st.units.clone();
-                    sys.bind(
+                    self.bind(
                         Some(i),
                         set,
                         b.prefix.as_deref().unwrap_or(""),
@@ -487,7 +362,7 @@ impl System {
         for b in &st.system.parameter_bindings {
             if let Some(set) = &b.values {
                 let units = st.units.clone();
-                sys.bind(
+                self.bind(
                     None,
                     set,
                     b.prefix.as_deref().unwrap_or(""),
@@ -496,6 +371,6 @@ impl System {
                 )?;
             }
         }
-        Ok(sys)
+        Ok(())
     }
 }
