@@ -150,7 +150,7 @@ fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> (RunOptions, boo
     let fmu_step = sys
         .fmus
         .iter()
-        .filter_map(|f| f.md.default_experiment.step_size)
+        .filter_map(|f| f.description().default_experiment.step_size)
         .filter(|s| s.is_finite() && *s > 0.0)
         .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))));
     let start = t.start_time.or(de.start_time).unwrap_or(0.0);
@@ -308,7 +308,7 @@ pub fn run(cli: Cli) -> Result<String> {
             output_file,
             record,
         } => {
-            let mut sys = System::single(Fmu::open(&fmu)?);
+            let mut sys = System::single(cosim::fmi::open(&fmu, &fmu.display().to_string(), true)?);
             for a in &start_value {
                 let (_, name, value) = split_assignment(a, false)?;
                 let inst = sys.instances[0].name.clone();

@@ -155,7 +155,13 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
     let _ = writeln!(s, "  instances ({}):", sys.instances.len());
     for d in &sys.instances {
         let f = &sys.fmus[d.fmu];
-        let _ = writeln!(s, "    {}: {} ({})", d.name, f.md.model_name, d.source);
+        let _ = writeln!(
+            s,
+            "    {}: {} ({})",
+            d.name,
+            f.description().model_name,
+            d.source
+        );
     }
     let _ = writeln!(s, "  connections ({}):", sys.links.len());
     for l in &sys.links {
@@ -188,7 +194,7 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
             .expect("used")
             .source;
         let _ = writeln!(s, "\n  used by {}:", users.join(", "));
-        for l in describe_fmu(source, &f.md).lines() {
+        for l in describe_fmu(source, f.description()).lines() {
             let _ = writeln!(s, "  {l}");
         }
     }

@@ -8,17 +8,16 @@ use crate::fmi::instance::{Instance, StepOutcome, StepResult};
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::platform;
 use fmi_standard::fmi2::ffi::{
-    fmi2CallbackFunctions, fmi2CoSimulation, fmi2LastSuccessfulTime, fmi2Terminated,
+    self, fmi2CallbackFunctions, fmi2CoSimulation, fmi2LastSuccessfulTime, fmi2Terminated,
 };
 use fmi_standard::fmi2::Status;
 use libloading::Library;
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-type Component = *mut c_void;
-type Vr = c_uint;
+use ffi::fmi2Component as Component;
 
 extern "C" {
     fn cosim_fmi2_logger(
@@ -42,19 +41,20 @@ const FATAL: c_int = Status::Fatal as c_int;
 pub const LOG_TARGET: &str = "fmu";
 
 macro_rules! fmi2_api {
-    ($($field:ident : $sym:literal : fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+    ($($field:ident : $sym:literal : $ty:ident;)*) => {
         /// The FMI 2.0 CS functions of one loaded binary.
         struct Functions {
-            $($field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
+            $($field: ffi::$ty,)*
         }
         impl Functions {
             /// Resolve every function; a missing one is named in the error.
             fn load(lib: &Library, file: &str) -> Result<Functions> {
                 // SAFETY: the symbols are FMI 2.0 functions with exactly these signatures
-                // (fmi2FunctionTypes.h); the library outlives the pointers (see `Api`).
+                // (fmi2FunctionTypes.h, as fmi-standard spells them); the library outlives
+                // the pointers (see `Api`).
                 unsafe {
                     Ok(Functions {
-                        $($field: *lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($sym)
+                        $($field: *lib.get::<ffi::$ty>($sym)
                             .map_err(|_| Error::Fmu(format!(
                                 "{}: the binary does not export {}",
                                 file,
@@ -68,28 +68,28 @@ macro_rules! fmi2_api {
 }
 
 fmi2_api! {
-    get_version: b"fmi2GetVersion\0": fn() -> *const c_char;
-    instantiate: b"fmi2Instantiate\0": fn(*const c_char, c_int, *const c_char, *const c_char, *const fmi2CallbackFunctions, c_int, c_int) -> Component;
-    free_instance: b"fmi2FreeInstance\0": fn(Component);
-    setup_experiment: b"fmi2SetupExperiment\0": fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
-    enter_initialization_mode: b"fmi2EnterInitializationMode\0": fn(Component) -> c_int;
-    exit_initialization_mode: b"fmi2ExitInitializationMode\0": fn(Component) -> c_int;
-    terminate: b"fmi2Terminate\0": fn(Component) -> c_int;
-    get_real: b"fmi2GetReal\0": fn(Component, *const Vr, usize, *mut f64) -> c_int;
-    get_integer: b"fmi2GetInteger\0": fn(Component, *const Vr, usize, *mut c_int) -> c_int;
-    get_boolean: b"fmi2GetBoolean\0": fn(Component, *const Vr, usize, *mut c_int) -> c_int;
-    get_string: b"fmi2GetString\0": fn(Component, *const Vr, usize, *mut *const c_char) -> c_int;
-    set_real: b"fmi2SetReal\0": fn(Component, *const Vr, usize, *const f64) -> c_int;
-    set_integer: b"fmi2SetInteger\0": fn(Component, *const Vr, usize, *const c_int) -> c_int;
-    set_boolean: b"fmi2SetBoolean\0": fn(Component, *const Vr, usize, *const c_int) -> c_int;
-    set_string: b"fmi2SetString\0": fn(Component, *const Vr, usize, *const *const c_char) -> c_int;
-    do_step: b"fmi2DoStep\0": fn(Component, f64, f64, c_int) -> c_int;
+    get_version: b"fmi2GetVersion\0": fmi2GetVersionTYPE;
+    instantiate: b"fmi2Instantiate\0": fmi2InstantiateTYPE;
+    free_instance: b"fmi2FreeInstance\0": fmi2FreeInstanceTYPE;
+    setup_experiment: b"fmi2SetupExperiment\0": fmi2SetupExperimentTYPE;
+    enter_initialization_mode: b"fmi2EnterInitializationMode\0": fmi2EnterInitializationModeTYPE;
+    exit_initialization_mode: b"fmi2ExitInitializationMode\0": fmi2ExitInitializationModeTYPE;
+    terminate: b"fmi2Terminate\0": fmi2TerminateTYPE;
+    get_real: b"fmi2GetReal\0": fmi2GetRealTYPE;
+    get_integer: b"fmi2GetInteger\0": fmi2GetIntegerTYPE;
+    get_boolean: b"fmi2GetBoolean\0": fmi2GetBooleanTYPE;
+    get_string: b"fmi2GetString\0": fmi2GetStringTYPE;
+    set_real: b"fmi2SetReal\0": fmi2SetRealTYPE;
+    set_integer: b"fmi2SetInteger\0": fmi2SetIntegerTYPE;
+    set_boolean: b"fmi2SetBoolean\0": fmi2SetBooleanTYPE;
+    set_string: b"fmi2SetString\0": fmi2SetStringTYPE;
+    do_step: b"fmi2DoStep\0": fmi2DoStepTYPE;
 }
 
 /// Optional functions: only used when present.
 struct Optional {
-    get_boolean_status: Option<unsafe extern "C" fn(Component, c_int, *mut c_int) -> c_int>,
-    get_real_status: Option<unsafe extern "C" fn(Component, c_int, *mut f64) -> c_int>,
+    get_boolean_status: Option<ffi::fmi2GetBooleanStatusTYPE>,
+    get_real_status: Option<ffi::fmi2GetRealStatusTYPE>,
 }
 
 /// A loaded binary. Field order matters: the library is unloaded before the unpacked
@@ -155,21 +155,9 @@ impl Fmu {
         ModelDescription::parse(&xml, &format!("{}/modelDescription.xml", path.display()))
     }
 
-    /// Unpack and load a Co-Simulation FMU.
-    pub fn open(path: &Path) -> Result<Fmu> {
-        let mut fmu = Fmu::open_unloaded(path)?;
-        fmu.load()?;
-        Ok(fmu)
-    }
-
     /// Unpack a Co-Simulation FMU and read its description, without loading the binary
-    /// (enough for `cosim info`).
-    pub fn open_unloaded(path: &Path) -> Result<Fmu> {
-        Fmu::open_unloaded_as(path, &path.display().to_string())
-    }
-
-    /// As [`Fmu::open_unloaded`], naming the FMU `label` in messages (e.g. its place in an
-    /// SSP rather than the temporary file it was unpacked to).
+    /// ([`Fmu::load`] does), naming the FMU `label` in messages (e.g. its place in an SSP
+    /// rather than the temporary file it was unpacked to). [`crate::fmi::open`] is the way in.
     pub fn open_unloaded_as(path: &Path, label: &str) -> Result<Fmu> {
         if !path.exists() {
             return Err(Error::invalid(format!("{}: no such file", label)));

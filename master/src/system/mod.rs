@@ -13,7 +13,7 @@ use crate::error::{Error, Result};
 use crate::fmi::model_description::{
     Causality, DefaultExperiment, Initial, ModelDescription, ScalarVariable, VarType, Variability,
 };
-use crate::fmi::Fmu;
+use crate::fmi::Model;
 use crate::ssp;
 use crate::values::{parse_value, split_assignment, Value};
 use std::sync::Arc;
@@ -51,7 +51,7 @@ pub struct InstanceDecl {
 pub struct System {
     pub name: String,
     /// Each distinct FMU file, loaded once and shared by its instances.
-    pub fmus: Vec<Arc<Fmu>>,
+    pub fmus: Vec<Arc<dyn Model>>,
     pub instances: Vec<InstanceDecl>,
     pub links: Vec<Link>,
     /// The system's own values (parameter bindings), applied in order before
@@ -67,7 +67,7 @@ pub struct System {
 
 impl System {
     pub fn md(&self, inst: usize) -> &ModelDescription {
-        &self.fmus[self.instances[inst].fmu].md
+        self.fmus[self.instances[inst].fmu].description()
     }
 
     pub fn variable(&self, e: Endpoint) -> &ScalarVariable {
@@ -103,13 +103,13 @@ impl System {
     }
 
     /// A system of one FMU (for `cosim simulate`), the instance named after the model.
-    pub fn single(fmu: Fmu) -> System {
-        let name = fmu.md.model_name.clone();
-        let de = fmu.md.default_experiment;
-        let source = fmu.path.display().to_string();
+    pub fn single(fmu: Arc<dyn Model>) -> System {
+        let name = fmu.description().model_name.clone();
+        let de = fmu.description().default_experiment;
+        let source = fmu.path().display().to_string();
         System {
             name: name.clone(),
-            fmus: vec![Arc::new(fmu)],
+            fmus: vec![fmu],
             instances: vec![InstanceDecl {
                 name,
                 source,

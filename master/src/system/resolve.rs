@@ -5,13 +5,12 @@
 use super::units::{base_of, unit_conversion};
 use super::{Endpoint, InstanceDecl, Link, System};
 use crate::error::{Error, Result};
+use crate::fmi;
 use crate::fmi::model_description::{Causality, VarType};
-use crate::fmi::Fmu;
 use crate::ssp::{self, ParameterSet, ParameterValue, SspPackage, Transformation};
 use crate::values::{parse_value, with_article, Value};
 use std::collections::HashMap;
 use std::path::PathBuf;
-use std::sync::Arc;
 
 /// How messages name the system structure description.
 const FILE: &str = "SystemStructure.ssd";
@@ -139,19 +138,13 @@ impl System {
             let fmu = match loaded.get(&key) {
                 Some(&i) => i,
                 None => {
-                    let opened = Fmu::open_unloaded_as(&path, &c.source).and_then(|mut f| {
-                        if load {
-                            f.load()?;
-                        }
-                        Ok(f)
-                    });
-                    let f = opened.map_err(|e| match e {
+                    let f = fmi::open(&path, &c.source, load).map_err(|e| match e {
                         Error::Invalid(m) => {
                             Error::Invalid(format!("component \"{}\": {m}", c.name))
                         }
                         other => other,
                     })?;
-                    self.fmus.push(Arc::new(f));
+                    self.fmus.push(f);
                     loaded.insert(key, self.fmus.len() - 1);
                     self.fmus.len() - 1
                 }

@@ -1,0 +1,48 @@
+//! The imported-model abstraction: what the system holds for each FMU file, and what makes
+//! its instances. One implementation per FMI version and interface (today [`Fmu`], FMI 2.0
+//! Co-Simulation loaded in process); [`open`] chooses it.
+
+use crate::error::Result;
+use crate::fmi::model_description::ModelDescription;
+use crate::fmi::{Fmu, Instance};
+use std::path::Path;
+use std::sync::Arc;
+
+/// An imported model, ready to instantiate as often as a system uses it. Shared between
+/// clones of a system, so it never changes once opened.
+pub trait Model: Send + Sync {
+    /// Its model description.
+    fn description(&self) -> &ModelDescription;
+    /// The file it came from.
+    fn path(&self) -> &Path;
+    /// How messages name it (its place in a system rather than a temporary file).
+    fn label(&self) -> &str;
+    /// A new instance named `name` (as in the system).
+    fn instantiate(&self, name: &str, logging_on: bool) -> Result<Box<dyn Instance>>;
+}
+
+impl Model for Fmu {
+    fn description(&self) -> &ModelDescription {
+        &self.md
+    }
+    fn path(&self) -> &Path {
+        &self.path
+    }
+    fn label(&self) -> &str {
+        &self.label
+    }
+    fn instantiate(&self, name: &str, logging_on: bool) -> Result<Box<dyn Instance>> {
+        Fmu::instantiate(self, name, logging_on)
+    }
+}
+
+/// Open the FMU at `path`, named `label` in messages, with the implementation its
+/// description calls for. `load: false` unpacks and reads it without loading the binary
+/// (enough to describe it: `cosim info`); such a model cannot be instantiated.
+pub fn open(path: &Path, label: &str, load: bool) -> Result<Arc<dyn Model>> {
+    let mut fmu = Fmu::open_unloaded_as(path, label)?;
+    if load {
+        fmu.load()?;
+    }
+    Ok(Arc::new(fmu))
+}
