@@ -3,6 +3,7 @@
 //! Co-Simulation loaded in process); [`open`] chooses it.
 
 use crate::error::Result;
+use crate::fmi::isolated::{IsolateOptions, IsolatedModel};
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::{Fmu, Instance};
 use std::path::Path;
@@ -40,6 +41,20 @@ impl Model for Fmu {
 /// description calls for. `load: false` unpacks and reads it without loading the binary
 /// (enough to describe it: `cosim info`); such a model cannot be instantiated.
 pub fn open(path: &Path, label: &str, load: bool) -> Result<Arc<dyn Model>> {
+    open_with(path, label, load, None)
+}
+
+/// [`open`], its instances isolated in server processes when `isolate` says how to start
+/// one (the binary is then loaded by each server, not here).
+pub fn open_with(
+    path: &Path,
+    label: &str,
+    load: bool,
+    isolate: Option<&IsolateOptions>,
+) -> Result<Arc<dyn Model>> {
+    if let (true, Some(options)) = (load, isolate) {
+        return Ok(Arc::new(IsolatedModel::open(path, label, options)?));
+    }
     let mut fmu = Fmu::open_unloaded_as(path, label)?;
     if load {
         fmu.load()?;

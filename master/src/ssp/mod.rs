@@ -189,8 +189,25 @@ pub struct Component {
     pub implementation: Option<String>,
     pub connectors: Vec<Connector>,
     pub parameter_bindings: Vec<ParameterBinding>,
+    /// the component carries the [`ISOLATE_ANNOTATION`]
+    pub isolate: bool,
     pub line: usize,
 }
+
+/// The type of the `ssc:Annotation` on an `ssd:Component` that asks for the component's FMU
+/// to run in a process of its own (see `fmi::isolated`), so that its crash or hang ends the
+/// run with an error instead of taking the master down:
+///
+/// ```xml
+/// <ssd:Component name="car" source="resources/QuarterCar.fmu">
+///   <ssd:Annotations>
+///     <ssc:Annotation type="org.vdcosim.isolate"/>
+///   </ssd:Annotations>
+/// </ssd:Component>
+/// ```
+///
+/// It has no content; the caller says how to start the process (`cosim` does it itself).
+pub const ISOLATE_ANNOTATION: &str = "org.vdcosim.isolate";
 
 impl Component {
     pub fn connector(&self, name: &str) -> Option<&Connector> {

@@ -218,6 +218,10 @@ fn parse_component(cx: &Ctx, el: &Element) -> Result<Component> {
         implementation: el.attr("implementation").map(str::to_string),
         connectors: parse_connectors(cx, el)?,
         parameter_bindings: parse_bindings(cx, el)?,
+        isolate: el
+            .children_named("Annotations")
+            .flat_map(|a| a.children_named("Annotation"))
+            .any(|a| a.attr("type") == Some(ISOLATE_ANNOTATION)),
         line: el.line,
         name,
     })

@@ -563,3 +563,27 @@ fn ssd_errors_name_file_line_and_column() {
     let message = invalid(parse_ssd(&doc("<ssd:ParameterBindings><ssd:ParameterBinding source=\"a.ssv\" sourceBase=\"component\"/></ssd:ParameterBindings>"), "d.ssd"));
     assert!(message.contains("sourceBase=\"component\""), "{message}");
 }
+
+#[test]
+fn the_isolate_annotation_marks_its_component_only() {
+    let ssd = r#"<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="i">
+  <ssd:System name="i"><ssd:Elements>
+    <ssd:Component name="car" source="resources/Q.fmu">
+      <ssd:Annotations><ssc:Annotation type="org.vdcosim.isolate"/></ssd:Annotations>
+    </ssd:Component>
+    <ssd:Component name="road" source="resources/R.fmu">
+      <ssd:Annotations><ssc:Annotation type="com.example.isolate"/></ssd:Annotations>
+    </ssd:Component>
+    <ssd:Component name="other" source="resources/R.fmu"/>
+  </ssd:Elements></ssd:System>
+</ssd:SystemStructureDescription>"#;
+    let s = parse_ssd(ssd, "i.ssd").unwrap();
+    let isolated: Vec<(&str, bool)> = s
+        .system
+        .components
+        .iter()
+        .map(|c| (c.name.as_str(), c.isolate))
+        .collect();
+    assert_eq!(isolated, [("car", true), ("road", false), ("other", false)]);
+}

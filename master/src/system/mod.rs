@@ -45,6 +45,16 @@ pub struct InstanceDecl {
     pub fmu: usize,
 }
 
+/// Which components of a system run isolated (in FMU server processes), and how to start
+/// the servers.
+#[derive(Debug, Clone, Default)]
+pub struct Isolation {
+    /// How to start an FMU server; needed when any component is isolated.
+    pub server: Option<crate::fmi::IsolateOptions>,
+    /// Every component, not only those with the [`ssp::ISOLATE_ANNOTATION`].
+    pub all: bool,
+}
+
 /// A resolved system. Cloning is cheap (the FMUs are shared) and gives an independent
 /// system: values set on the clone do not reach the original.
 #[derive(Clone)]

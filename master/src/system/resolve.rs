@@ -3,7 +3,7 @@
 //! bindings (the components', then the system's, which win).
 
 use super::units::{base_of, unit_conversion};
-use super::{Endpoint, InstanceDecl, Link, System};
+use super::{Endpoint, InstanceDecl, Isolation, Link, System};
 use crate::error::{Error, Result};
 use crate::fmi;
 use crate::fmi::model_description::{Causality, VarType};
@@ -96,6 +96,12 @@ impl System {
     /// connection and binding. In phases: components, connector declarations, connections,
     /// parameter bindings.
     pub fn from_ssp(pkg: &SspPackage, load: bool) -> Result<System> {
+        System::from_ssp_with(pkg, load, &Isolation::default())
+    }
+
+    /// [`System::from_ssp`], isolating the components `isolation` names (see
+    /// [`fmi::isolated`]).
+    pub fn from_ssp_with(pkg: &SspPackage, load: bool, isolation: &Isolation) -> Result<System> {
         let st = &pkg.structure;
         let mut sys = System {
             name: st.system.name.clone(),
@@ -107,7 +113,7 @@ impl System {
             default_experiment: st.default_experiment,
             results: st.results.clone(),
         };
-        sys.add_components(pkg, load)?;
+        sys.add_components(pkg, load, isolation)?;
         let connector_units = sys.check_connectors(st)?;
         sys.add_connections(st, &connector_units)?;
         sys.apply_bindings(st)?;
@@ -115,9 +121,14 @@ impl System {
     }
 
     /// The components, each FMU file opened once.
-    fn add_components(&mut self, pkg: &SspPackage, load: bool) -> Result<()> {
+    fn add_components(
+        &mut self,
+        pkg: &SspPackage,
+        load: bool,
+        isolation: &Isolation,
+    ) -> Result<()> {
         let (st, file) = (&pkg.structure, FILE);
-        let mut loaded: HashMap<PathBuf, usize> = HashMap::new();
+        let mut loaded: HashMap<(PathBuf, bool), usize> = HashMap::new();
         for c in &st.system.components {
             if self.instance_index(&c.name).is_some() {
                 return Err(Error::invalid(format!(
@@ -134,16 +145,33 @@ impl System {
                 }
             }
             let path = pkg.source_path(c)?;
-            let key = std::fs::canonicalize(&path).unwrap_or(path.clone());
+            let isolate = isolation.all || c.isolate;
+            let server = match (isolate && load, &isolation.server) {
+                (false, _) => None,
+                (true, Some(s)) => Some(s),
+                (true, None) => {
+                    return Err(Error::invalid(format!(
+                        "{file}:{}: component \"{}\" asks to be isolated ({}) but no FMU server was given",
+                        c.line,
+                        c.name,
+                        ssp::ISOLATE_ANNOTATION
+                    )))
+                }
+            };
+            let key = (
+                std::fs::canonicalize(&path).unwrap_or(path.clone()),
+                isolate,
+            );
             let fmu = match loaded.get(&key) {
                 Some(&i) => i,
                 None => {
-                    let f = fmi::open(&path, &c.source, load).map_err(|e| match e {
-                        Error::Invalid(m) => {
-                            Error::Invalid(format!("component \"{}\": {m}", c.name))
-                        }
-                        other => other,
-                    })?;
+                    let f =
+                        fmi::open_with(&path, &c.source, load, server).map_err(|e| match e {
+                            Error::Invalid(m) => {
+                                Error::Invalid(format!("component \"{}\": {m}", c.name))
+                            }
+                            other => other,
+                        })?;
                     self.fmus.push(f);
                     loaded.insert(key, self.fmus.len() - 1);
                     self.fmus.len() - 1
