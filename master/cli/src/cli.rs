@@ -68,6 +68,46 @@ pub struct TimeArgs {
     pub quiet: bool,
 }
 
+/// Isolation: FMUs in processes of their own (`fmi::isolated`).
+#[derive(Args, Debug, Clone)]
+pub struct IsolateArgs {
+    /// Run every FMU in a process of its own, so that its crash or hang ends the run with an
+    /// error naming the call (components annotated org.vdcosim.isolate always are)
+    #[arg(long)]
+    pub isolate: bool,
+    /// Fail a call of an isolated FMU that has not returned after this many seconds (and
+    /// kill its process) [default: no limit]
+    #[arg(long, value_name = "SECONDS")]
+    pub call_timeout: Option<f64>,
+}
+
+/// The hidden subcommand that serves an isolated FMU (`cosim __fmu-server`).
+pub const SERVER_COMMAND: &str = "__fmu-server";
+
+impl IsolateArgs {
+    fn isolation(&self) -> Result<cosim::system::Isolation> {
+        let call_timeout = match self.call_timeout {
+            None => None,
+            Some(s) if s.is_finite() && s > 0.0 => Some(std::time::Duration::from_secs_f64(s)),
+            Some(s) => {
+                return Err(Error::invalid(format!(
+                    "--call-timeout {s}: must be a finite number of seconds > 0"
+                )))
+            }
+        };
+        let program = std::env::current_exe()
+            .map_err(|e| Error::invalid(format!("cannot find the cosim executable: {e}")))?;
+        Ok(cosim::system::Isolation {
+            server: Some(cosim::fmi::IsolateOptions {
+                program,
+                args: vec![SERVER_COMMAND.into()],
+                call_timeout,
+            }),
+            all: self.isolate,
+        })
+    }
+}
+
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Run an SSP system: a .ssp archive, a .ssd file or a directory with SystemStructure.ssd
@@ -93,6 +133,8 @@ pub enum Command {
         /// Co-simulation algorithm
         #[arg(long, value_enum, default_value_t = Algorithm::GaussSeidel)]
         algorithm: Algorithm,
+        #[command(flatten)]
+        isolate: IsolateArgs,
     },
     /// Simulate a single FMU (like fmusim or fmpy simulate)
     Simulate {
@@ -113,6 +155,8 @@ pub enum Command {
         /// Record the variables matching this glob (repeatable) [default: every output]
         #[arg(long, value_name = "PATTERN")]
         record: Vec<String>,
+        #[command(flatten)]
+        isolate: IsolateArgs,
     },
     /// Plot a result CSV as PNG or SVG: --y columns in one panel, --panel patterns stacked,
     /// else one panel per column; against time or --x
@@ -284,8 +328,10 @@ pub fn run(cli: Cli) -> Result<String> {
             every_output,
             set,
             algorithm,
+            isolate,
         } => {
-            let mut sys = load_system(&system, true)?;
+            let pkg = SspPackage::open(&system)?;
+            let mut sys = System::from_ssp_with(&pkg, true, &isolate.isolation()?)?;
             for s in &set {
                 sys.set(s)?;
             }
@@ -307,8 +353,12 @@ pub fn run(cli: Cli) -> Result<String> {
             input_file,
             output_file,
             record,
+            isolate,
         } => {
-            let mut sys = System::single(cosim::fmi::open(&fmu, &fmu.display().to_string(), true)?);
+            let isolation = isolate.isolation()?;
+            let server = isolation.server.as_ref().filter(|_| isolation.all);
+            let label = fmu.display().to_string();
+            let mut sys = System::single(cosim::fmi::open_with(&fmu, &label, true, server)?);
             for a in &start_value {
                 let (_, name, value) = split_assignment(a, false)?;
                 let inst = sys.instances[0].name.clone();

@@ -39,6 +39,16 @@ impl log::Log for StderrLogger {
 static LOGGER: StderrLogger = StderrLogger;
 
 fn main() -> ExitCode {
+    // an isolated FMU's process (see cosim::fmi::isolated): before anything else is set up
+    if std::env::args_os().nth(1).as_deref() == Some(std::ffi::OsStr::new(cli::SERVER_COMMAND)) {
+        return match cosim::fmi::isolated::server::serve() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: cosim {}: {e}", cli::SERVER_COMMAND);
+                ExitCode::FAILURE
+            }
+        };
+    }
     // A bug must still end in one readable line, not a backtrace.
     std::panic::set_hook(Box::new(|info| {
         eprintln!(
