@@ -4,6 +4,10 @@
 //! System: road (Pulse) -> car (QuarterCar), as systems/exp3_quarter_car.ssp, and the
 //! trivial Pulse FMU alone. Each case runs `REPEAT` times interleaved; the best time counts.
 //!
+//! Then the same two systems with every FMU isolated (`fmi::isolated`: one server process
+//! per instance, this executable serving), against in process: the cost of a call round
+//! trip (an isolated Real-only step is one round trip: set inputs, step, get outputs).
+//!
 //! usage: cargo run --release -p cosim --example bench_overhead -- [STEPS]
 //! (needs target/fmus/*.fmu and systems/*.ssp: bash scripts/build.sh)
 
@@ -236,7 +240,24 @@ fn cosim_run(
     started.elapsed().as_secs_f64()
 }
 
+fn isolated(pkg: &SspPackage) -> System {
+    let isolation = cosim::system::Isolation {
+        server: Some(cosim::fmi::IsolateOptions {
+            program: std::env::current_exe().unwrap(),
+            args: vec!["__fmu-server".into()],
+            call_timeout: None,
+        }),
+        all: true,
+    };
+    System::from_ssp_with(pkg, true, &isolation).unwrap()
+}
+
 fn main() {
+    // this executable is also the FMU server of the isolated cases
+    if std::env::args().nth(1).as_deref() == Some("__fmu-server") {
+        cosim::fmi::isolated::server::serve().unwrap();
+        return;
+    }
     let steps: usize = std::env::args()
         .nth(1)
         .map(|s| s.parse().unwrap())
@@ -267,7 +288,10 @@ fn main() {
 </ssd:SystemStructureDescription>"#,
     )
     .unwrap();
-    let pulse_sys = System::from_ssp(&SspPackage::open(pulse_dir.path()).unwrap(), true).unwrap();
+    let pulse_pkg = SspPackage::open(pulse_dir.path()).unwrap();
+    let pulse_sys = System::from_ssp(&pulse_pkg, true).unwrap();
+    let sys_iso = isolated(&pkg);
+    let pulse_iso = isolated(&pulse_pkg);
 
     let fmu_steps = (steps * 2) as f64;
     let ns = |secs: f64, n: f64| secs / n * 1e9;
@@ -343,4 +367,41 @@ fn main() {
         fmu_steps,
     );
     row("trivial FMU (Pulse) alone", h_triv, c_triv, steps as f64);
+
+    let (mut i_rare, mut i_triv) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..REPEAT {
+        i_rare = i_rare.min(cosim_run(&sys_iso, steps, false, &csv, &[]));
+        i_triv = i_triv.min(cosim_run(
+            &pulse_iso,
+            steps,
+            false,
+            &csv,
+            &["p.y".to_string()],
+        ));
+    }
+    println!();
+    println!(
+        "isolated FMUs (one server process each) vs in process, cosim both (best of {REPEAT})"
+    );
+    println!(
+        "{:<44} {:>12} {:>12} {:>12}",
+        "case", "in-process", "isolated", "difference"
+    );
+    let row = |name: &str, p: f64, i: f64, n: f64| {
+        println!(
+            "{:<44} {:>12.1} {:>12.1} {:>12.1}",
+            name,
+            ns(p, n),
+            ns(i, n),
+            ns(i - p, n)
+        );
+    };
+    println!("(ns per FMU-step; each isolated FMU-step is one call round trip)");
+    row(
+        "road -> quarter car, recorded rarely",
+        c_rare,
+        i_rare,
+        fmu_steps,
+    );
+    row("trivial FMU (Pulse) alone", c_triv, i_triv, steps as f64);
 }
