@@ -14,7 +14,7 @@ import re
 import numpy as np
 import pytest
 
-from cosim_helpers import (Comp, Conn, Result, assert_clean_error, assert_close, check_ok, lab_system, run_cosim,
+from cosim_helpers import (ROOT, Comp, Conn, Result, assert_clean_error, assert_close, check_ok, lab_system, run_cosim,
                            ssd_xml, write_zip)
 from hostile_fmus import BEHAVIOUR, build_hostile_fmu
 
@@ -87,20 +87,22 @@ def test_a_call_timeout_must_be_positive(cosim, hostile, tmp_path):
 
 # ------------------------------------------------------------------ same results
 
-LAB = ["exp1_addition", "exp2_vibration", "exp3_quarter_car", "exp4_tyre_slip", "exp5_road_iso8608",
-       "exp7_braking_oval", "exp8_lateral_figure8", "exp10_active_suspension"]
+# every lab system (their .ssd sources; the .ssp are built from them)
+LAB = sorted(p.stem for p in (ROOT / "systems").glob("*.ssd"))
 
 
 @pytest.mark.parametrize("name", LAB)
 def test_a_lab_system_isolated_gives_the_same_csv_byte_for_byte(cosim, tmp_path, name):
+    """The same CSV, byte for byte, and the same messages (the FMUs' logs forwarded)."""
     ssp = lab_system(name)
     ours = tmp_path / "in_process.csv"
     theirs = tmp_path / "isolated.csv"
-    check_ok(run_cosim(["run", ssp, "-q", "--output", ours]))
-    check_ok(run_cosim(["run", ssp, "-q", "--isolate", "--output", theirs]))
+    p = check_ok(run_cosim(["run", ssp, "-q", "--output", ours]))
+    i = check_ok(run_cosim(["run", ssp, "-q", "--isolate", "--output", theirs]))
     a, b = ours.read_bytes(), theirs.read_bytes()
     assert len(a) > 100
     assert a == b, f"{name}: the isolated CSV differs from the in-process one"
+    assert i.stderr == p.stderr
 
 
 def test_pythonfmu_fmus_isolated_behave_as_in_process(cosim, tp_fmus, tmp_path):
