@@ -52,9 +52,39 @@ pub fn non_negative(name: &str, value: f64, unit: &str) -> Result<(), String> {
     check(name, value, unit, value >= 0.0, "must be >= 0")
 }
 
+/// `x` limited to `[lo, hi]`: the same value as `f64::clamp` whenever `lo <= hi`, but it never
+/// panics (`f64::clamp` does on a NaN bound or `lo > hi`, which a NaN that slipped into a
+/// model's state or a derived bound would trigger). A NaN `x` stays NaN; against NaN bounds
+/// `x` is returned unchanged.
+#[inline]
+pub fn clip(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn clip_is_clamp_and_never_panics() {
+        for &(x, lo, hi) in &[
+            (0.5, 0.0, 1.0),
+            (-2.0, -1.0, 1.0),
+            (3.0, -1.0, 1.0),
+            (0.0, -0.0, 0.0),
+        ] {
+            assert_eq!(clip(x, lo, hi).to_bits(), x.clamp(lo, hi).to_bits());
+        }
+        assert!(clip(f64::NAN, 0.0, 1.0).is_nan());
+        assert_eq!(clip(0.5, f64::NAN, f64::NAN), 0.5);
+        assert_eq!(clip(0.5, 1.0, -1.0), 1.0);
+    }
 
     #[test]
     fn one_message_style() {

@@ -1,6 +1,7 @@
 //! The driver's control laws, as plain functions: pure pursuit steering and the PI speed
 //! controller with its pedal split.
 
+use checks::clip;
 use track::Route;
 
 /// Pure pursuit settings.
@@ -36,9 +37,11 @@ impl PurePursuit {
         let ly = -sn * dx + c * dy;
         let l2 = (lx * lx + ly * ly).max(1e-6);
         let curvature = 2.0 * ly / l2;
-        (self.wheelbase * curvature)
-            .atan()
-            .clamp(-self.steer_max, self.steer_max)
+        clip(
+            (self.wheelbase * curvature).atan(),
+            -self.steer_max,
+            self.steer_max,
+        )
     }
 }
 
@@ -68,7 +71,7 @@ impl SpeedPi {
             integral + error * h
         };
         if self.ki > 0.0 {
-            i.clamp(-1.0 / self.ki, 1.0 / self.ki)
+            clip(i, -1.0 / self.ki, 1.0 / self.ki)
         } else {
             0.0
         }
@@ -89,6 +92,25 @@ pub fn pedals(u: f64, deadband: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn nan_never_panics_in_a_limit() {
+        // f64::clamp panics on NaN bounds; a NaN that reaches a limit must not
+        let nan = PurePursuit {
+            steer_max: f64::NAN,
+            ..PP
+        };
+        let route = Route::straight(1000.0).unwrap();
+        let _ = nan.steer(&route, 10.0, 10.0, -1.0, 0.0, 10.0);
+        let _ = PP.steer(&route, f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN);
+        let pi = SpeedPi {
+            kp: 1.0,
+            ki: f64::MIN_POSITIVE / 4.0,
+            deadband: 0.0,
+        };
+        let _ = pi.integrate(f64::NAN, f64::NAN, 0.1);
+        let _ = pi.output(f64::NAN, 0.0);
+    }
 
     const PP: PurePursuit = PurePursuit {
         wheelbase: 2.7,

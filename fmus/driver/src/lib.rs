@@ -11,6 +11,7 @@
 pub mod control;
 pub mod maneuver;
 
+use checks::clip;
 use control::{pedals, PurePursuit, SpeedPi};
 use maneuver::{End, Lateral, Longitudinal, Quantity, Step};
 use serde::{Deserialize, Serialize};
@@ -244,12 +245,15 @@ impl Driver {
         let smax = settings.pursuit.steer_max;
         let steer = match step.lateral {
             Lateral::Follow => follow,
-            Lateral::Fixed(d) => d.clamp(-smax, smax),
+            Lateral::Fixed(d) => clip(d, -smax, smax),
             Lateral::Sine {
                 amplitude,
                 frequency,
-            } => (amplitude * (2.0 * PI * frequency * (t - self.state.t_entry)).sin())
-                .clamp(-smax, smax),
+            } => clip(
+                amplitude * (2.0 * PI * frequency * (t - self.state.t_entry)).sin(),
+                -smax,
+                smax,
+            ),
         };
         let (throttle, brake) = match step.longitudinal {
             Longitudinal::Throttle(x) => (x, 0.0),

@@ -27,7 +27,7 @@
 //! `[n L, (n + 1) L)`), so `s` is the distance driven along the route. An open route (the
 //! straight) continues as straight lines beyond both ends, so every `s` has a point.
 
-use checks::positive;
+use checks::{clip, positive};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -196,7 +196,7 @@ impl Segment {
         };
         if k == 0.0 {
             let t = (px - self.x0) * self.cos0 + (py - self.y0) * self.sin0;
-            let t = t.clamp(a, b);
+            let t = clip(t, a, b);
             return (t, dist(t));
         }
         let (cx, cy, period) = (self.cx, self.cy, self.period);
@@ -443,7 +443,7 @@ impl Route {
 
     fn project_in(&self, px: f64, py: f64, hint: f64, lo: f64, hi: f64) -> Projection {
         // the window holds the hint, so some segment's nearest point is at least as near
-        let mut best_s = hint.clamp(lo, hi);
+        let mut best_s = clip(hint, lo, hi);
         let mut best_d = f64::INFINITY;
         let mut consider = |(s, d): (f64, f64)| {
             let tie = 1e-9 * (1.0 + d);

@@ -1,6 +1,7 @@
 //! The equations of motion: loads, slips, tyre forces and the derivatives of the state.
 
 use super::*;
+use checks::clip;
 use core::cell::Cell;
 use serde::{Deserialize, Serialize};
 use wide::{f64x4, CmpGe};
@@ -293,7 +294,7 @@ impl Vehicle {
     /// Clip the inputs and compute what stays constant over a step.
     pub fn prepare(&self, u: &Inputs) -> Prepared {
         let d = &self.data;
-        let steer = u.steer.clamp(-d.steer_max, d.steer_max);
+        let steer = clip(u.steer, -d.steer_max, d.steer_max);
         let (sin_steer, cos_steer) = sin_cos_small(steer);
         let throttle = u.throttle.clamp(0.0, 1.0);
         Prepared {
@@ -418,7 +419,7 @@ impl Vehicle {
         // vertical loads: longitudinal transfer through the pitch springs and dampers
         let pitch_moment = d.k_pitch * theta + d.c_pitch * thetad;
         let mg = self.mg;
-        let wf = (self.wf_static + pitch_moment * self.inv_l).clamp(0.0, mg);
+        let wf = clip(self.wf_static + pitch_moment * self.inv_l, 0.0, mg);
         let wr = mg - wf;
         // lateral transfer per axle: ΔF = q (g_l (W/2 - ΔF) + g_r (W/2 + ΔF)) + elastic,
         // g the body-frame lateral friction coefficient of a wheel, q = h_rc / track
@@ -426,7 +427,8 @@ impl Vehicle {
         let axle = |w: f64, gl: f64, gr: f64, q: f64, elastic: f64| {
             let half = 0.5 * w;
             let den = (1.0 - q * (gr - gl)).max(0.1);
-            let df = ((q * (gl + gr) * half + elastic) / den).clamp(-half, half);
+            // `half` comes from the state: `clip`, not `clamp`, which panics on NaN
+            let df = clip((q * (gl + gr) * half + elastic) / den, -half, half);
             (half - df, half + df)
         };
         let (fz_fl, fz_fr) = axle(

@@ -536,3 +536,25 @@ fn small_angle_sin_cos_equals_libm() {
         assert!((c - x.cos()).abs() <= 2.3e-16, "{x}: {c} vs {}", x.cos());
     }
 }
+
+#[test]
+fn a_nan_state_gives_nan_not_a_panic() {
+    // the load transfer limits its result by bounds taken from the state: f64::clamp would
+    // panic on a NaN bound
+    let v = vehicle(VehicleData::BMW_5);
+    let mut y = v.initial_state(0.0, 0.0, 0.0, 10.0);
+    for k in 0..y.len() {
+        let mut bad = y;
+        bad[k] = f64::NAN;
+        let _ = v.eval(&bad, &Inputs::default());
+    }
+    y[0] = f64::INFINITY;
+    let _ = v.eval(
+        &y,
+        &Inputs {
+            steer: f64::NAN,
+            throttle: f64::NAN,
+            brake: f64::NAN,
+        },
+    );
+}
