@@ -5,7 +5,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use crate::ffi::*;
-use crate::instance::{allowed, Instance, Snapshot};
+use crate::instance::{allowed, Instance, Snapshot, StateBox};
 use crate::logger::Logger;
 use crate::model::Model;
 use crate::xml;
@@ -159,6 +159,11 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         if !allowed::FREE_RESET_STATE.contains(&inst.state) {
             inst.logger
                 .warning("fmi2FreeInstance: called in an unexpected state; freed anyway");
+        }
+        // the FMU states the importer did not free go with the instance
+        for &p in &inst.states {
+            // SAFETY: registered live states, created by Box::into_raw and not yet freed.
+            drop(unsafe { Box::from_raw(p as *mut StateBox<M>) });
         }
         drop(inst);
     });
@@ -394,50 +399,105 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+/// The state behind `state` if this instance created it and it is still live (checked
+/// before the pointer is touched), and it carries this model's tag; else the refusal.
+unsafe fn our_state<'a, M: Model>(
+    inst: &Instance<M>,
+    function: &str,
+    state: fmi2FMUstate,
+) -> Result<&'a mut StateBox<M>, Status> {
+    if !inst.states.contains(&(state as usize)) {
+        return Err(inst.refuse(
+            function,
+            format!(
+                "FMUstate {state:p} is not a live state of this instance \
+                 (never created by its fmi2GetFMUstate/fmi2DeSerializeFMUstate, already freed, \
+                 or another FMU's)"
+            ),
+        ));
+    }
+    // SAFETY: the address is one of our live `Box<StateBox<M>>`s (registered at creation,
+    // removed when freed).
+    let b = unsafe { &mut *(state as *mut StateBox<M>) };
+    inst.check_tag(b).map_err(|e| inst.refuse(function, e))?;
+    Ok(b)
+}
+
+/// Store `snap` in `*state`: a new registered state when it is NULL, else the existing one
+/// (which must be ours).
+unsafe fn store_state<M: Model>(
+    inst: &mut Instance<M>,
+    function: &str,
+    state: *mut fmi2FMUstate,
+    snap: Snapshot<M>,
+) -> Status {
     unsafe {
-        with_instance::<M>(c, "fmi2GetFMUstate", |inst| {
-            if let Err(s) = inst.check_state("fmi2GetFMUstate", allowed::FREE_RESET_STATE) {
+        if (*state).is_null() {
+            let p = Box::into_raw(inst.new_state(snap));
+            inst.states.insert(p as usize);
+            *state = p as fmi2FMUstate;
+        } else {
+            // FMI 2.0: a non-NULL state is one of ours to overwrite.
+            match our_state::<M>(inst, function, *state) {
+                Ok(b) => b.snap = snap,
+                Err(s) => return s,
+            }
+        }
+    }
+    Status::Ok
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+    const F: &str = "fmi2GetFMUstate";
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.check_state(F, allowed::FREE_RESET_STATE) {
                 return s;
             }
             if state.is_null() {
-                return inst.refuse("fmi2GetFMUstate", "FMUstate is NULL");
+                return inst.refuse(F, "FMUstate is NULL");
             }
             let snap = inst.snapshot();
-            if (*state).is_null() {
-                *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-            } else {
-                // FMI 2.0: a non-NULL state is one of ours to overwrite.
-                *((*state) as *mut Snapshot<M>) = snap;
-            }
-            Status::Ok
+            store_state(inst, F, state, snap)
         })
     }
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Status {
+    const F: &str = "fmi2SetFMUstate";
     unsafe {
-        with_instance::<M>(c, "fmi2SetFMUstate", |inst| {
-            if let Err(s) = inst.check_state("fmi2SetFMUstate", allowed::FREE_RESET_STATE) {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.check_state(F, allowed::FREE_RESET_STATE) {
                 return s;
             }
             if state.is_null() {
-                return inst.refuse("fmi2SetFMUstate", "FMUstate is NULL");
+                return inst.refuse(F, "FMUstate is NULL");
             }
-            inst.restore(&*(state as *const Snapshot<M>));
-            Status::Ok
+            match our_state::<M>(inst, F, state) {
+                Ok(b) => {
+                    let snap = b.snap.clone();
+                    inst.restore(&snap);
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
         })
     }
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+    const F: &str = "fmi2FreeFMUstate";
     unsafe {
-        with_instance::<M>(c, "fmi2FreeFMUstate", |inst| {
+        with_instance::<M>(c, F, |inst| {
             if state.is_null() {
-                return inst.refuse("fmi2FreeFMUstate", "FMUstate is NULL");
+                return inst.refuse(F, "FMUstate is NULL");
             }
             if !(*state).is_null() {
-                drop(Box::from_raw((*state) as *mut Snapshot<M>));
+                if let Err(s) = our_state::<M>(inst, F, *state) {
+                    return s;
+                }
+                inst.states.remove(&(*state as usize));
+                drop(Box::from_raw((*state) as *mut StateBox<M>));
                 *state = std::ptr::null_mut();
             }
             Status::Ok
@@ -450,17 +510,22 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
     unsafe {
-        with_instance::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
+        with_instance::<M>(c, F, |inst| {
             if state.is_null() || size.is_null() {
-                return inst.refuse("fmi2SerializedFMUstateSize", "FMUstate or size is NULL");
+                return inst.refuse(F, "FMUstate or size is NULL");
             }
-            match inst.serialize(&*(state as *const Snapshot<M>)) {
+            let b = match our_state::<M>(inst, F, state) {
+                Ok(b) => b,
+                Err(s) => return s,
+            };
+            match inst.serialize(&b.snap) {
                 Ok(bytes) => {
                     *size = bytes.len();
                     Status::Ok
                 }
-                Err(e) => inst.refuse("fmi2SerializedFMUstateSize", e),
+                Err(e) => inst.refuse(F, e),
             }
         })
     }
@@ -478,7 +543,11 @@ pub unsafe fn serialize_fmu_state<M: Model>(
             if state.is_null() || bytes.is_null() {
                 return inst.refuse(F, "FMUstate or serializedState is NULL");
             }
-            match inst.serialize(&*(state as *const Snapshot<M>)) {
+            let b = match our_state::<M>(inst, F, state) {
+                Ok(b) => b,
+                Err(s) => return s,
+            };
+            match inst.serialize(&b.snap) {
                 Ok(data) if data.len() <= size => {
                     std::ptr::copy_nonoverlapping(data.as_ptr(), bytes as *mut u8, data.len());
                     Status::Ok
@@ -508,14 +577,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 return inst.refuse(F, "FMUstate is NULL");
             }
             match inst.deserialize(data) {
-                Ok(snap) => {
-                    if (*state).is_null() {
-                        *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-                    } else {
-                        *((*state) as *mut Snapshot<M>) = snap;
-                    }
-                    Status::Ok
-                }
+                Ok(snap) => store_state(inst, F, state, snap),
                 Err(e) => inst.refuse(F, e),
             }
         })
