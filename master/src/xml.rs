@@ -187,6 +187,10 @@ fn attr_error_pos(err: &AttrError) -> usize {
     }
 }
 
+/// How deep elements may nest. Real documents nest a dozen levels; the tree is freed
+/// recursively, so an unbounded depth (`<a><a><a>...`) would overflow the stack.
+pub const MAX_DEPTH: usize = 1000;
+
 /// Parses `text` into its root element. `file` names the source in errors.
 pub fn parse(text: &str, file: &str) -> Result<Element> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -262,6 +266,15 @@ pub fn parse(text: &str, file: &str) -> Result<Element> {
                 }
                 let el = element(e, start)?;
                 if matches!(event, Event::Start(_)) {
+                    if stack.len() >= MAX_DEPTH {
+                        return Err(error_at(
+                            start,
+                            format!(
+                                "<{}>: elements nested deeper than {MAX_DEPTH} levels",
+                                el.name
+                            ),
+                        ));
+                    }
                     stack.push(el);
                     None
                 } else {
@@ -305,4 +318,27 @@ pub fn parse(text: &str, file: &str) -> Result<Element> {
         }
     }
     root.ok_or_else(|| error_at(text.len(), "no root element (empty document)".into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn deep_nesting_is_an_error_not_a_stack_overflow() {
+        // found by fuzzing (fuzz/, target model_description): a million nested elements
+        // crashed the reader with a stack overflow when the tree was freed
+        let n = 1_000_000;
+        let text = format!("<r>{}{}</r>", "<a>".repeat(n), "</a>".repeat(n));
+        let e = parse(&text, "deep.xml").unwrap_err().to_string();
+        assert!(e.contains("elements nested deeper than 1000 levels"), "{e}");
+        assert!(e.contains("deep.xml:1:"), "{e}");
+        // as deep as allowed is fine
+        let ok = format!(
+            "<r>{}{}</r>",
+            "<a>".repeat(MAX_DEPTH - 1),
+            "</a>".repeat(MAX_DEPTH - 1)
+        );
+        assert!(parse(&ok, "ok.xml").is_ok());
+    }
 }
