@@ -29,17 +29,26 @@ fn close(a: f64, b: f64) -> bool {
 impl InputTable {
     pub fn read(path: &Path, md: &ModelDescription) -> Result<InputTable> {
         let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+        Self::parse(file, &path.display().to_string(), md)
+    }
+
+    /// Read an input table from `reader` (CSV text); `file` names it in messages.
+    pub fn parse(
+        reader: impl std::io::Read,
+        file: &str,
+        md: &ModelDescription,
+    ) -> Result<InputTable> {
         let mut r = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
-            .from_reader(file);
+            .from_reader(reader);
         let header = r
             .headers()
-            .map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?
+            .map_err(|e| Error::invalid(format!("{}: {e}", file)))?
             .clone();
         if header.get(0).map(|h| h.trim_matches('"')) != Some("time") {
             return Err(Error::invalid(format!(
                 "{}: the first column must be \"time\"",
-                path.display()
+                file
             )));
         }
         let mut signals = Vec::new();
@@ -48,14 +57,13 @@ impl InputTable {
             let Some(v) = md.variable(name) else {
                 return Err(Error::invalid(format!(
                     "{}: column \"{name}\" is not a variable of {}",
-                    path.display(),
-                    md.model_name
+                    file, md.model_name
                 )));
             };
             if v.causality != Causality::Input {
                 return Err(Error::invalid(format!(
                     "{}: column \"{name}\" is not an input of {} (it is {})",
-                    path.display(),
+                    file,
                     md.model_name,
                     crate::values::with_article(v.causality)
                 )));
@@ -63,7 +71,7 @@ impl InputTable {
             if v.ty == VarType::String {
                 return Err(Error::invalid(format!(
                     "{}: String input \"{name}\" cannot come from an input file",
-                    path.display()
+                    file
                 )));
             }
             signals.push(Signal {
@@ -77,11 +85,11 @@ impl InputTable {
         let mut times = Vec::new();
         for (row, rec) in r.records().enumerate() {
             let line = row + 2;
-            let rec = rec.map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
+            let rec = rec.map_err(|e| Error::invalid(format!("{}: {e}", file)))?;
             if rec.len() != signals.len() + 1 {
                 return Err(Error::invalid(format!(
                     "{}:{line}: {} values, the header has {}",
-                    path.display(),
+                    file,
                     rec.len(),
                     signals.len() + 1
                 )));
@@ -91,10 +99,7 @@ impl InputTable {
                     "true" => Ok(1.0),
                     "false" => Ok(0.0),
                     _ => s.parse::<f64>().map_err(|_| {
-                        Error::invalid(format!(
-                            "{}:{line}: \"{s}\" is not a number",
-                            path.display()
-                        ))
+                        Error::invalid(format!("{}:{line}: \"{s}\" is not a number", file))
                     }),
                 }
             };
@@ -102,7 +107,7 @@ impl InputTable {
             if times.last().is_some_and(|&last| t < last) {
                 return Err(Error::invalid(format!(
                     "{}:{line}: time {t} goes backwards",
-                    path.display()
+                    file
                 )));
             }
             times.push(t);
@@ -111,7 +116,7 @@ impl InputTable {
             }
         }
         if times.is_empty() {
-            return Err(Error::invalid(format!("{}: no rows", path.display())));
+            return Err(Error::invalid(format!("{}: no rows", file)));
         }
         Ok(InputTable { times, signals })
     }
