@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: formatting and lints, a release build of everything (FMUs, cosim,
 # lab systems) shared by the tests, the Rust tests, then the cross-tool pytest suite
-# (fmpy, pythonfmu) against the built artefacts.
+# (fmpy, pythonfmu) against the built artefacts. After the Rust tests, a smoke run of
+# the fuzz targets (fuzz/, scripts/fuzz.sh --smoke).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,6 +14,8 @@ echo "== build (release): FMUs, cosim, systems"
 bash scripts/build.sh
 echo "== cargo test"
 cargo test --workspace --locked --quiet
+echo "== smoke fuzz (a few seconds per reader; scripts/fuzz.sh runs the long one)"
+bash scripts/fuzz.sh --smoke "${FUZZ_SMOKE_SECONDS:-5}"
 echo "== python environment"
 PY="$(bash scripts/python-env.sh)"
 echo "== pytest"
