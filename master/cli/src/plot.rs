@@ -75,21 +75,29 @@ fn read(path: &Path) -> Result<Table> {
     Ok(Table { names, columns })
 }
 
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+/// The axis range of `what` (the finite values, padded); refused when it overflows (the
+/// span of +-1e308 is not a float, and the axis could not be divided).
+fn range(values: impl Iterator<Item = f64>, what: &str) -> std::result::Result<(f64, f64), String> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
             (a.min(v), b.max(v))
         });
     if !lo.is_finite() {
-        return (-1.0, 1.0);
+        return Ok((-1.0, 1.0));
     }
     let pad = if hi > lo {
         0.05 * (hi - lo)
     } else {
         0.5 * lo.abs().max(1e-3)
     };
-    (lo - pad, hi + pad)
+    let (a, b) = (lo - pad, hi + pad);
+    if !(b - a).is_finite() {
+        return Err(format!(
+            "the values of {what} span {lo:e} to {hi:e}, wider than an axis can hold"
+        ));
+    }
+    Ok((a, b))
 }
 
 /// `name [unit]` when the unit is known.
@@ -136,7 +144,7 @@ where
         None => root,
     };
     let xs = &table.columns[x];
-    let (x0, x1) = range(xs.iter().copied());
+    let (x0, x1) = range(xs.iter().copied(), &table.names[x])?;
     let (x0, x1) = if x == 0 {
         (xs[0], xs[xs.len() - 1])
     } else {
@@ -156,7 +164,8 @@ where
                 .columns
                 .iter()
                 .flat_map(|&c| table.columns[c].iter().copied()),
-        );
+            &panel.caption,
+        )?;
         // one unit for the whole panel goes on the axis
         let units: Vec<Option<&String>> = panel
             .columns
