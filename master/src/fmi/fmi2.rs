@@ -302,7 +302,7 @@ impl Fmu {
         };
         let env = Box::new(LogEnv {
             sink,
-            held: Mutex::new(Vec::new()),
+            held: Mutex::new(Held::default()),
         });
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(cosim_fmi2_logger),
@@ -352,18 +352,69 @@ impl Fmu {
 #[repr(C)]
 struct LogEnv {
     sink: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
-    held: Mutex<Vec<String>>,
+    held: Mutex<Held>,
+}
+
+/// The most bytes of one FMU message kept or printed (the rest is cut, and said so).
+pub const MAX_MESSAGE: usize = 2000;
+/// The most bytes of error messages held back for one failing call (later ones are dropped,
+/// and counted).
+pub const MAX_HELD: usize = 8000;
+
+/// Error messages held back until the failing call is reported, within [`MAX_HELD`].
+#[derive(Default)]
+struct Held {
+    messages: Vec<String>,
+    bytes: usize,
+    dropped: usize,
+    dropped_bytes: usize,
+}
+
+impl Held {
+    fn push(&mut self, message: String, full_len: usize) {
+        if self.bytes + message.len() > MAX_HELD {
+            self.dropped += 1;
+            self.dropped_bytes += full_len;
+        } else {
+            self.bytes += message.len();
+            self.messages.push(message);
+        }
+    }
+}
+
+/// At most [`MAX_MESSAGE`] bytes of a message (cut at a character boundary), saying how
+/// much was cut.
+fn capped(bytes: &[u8]) -> String {
+    if bytes.len() <= MAX_MESSAGE {
+        return String::from_utf8_lossy(bytes).into_owned();
+    }
+    let mut end = MAX_MESSAGE;
+    while end > 0 && (bytes[end] & 0xC0) == 0x80 {
+        end -= 1;
+    }
+    format!(
+        "{}... [{} more bytes cut]",
+        String::from_utf8_lossy(&bytes[..end]),
+        bytes.len() - end
+    )
 }
 
 impl LogEnv {
     /// The held messages as ` (FMU said: ...)`, or nothing.
     fn take_held(&self) -> String {
         let mut held = self.held.lock().unwrap_or_else(|e| e.into_inner());
-        if held.is_empty() {
+        let h = std::mem::take(&mut *held);
+        if h.messages.is_empty() && h.dropped == 0 {
             String::new()
         } else {
-            let s = format!(" (FMU said: {})", held.join("; "));
-            held.clear();
+            let mut s = format!(" (FMU said: {}", h.messages.join("; "));
+            if h.dropped > 0 {
+                s.push_str(&format!(
+                    "; [{} more messages of {} bytes dropped]",
+                    h.dropped, h.dropped_bytes
+                ));
+            }
+            s.push(')');
             s
         }
     }
@@ -380,13 +431,15 @@ unsafe extern "C" fn sink(
         // SAFETY: env is the LogEnv we registered; the strings come from the shim, non-NULL.
         let env = unsafe { &*(env as *const LogEnv) };
         let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-        let (instance, category, message) = (text(instance), text(category), text(message));
-        let message = message.replace(['\n', '\r'], " ");
+        let (instance, category) = (text(instance), text(category));
+        // SAFETY: as above.
+        let full = unsafe { CStr::from_ptr(message) }.to_bytes();
+        let message = capped(full).replace(['\n', '\r'], " ");
         if status >= Status::Error as c_int {
             env.held
                 .lock()
                 .unwrap_or_else(|e| e.into_inner())
-                .push(message);
+                .push(message, full.len());
         } else {
             let level = if status == OK {
                 log::Level::Info
