@@ -227,6 +227,7 @@ fn cosim_run(
         output_interval: if record_every_step { H } else { stop },
         algorithm: Algorithm::GaussSeidel,
         tolerance: None,
+        max_steps: None,
     };
     let cols = algorithm::columns(sys, only, true).unwrap();
     let mut csv = CsvWriter::create(out, &cols).unwrap();

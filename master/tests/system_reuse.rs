@@ -50,6 +50,7 @@ fn run(sys: &System) -> MemoryObserver {
         output_interval: 1e-3,
         algorithm: Algorithm::GaussSeidel,
         tolerance: None,
+        max_steps: None,
     };
     let columns = algorithm::columns(sys, &[], true).unwrap();
     let mut memory = MemoryObserver::new();

@@ -63,6 +63,9 @@ pub struct TimeArgs {
     /// uses its own]
     #[arg(long, allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
+    /// The most steps the run may take; more are refused up front [default: 100000000]
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<u64>,
     /// No progress bar
     #[arg(long, short)]
     pub quiet: bool,
@@ -166,6 +169,7 @@ fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> (RunOptions, boo
             .unwrap_or(step),
         algorithm: algorithm.into(),
         tolerance: t.tolerance,
+        max_steps: t.max_steps,
     };
     (opts, !t.quiet)
 }

@@ -44,7 +44,13 @@ pub struct RunOptions {
     pub algorithm: Algorithm,
     /// Passed to every FMU's fmi2SetupExperiment (None: the FMUs' own default).
     pub tolerance: Option<f64>,
+    /// The most steps a run may take (None: [`DEFAULT_MAX_STEPS`]); more are refused up front.
+    pub max_steps: Option<u64>,
 }
+
+/// The most steps a run takes unless [`RunOptions::max_steps`] says otherwise: 1e8 (at a
+/// microsecond a step, two minutes; with a row every step, gigabytes of CSV).
+pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 
 /// How a run ended (what was recorded went to the observers either way).
 #[derive(Debug, Clone, PartialEq)]
@@ -262,6 +268,37 @@ pub fn grid(opts: &RunOptions) -> Result<Grid> {
         )));
     }
     let steps = (stop - start) / step;
+    let max = opts.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
+    if steps.round() > max as f64 {
+        let asked = if steps < 1e15 {
+            format!("{}", steps.round())
+        } else {
+            // four significant digits: 1e21, 1.234e300
+            let s = format!("{steps:.3e}");
+            let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+            let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+            format!("{mantissa}e{exponent}")
+        };
+        return Err(Error::invalid(format!(
+            "the run would take {asked} steps ({} s at a step size of {} s), more than the \
+             limit of {max}; raise it with --max-steps (or use a larger step size)",
+            crate::values::format_real(stop - start, &mut ryu::Buffer::new()),
+            crate::values::format_real(step, &mut ryu::Buffer::new())
+        )));
+    }
+    // a step lost in rounding would never advance the time (t + h == t)
+    for t in [start, stop] {
+        if t + step == t {
+            let mut b = ryu::Buffer::new();
+            let mut b2 = ryu::Buffer::new();
+            return Err(Error::invalid(format!(
+                "the step size {} is lost in rounding at t = {} (t + h == t in floating point); \
+                 use a larger step size or a start time nearer 0",
+                crate::values::format_real(step, &mut b),
+                crate::values::format_real(t, &mut b2)
+            )));
+        }
+    }
     let whole = steps.round();
     let n = if (steps - whole).abs() <= 1e-9 * whole.max(1.0) {
         whole
@@ -375,6 +412,7 @@ mod tests {
             output_interval: interval,
             algorithm: Algorithm::GaussSeidel,
             tolerance: None,
+            max_steps: None,
         }
     }
 
@@ -394,5 +432,29 @@ mod tests {
         assert!(grid(&opts(1.0, 0.0, 0.1, 0.1)).is_err());
         assert!(grid(&opts(0.0, 1.0, 0.0, 0.1)).is_err());
         assert!(grid(&opts(0.0, f64::NAN, 0.1, 0.1)).is_err());
+    }
+
+    #[test]
+    fn grid_refuses_unbounded_work() {
+        let e = grid(&opts(0.0, 1e12, 1e-9, 1e-9)).unwrap_err().to_string();
+        assert!(e.contains("1e21 steps") && e.contains("--max-steps"), "{e}");
+        let e = grid(&opts(0.0, 1.0, 1e-300, 1e-300))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("1e300 steps"), "{e}");
+        let mut o = opts(0.0, 1.0, 1e-4, 1e-4);
+        o.max_steps = Some(1000);
+        let e = grid(&o).unwrap_err().to_string();
+        assert!(
+            e.contains("10000 steps") && e.contains("limit of 1000"),
+            "{e}"
+        );
+        o.step = 1e-3;
+        o.output_interval = 1e-3;
+        assert_eq!(grid(&o).unwrap().n, 1000);
+        let e = grid(&opts(1e16, 1.00000000001e16, 1.0, 1.0))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("step size 1.0") && e.contains("t = 1e16"), "{e}");
     }
 }
