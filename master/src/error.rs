@@ -24,6 +24,10 @@ pub enum Error {
     /// An FMU returned fmi2Error/fmi2Fatal (or failed to load).
     #[error("{0}")]
     Fmu(String),
+    /// The run was asked to stop ([`crate::crash::request_stop`] with `code`, e.g. a
+    /// signal number) and stopped after a whole step.
+    #[error("{message}")]
+    Interrupted { code: i32, message: String },
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

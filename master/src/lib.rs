@@ -10,6 +10,7 @@
 
 pub mod algorithm;
 pub mod archive;
+pub mod crash;
 pub mod error;
 pub mod fmi;
 pub mod manipulator;

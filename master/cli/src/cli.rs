@@ -229,6 +229,7 @@ fn execute(
     algorithm::initialization_order(sys)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
     let mut csv = CsvWriter::create(output, &columns)?;
+    csv.report_on_crash();
     let mut bar = ProgressBar::new();
     let mut observers: Vec<&mut dyn Observer> = vec![&mut csv];
     if *progress {
@@ -240,6 +241,18 @@ fn execute(
                 "{m}; results up to the failure are in {}",
                 output.display()
             )),
+            Error::Interrupted { code, message } => Error::Interrupted {
+                code,
+                message: format!(
+                    "{}; results up to it are in {}",
+                    message.replacen(
+                        "interrupted",
+                        &format!("interrupted by {}", crate::guard::signal_name(code)),
+                        1
+                    ),
+                    output.display()
+                ),
+            },
             other => other,
         })?;
     Ok(report(csv.path(), columns.len(), opts.start, &summary))
@@ -289,6 +302,7 @@ pub fn run(cli: Cli) -> Result<String> {
             set,
             algorithm,
         } => {
+            crate::guard::install();
             let mut sys = load_system(&system, true)?;
             for s in &set {
                 sys.set(s)?;
@@ -312,6 +326,7 @@ pub fn run(cli: Cli) -> Result<String> {
             output_file,
             record,
         } => {
+            crate::guard::install();
             let mut sys = System::single(cosim::fmi::open(&fmu, &fmu.display().to_string(), true)?);
             for a in &start_value {
                 let (_, name, value) = split_assignment(a, false)?;

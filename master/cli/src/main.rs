@@ -2,6 +2,7 @@
 //! `info` as text, `plot`, the progress bar, and the library's log messages on stderr.
 
 mod cli;
+mod guard;
 mod info;
 mod plot;
 mod progress;
@@ -60,7 +61,13 @@ fn main() -> ExitCode {
         }
         Err(e) => {
             eprintln!("error: {}", e.to_string().replace('\n', " "));
-            ExitCode::FAILURE
+            match e {
+                // interrupted by a signal: 128 + its number, as a shell reports it
+                cosim::Error::Interrupted { code, .. } if (1..128).contains(&code) => {
+                    ExitCode::from(128 + code as u8)
+                }
+                _ => ExitCode::FAILURE,
+            }
         }
     }
 }

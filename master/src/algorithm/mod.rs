@@ -355,6 +355,7 @@ fn run_to_end(
     let mut until_row = g.every;
     let mut until_progress = 4096usize;
     let mut terminated_by = None;
+    let mut interrupted = 0;
     for k in 0..n {
         // (i64 -> f64 is one instruction; usize -> f64 is a dozen)
         let next = if k + 1 == n {
@@ -381,6 +382,11 @@ fn run_to_end(
             sampler.sample(t, &mut run.instances, observers)?;
             until_row = g.every;
         }
+        let code = crate::crash::stop_requested();
+        if code != 0 {
+            interrupted = code;
+            break;
+        }
         until_progress -= 1;
         if until_progress == 0 {
             until_progress = 4096;
@@ -392,6 +398,17 @@ fn run_to_end(
     let stepping = started.elapsed();
     // also when an FMU asked to end the simulation: end it on every instance (as fmpy does)
     run.terminate()?;
+    if interrupted != 0 {
+        let mut b = ryu::Buffer::new();
+        return Err(Error::Interrupted {
+            code: interrupted,
+            message: format!(
+                "interrupted at t = {} after {} rows",
+                crate::values::format_real(t, &mut b),
+                sampler.rows()
+            ),
+        });
+    }
     Ok(RunSummary {
         rows: sampler.rows(),
         end_time: t,

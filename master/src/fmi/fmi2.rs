@@ -315,6 +315,7 @@ impl Fmu {
             .map_err(|_| Error::invalid(format!("instance name {name:?} contains NUL")))?;
         let guid = CString::new(self.md.guid.as_str()).unwrap_or_default();
         let uri = CString::new(self.resources_uri.as_str()).unwrap_or_default();
+        crate::crash::enter(c_name.as_ptr(), crate::crash::INSTANTIATE, f64::NAN);
         // SAFETY: all pointers are valid NUL-terminated strings / our callback struct, which
         // lives (boxed) as long as the instance.
         let c = unsafe {
@@ -328,6 +329,7 @@ impl Fmu {
                 logging_on as c_int,
             )
         };
+        crate::crash::leave();
         if c.is_null() {
             let said = env.take_held();
             return Err(Error::Fmu(format!(
@@ -339,6 +341,7 @@ impl Fmu {
             api: api.clone(),
             c,
             name: name.to_string(),
+            c_name,
             env,
             _callbacks: callbacks,
             booleans: Vec::new(),
@@ -456,6 +459,8 @@ pub struct Fmi2Instance {
     api: Arc<Api>,
     c: Component,
     name: String,
+    /// The name for a crash report ([`crate::crash`]).
+    c_name: CString,
     env: Box<LogEnv>,
     _callbacks: Box<fmi2CallbackFunctions>,
     /// fmi2Boolean values of the current boolean call (reused: no allocation per call)
@@ -579,24 +584,30 @@ impl Instance for Fmi2Instance {
     }
 
     fn terminate(&mut self) -> Result<()> {
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::TERMINATE);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.terminate)(self.c) };
+        crate::crash::leave();
         self.check("fmi2Terminate", s).map(drop)
     }
 
     #[inline]
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_REAL);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.get_real)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        crate::crash::leave();
         self.check("fmi2GetReal", s).map(drop)
     }
 
     #[inline]
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_REAL);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_real)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
+        crate::crash::leave();
         self.check("fmi2SetReal", s).map(drop)
     }
 
@@ -676,8 +687,10 @@ impl Instance for Fmi2Instance {
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
+        crate::crash::enter(self.c_name.as_ptr(), crate::crash::DO_STEP, t);
         // SAFETY: valid instance; plain values.
         let status = unsafe { (self.api.f.do_step)(self.c, t, h, 1) };
+        crate::crash::leave();
         if status == OK {
             Ok(StepResult::Completed)
         } else {
@@ -689,8 +702,10 @@ impl Instance for Fmi2Instance {
 impl Drop for Fmi2Instance {
     fn drop(&mut self) {
         if !self.api.fatal.load(std::sync::atomic::Ordering::Relaxed) {
+            crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::FREE_INSTANCE);
             // SAFETY: created by fmi2Instantiate, freed exactly once.
             unsafe { (self.api.f.free_instance)(self.c) };
+            crate::crash::leave();
         }
         let said = self.env.take_held();
         if !said.is_empty() {

@@ -1,11 +1,38 @@
 //! The result CSV: `time`, then one column per recorded variable, written through a 1 MiB
 //! buffer, every Real in shortest round-trip form, Booleans as 0/1.
+//!
+//! The rows go to `.<name>.partial-<pid>` beside the target, renamed to the target when the
+//! writer finishes (also after a failure), so an earlier result is never truncated before a
+//! run, and a crash cannot leave a destroyed one. The buffer is written out on whole-row
+//! boundaries only: when full, after the first row, and at the first row after each second
+//! of wall time (a clock thread ticks; the row loop reads one atomic), so the partial file
+//! always ends on a whole row and a crash loses at most a second of rows.
 
 use super::{Column, Observer, Row};
 use crate::error::{Error, Result};
 use crate::fmi::model_description::VarType;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// The buffer's size: rows are written out before it would grow past it (so it is never
+/// reallocated: a crash handler may read it in place).
+const BUFFER: usize = 1 << 20;
+
+/// Seconds of wall time since the first writer was created, counted by a clock thread.
+static TICKS: AtomicU64 = AtomicU64::new(0);
+
+fn start_clock() {
+    static CLOCK: std::sync::Once = std::sync::Once::new();
+    CLOCK.call_once(|| {
+        let _ = std::thread::Builder::new()
+            .name("cosim-csv-clock".into())
+            .spawn(|| loop {
+                std::thread::sleep(std::time::Duration::from_secs(1));
+                TICKS.fetch_add(1, Ordering::Relaxed);
+            });
+    });
+}
 
 /// How a column's value is written.
 #[derive(Clone, Copy, PartialEq)]
@@ -33,27 +60,46 @@ fn push_quoted(line: &mut Vec<u8>, s: &str) {
 /// Writes the rows of a run to a CSV file.
 pub struct CsvWriter {
     path: PathBuf,
-    out: std::io::BufWriter<std::fs::File>,
+    /// Where the rows go until [`Observer::finish`] renames it to `path`.
+    partial: PathBuf,
+    file: std::fs::File,
+    /// Whole rows not yet written to `file` (capacity [`BUFFER`], never exceeded).
+    buf: Vec<u8>,
+    /// The clock tick at the last write-out.
+    tick: u64,
+    rows: usize,
+    /// Registered with [`crate::crash`]: the paths as C strings.
+    crash: Option<(std::ffi::CString, std::ffi::CString)>,
+    finished: bool,
     kinds: Vec<CellKind>,
     line: Vec<u8>,
     ryu: ryu::Buffer,
 }
 
 impl CsvWriter {
-    /// Create the file (and its directory) and write the header.
+    /// Create the partial file beside `path` (and the directory) and write the header; the
+    /// target itself is only replaced when the writer finishes.
     pub fn create(path: &Path, columns: &[Column]) -> Result<CsvWriter> {
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         }
-        let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
-        let mut out = std::io::BufWriter::with_capacity(1 << 20, file);
+        let name = path
+            .file_name()
+            .ok_or_else(|| Error::invalid(format!("{}: not a file name", path.display())))?;
+        let mut partial_name = std::ffi::OsString::from(".");
+        partial_name.push(name);
+        partial_name.push(format!(".partial-{}", std::process::id()));
+        let partial = path.with_file_name(partial_name);
+        let file = std::fs::File::create(&partial).map_err(|e| Error::io(path, e))?;
+        start_clock();
+        let mut out = Vec::with_capacity(BUFFER);
         let mut header = b"time".to_vec();
         for c in columns {
             header.push(b',');
             push_quoted(&mut header, &c.name);
         }
         header.push(b'\n');
-        out.write_all(&header).map_err(|e| Error::io(path, e))?;
+        out.extend_from_slice(&header);
         let kinds = columns
             .iter()
             .map(|c| match c.ty {
@@ -65,7 +111,13 @@ impl CsvWriter {
             .collect();
         Ok(CsvWriter {
             path: path.to_path_buf(),
-            out,
+            partial,
+            file,
+            buf: out,
+            tick: TICKS.load(Ordering::Relaxed),
+            rows: 0,
+            crash: None,
+            finished: false,
             kinds,
             line: Vec::with_capacity(256),
             ryu: ryu::Buffer::new(),
@@ -74,6 +126,58 @@ impl CsvWriter {
 
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// Register this writer with [`crate::crash`], so that a front end's crash handler can
+    /// write out its buffered rows and rename the partial file to the target (one writer at a
+    /// time: the last registered; for a command line running one system).
+    pub fn report_on_crash(&mut self) {
+        use std::os::unix::ffi::OsStrExt;
+        use std::os::unix::io::AsRawFd;
+        let c = |p: &Path| std::ffi::CString::new(p.as_os_str().as_bytes()).ok();
+        if let (Some(partial), Some(target)) = (c(&self.partial), c(&self.path)) {
+            use crate::crash::*;
+            CSV_PARTIAL.store(partial.as_ptr() as *mut _, Ordering::Release);
+            CSV_TARGET.store(target.as_ptr() as *mut _, Ordering::Release);
+            CSV_BUF.store(self.buf.as_mut_ptr(), Ordering::Release);
+            CSV_LEN.store(self.buf.len(), Ordering::Release);
+            CSV_FD.store(self.file.as_raw_fd(), Ordering::Release);
+            self.crash = Some((partial, target));
+        }
+    }
+
+    /// Write the buffered whole rows to the file.
+    #[cold]
+    #[inline(never)]
+    fn write_out(&mut self) -> Result<()> {
+        if self.crash.is_some() {
+            crate::crash::CSV_LEN.store(0, Ordering::Release);
+        }
+        let r = self.file.write_all(&self.buf);
+        self.buf.clear();
+        r.map_err(|e| Error::io(&self.path, e))
+    }
+
+    /// Write out, unregister, rename the partial file to the target.
+    fn close(&mut self) -> Result<()> {
+        if self.finished {
+            return Ok(());
+        }
+        self.finished = true;
+        let written = self.write_out();
+        if self.crash.take().is_some() {
+            crate::crash::unregister_csv();
+        }
+        let renamed =
+            std::fs::rename(&self.partial, &self.path).map_err(|e| Error::io(&self.path, e));
+        written.and(renamed)
+    }
+}
+
+impl Drop for CsvWriter {
+    /// A writer dropped without finishing still keeps its rows.
+    fn drop(&mut self) {
+        let _ = self.close();
     }
 }
 
@@ -100,14 +204,32 @@ impl Observer for CsvWriter {
             }
         }
         line.push(b'\n');
-        self.out
-            .write_all(line)
-            .map_err(|e| Error::io(&self.path, e))
+        if self.buf.len() + self.line.len() > BUFFER {
+            self.write_out()?;
+        }
+        if self.line.len() > BUFFER {
+            self.file
+                .write_all(&self.line)
+                .map_err(|e| Error::io(&self.path, e))?;
+        } else {
+            self.buf.extend_from_slice(&self.line);
+        }
+        if self.crash.is_some() {
+            crate::crash::CSV_LEN.store(self.buf.len(), Ordering::Release);
+        }
+        self.rows += 1;
+        let tick = TICKS.load(Ordering::Relaxed);
+        if tick != self.tick || self.rows == 1 {
+            self.tick = tick;
+            self.write_out()?;
+        }
+        Ok(())
     }
 
-    /// Flush what was written (also on failure: rows so far stay on disk).
+    /// Write out what was buffered and rename the partial file to the target (also on
+    /// failure: rows so far are kept).
     fn finish(&mut self) -> Result<()> {
-        self.out.flush().map_err(|e| Error::io(&self.path, e))
+        self.close()
     }
 }
 
