@@ -230,6 +230,10 @@ fn cosim_run(
         max_steps: None,
     };
     let cols = algorithm::columns(sys, only, true).unwrap();
+    // the previous case's file is deleted here, untimed, as File::create's truncation was: the
+    // writer replaces the target only when it finishes (a rename, which would free the old
+    // file's blocks inside the timed part)
+    let _ = std::fs::remove_file(out);
     let mut csv = CsvWriter::create(out, &cols).unwrap();
     let started = Instant::now();
     let observers: &mut [&mut dyn Observer] = &mut [&mut csv];
