@@ -22,7 +22,17 @@ pub const SET_REAL: u8 = 3;
 pub const INSTANTIATE: u8 = 4;
 pub const TERMINATE: u8 = 5;
 pub const FREE_INSTANCE: u8 = 6;
-const CALLS: [&str; 7] = [
+pub const SETUP_EXPERIMENT: u8 = 7;
+pub const ENTER_INITIALIZATION_MODE: u8 = 8;
+pub const EXIT_INITIALIZATION_MODE: u8 = 9;
+pub const GET_INTEGER: u8 = 10;
+pub const SET_INTEGER: u8 = 11;
+pub const GET_BOOLEAN: u8 = 12;
+pub const SET_BOOLEAN: u8 = 13;
+pub const GET_STRING: u8 = 14;
+pub const SET_STRING: u8 = 15;
+pub const GET_STATUS: u8 = 16;
+const CALLS: [&str; 17] = [
     "",
     "fmi2DoStep",
     "fmi2GetReal",
@@ -30,6 +40,16 @@ const CALLS: [&str; 7] = [
     "fmi2Instantiate",
     "fmi2Terminate",
     "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2GetInteger",
+    "fmi2SetInteger",
+    "fmi2GetBoolean",
+    "fmi2SetBoolean",
+    "fmi2GetString",
+    "fmi2SetString",
+    "fmi2GetRealStatus/fmi2GetBooleanStatus",
 ];
 
 static CALL: AtomicU8 = AtomicU8::new(NONE);
@@ -220,7 +240,7 @@ pub fn message(line: &mut Line, cause: &Cause<'_>) {
     } else {
         match cause {
             Cause::Signal(n, name) => {
-                line.push(b"cosim crashed (signal ");
+                line.push(b"cosim crashed outside any FMU call (signal ");
                 line.push_int(*n as i64);
                 line.push(b" ");
                 line.push(name.as_bytes());

@@ -520,16 +520,22 @@ impl Fmi2Instance {
         let mut end = t;
         if let Some(f) = self.api.opt.get_real_status {
             let mut last = t;
+            crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_STATUS);
             // SAFETY: valid instance; `last` is a valid fmi2Real to write.
-            if unsafe { f(self.c, fmi2LastSuccessfulTime, &mut last) } == OK && last.is_finite() {
+            let status = unsafe { f(self.c, fmi2LastSuccessfulTime, &mut last) };
+            crate::crash::leave();
+            if status == OK && last.is_finite() {
                 end = last;
             }
         }
         if let Some(f) = self.api.opt.get_boolean_status {
             let mut terminated: c_int = 0;
             // A Discard without fmi2Terminated means the step could not be completed.
+            crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_STATUS);
             // SAFETY: valid instance; `terminated` is a valid fmi2Boolean to write.
-            if unsafe { f(self.c, fmi2Terminated, &mut terminated) } == OK && terminated == 0 {
+            let status = unsafe { f(self.c, fmi2Terminated, &mut terminated) };
+            crate::crash::leave();
+            if status == OK && terminated == 0 {
                 return Err(Error::Fmu(format!(
                     "{}: fmi2DoStep returned fmi2Discard at t = {t} (step size {h} refused){}",
                     self.name,
@@ -557,6 +563,7 @@ impl Instance for Fmi2Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<()> {
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SETUP_EXPERIMENT);
         // SAFETY: valid instance; plain values.
         let s = unsafe {
             (self.api.f.setup_experiment)(
@@ -568,18 +575,26 @@ impl Instance for Fmi2Instance {
                 stop.unwrap_or(0.0),
             )
         };
+        crate::crash::leave();
         self.check("fmi2SetupExperiment", s).map(drop)
     }
 
     fn enter_initialization_mode(&mut self) -> Result<()> {
+        crate::crash::enter_same_time(
+            self.c_name.as_ptr(),
+            crate::crash::ENTER_INITIALIZATION_MODE,
+        );
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.enter_initialization_mode)(self.c) };
+        crate::crash::leave();
         self.check("fmi2EnterInitializationMode", s).map(drop)
     }
 
     fn exit_initialization_mode(&mut self) -> Result<()> {
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::EXIT_INITIALIZATION_MODE);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.exit_initialization_mode)(self.c) };
+        crate::crash::leave();
         self.check("fmi2ExitInitializationMode", s).map(drop)
     }
 
@@ -613,26 +628,32 @@ impl Instance for Fmi2Instance {
 
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_INTEGER);
         // SAFETY: both arrays hold vr.len() elements.
         let s =
             unsafe { (self.api.f.get_integer)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        crate::crash::leave();
         self.check("fmi2GetInteger", s).map(drop)
     }
 
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_INTEGER);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_integer)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
+        crate::crash::leave();
         self.check("fmi2SetInteger", s).map(drop)
     }
 
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
         self.booleans.resize(vr.len(), 0);
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_BOOLEAN);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.get_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_mut_ptr())
         };
+        crate::crash::leave();
         self.check("fmi2GetBoolean", s)?;
         for (o, &b) in out.iter_mut().zip(&self.booleans) {
             *o = b != 0;
@@ -644,10 +665,12 @@ impl Instance for Fmi2Instance {
         assert_eq!(vr.len(), values.len());
         self.booleans.clear();
         self.booleans.extend(values.iter().map(|&b| b as c_int));
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_BOOLEAN);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.set_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_ptr())
         };
+        crate::crash::leave();
         self.check("fmi2SetBoolean", s).map(drop)
     }
 
@@ -655,10 +678,12 @@ impl Instance for Fmi2Instance {
         assert_eq!(vr.len(), out.len());
         self.strings.clear();
         self.strings.resize(vr.len(), std::ptr::null());
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_STRING);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.get_string)(self.c, vr.as_ptr(), vr.len(), self.strings.as_mut_ptr())
         };
+        crate::crash::leave();
         self.check("fmi2GetString", s)?;
         for (o, &p) in out.iter_mut().zip(&self.strings) {
             o.clear();
@@ -679,8 +704,10 @@ impl Instance for Fmi2Instance {
             .collect::<std::result::Result<_, _>>()
             .map_err(|_| Error::invalid(format!("{}: a string value contains NUL", self.name)))?;
         let ptrs: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
+        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_STRING);
         // SAFETY: both arrays hold vr.len() elements; the strings live until the call returns.
         let s = unsafe { (self.api.f.set_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
+        crate::crash::leave();
         self.check("fmi2SetString", s).map(drop)
     }
 

@@ -290,4 +290,41 @@ mod tests {
              0.25,inf,7,0,\"say \"\"hi\"\", twice\",0\n"
         );
     }
+
+    #[test]
+    fn an_earlier_result_stays_until_the_writer_finishes() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.csv");
+        std::fs::write(&path, "an earlier result\n").unwrap();
+        let mut w = CsvWriter::create(&path, &[col("x", VarType::Real)]).unwrap();
+        let texts = vec![String::new()];
+        for k in 0..3 {
+            w.observe(&Row {
+                time: k as f64,
+                numbers: &[2.0 * k as f64],
+                texts: &texts,
+            })
+            .unwrap();
+        }
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "an earlier result\n"
+        );
+        let partial = dir
+            .path()
+            .join(format!(".out.csv.partial-{}", std::process::id()));
+        // the header and the first row are written at once, then whole rows only (a clock
+        // tick in between may have written more)
+        let text = std::fs::read_to_string(&partial).unwrap();
+        assert!(
+            text.starts_with("time,x\n0.0,0.0\n") && text.ends_with('\n'),
+            "{text}"
+        );
+        w.finish().unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "time,x\n0.0,0.0\n1.0,2.0\n2.0,4.0\n"
+        );
+        assert!(!partial.exists());
+    }
 }
