@@ -68,8 +68,10 @@ def test_a_crash_in_the_fmu_keeps_the_rows(cosim, tmp_path, hostile, behaviour, 
     out = tmp_path / "out.csv"
     out.write_text("an earlier result\n")
     # 1000 steps before the crash: they are all kept, whole
+    # (a crash leaves the unpacked FMU in $TMPDIR: a private one here)
+    (tmp_path / "tmp").mkdir()
     proc = run_cosim(["simulate", hostile, "--stop-time", "20", "--step-size", "0.01", "--output-file", out,
-                      *hostile_args(behaviour, 10.0)], cwd=tmp_path)
+                      *hostile_args(behaviour, 10.0)], cwd=tmp_path, env_extra={"TMPDIR": str(tmp_path / "tmp")})
     line = assert_clean_error(proc, "Hostile", *what, "fmi2DoStep", "t = 10")
     assert proc.returncode == 1, describe(proc)
     assert f"results up to it are in {out}" in line, line
@@ -89,9 +91,10 @@ def test_an_existing_result_survives_until_the_run_writes_its_own(cosim, tmp_pat
     assert out.read_text() == "an earlier result\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.csv"], "no temporary file left beside it"
     # while a run is going, the earlier result is untouched (the rows go to a partial file)
+    (tmp_path / "tmp").mkdir()
     proc = subprocess.Popen([str(cosim_path()), "simulate", str(hostile), "--stop-time", "10", "--step-size", "0.01",
                              "--output-file", str(out), "--quiet", *hostile_args("hang", 5.0)],
-                            cwd=tmp_path, env=cosim_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            cwd=tmp_path, env={**cosim_env(), "TMPDIR": str(tmp_path / "tmp")}, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 60
         while not partial_files(tmp_path) and time.monotonic() < deadline:
