@@ -1,7 +1,8 @@
 //! What a front end needs to report a crash inside an FMU, kept where a signal handler or an
 //! exit hook can read it without allocating or locking: the FMI call in progress (instance,
-//! call, time), updated around each call with relaxed atomic stores (a few plain moves on the
-//! step loop's hot path), and the result CSV a [`crate::observer::CsvWriter`] registered with
+//! call, time), noted before each call by storing the address of the instance's [`Site`] for
+//! it (one plain move on the step loop's hot path; fmi2DoStep also stores the time), and the
+//! result CSV a [`crate::observer::CsvWriter`] registered with
 //! [`crate::observer::CsvWriter::report_on_crash`] (its file descriptor, its partial and
 //! target paths, and its buffered whole rows).
 //!
@@ -12,7 +13,7 @@
 //! the current step.
 
 use std::ffi::{c_char, CStr};
-use std::sync::atomic::{AtomicI32, AtomicPtr, AtomicU64, AtomicU8, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicI32, AtomicPtr, AtomicU64, AtomicUsize, Ordering};
 
 /// The FMI calls that are tracked (index into [`CALLS`]; 0: none in progress).
 pub const NONE: u8 = 0;
@@ -52,35 +53,57 @@ const CALLS: [&str; 17] = [
     "fmi2GetRealStatus/fmi2GetBooleanStatus",
 ];
 
-static CALL: AtomicU8 = AtomicU8::new(NONE);
-static INSTANCE: AtomicPtr<c_char> = AtomicPtr::new(std::ptr::null_mut());
+/// The number of tracked calls (the size of an instance's [`Sites`]).
+pub const CALL_COUNT: usize = CALLS.len();
+
+/// One FMI call of one instance, as a crash report names it. An instance keeps one per call
+/// ([`Sites`]), so that noting a call is one store of its address.
+pub struct Site {
+    name: *const c_char,
+    call: u8,
+}
+
+/// An instance's sites, indexed by the call constants.
+pub type Sites = [Site; CALL_COUNT];
+
+/// The sites of an instance named `name` (a NUL-terminated string that outlives them).
+pub(crate) fn sites(name: *const c_char) -> Box<Sites> {
+    Box::new(std::array::from_fn(|call| Site {
+        name,
+        call: call as u8,
+    }))
+}
+
+/// The call in progress, or the last FMI call of the current macro step (see [`at`]).
+static CURRENT: AtomicPtr<Site> = AtomicPtr::new(std::ptr::null_mut());
 static TIME: AtomicU64 = AtomicU64::new(u64::MAX);
 
-/// An FMI call begins: `instance` is the instance's NUL-terminated name (alive as long as the
-/// instance), `t` the time the call is at (NaN: unknown).
+/// An FMI call begins (`site` lives as long as its instance). The hot calls (fmi2DoStep,
+/// fmi2GetReal, fmi2SetReal) do not [`leave`] after themselves: the step loop's Rust code
+/// between them touches no result buffer, and the sampler leaves before handing a row to
+/// the observers, so one store per call is all the tracking costs.
 #[inline(always)]
-pub(crate) fn enter(instance: *const c_char, call: u8, t: f64) {
-    INSTANCE.store(instance as *mut c_char, Ordering::Relaxed);
+pub(crate) fn at(site: &Site) {
+    CURRENT.store(site as *const Site as *mut Site, Ordering::Release);
+}
+
+/// An FMI call at time `t` begins.
+#[inline(always)]
+pub(crate) fn at_time(site: &Site, t: f64) {
     TIME.store(t.to_bits(), Ordering::Relaxed);
-    CALL.store(call, Ordering::Release);
+    at(site);
 }
 
-/// An FMI call begins at the time of the last call.
-#[inline(always)]
-pub(crate) fn enter_same_time(instance: *const c_char, call: u8) {
-    INSTANCE.store(instance as *mut c_char, Ordering::Relaxed);
-    CALL.store(call, Ordering::Release);
-}
-
-/// The FMI call returned.
+/// No FMI call is in progress.
 #[inline(always)]
 pub(crate) fn leave() {
-    CALL.store(NONE, Ordering::Release);
+    CURRENT.store(std::ptr::null_mut(), Ordering::Release);
 }
 
-/// Is an FMI call in progress (on the thread that runs the FMUs)?
+/// Is an FMI call in progress (or, within a macro step, between two)? The result writer is
+/// not touching its buffer then.
 pub fn in_fmu_call() -> bool {
-    CALL.load(Ordering::Acquire) != NONE
+    !CURRENT.load(Ordering::Acquire).is_null()
 }
 
 static STOP: AtomicI32 = AtomicI32::new(0);
@@ -208,10 +231,12 @@ pub enum Cause<'a> {
 /// (signal 11 SIGSEGV) at t = 10.0; results up to it are in out.csv`. Allocation-free.
 pub fn message(line: &mut Line, cause: &Cause<'_>) {
     line.push(b"error: ");
-    let call = CALL.load(Ordering::Acquire) as usize;
-    let inst = INSTANCE.load(Ordering::Relaxed);
-    if call != NONE as usize && !inst.is_null() {
-        let name = cstr_bytes(inst);
+    let site = CURRENT.load(Ordering::Acquire);
+    if !site.is_null() {
+        // SAFETY: a site of a live instance (see `at`).
+        let site = unsafe { &*site };
+        let call = site.call as usize;
+        let name = cstr_bytes(site.name);
         line.push(name);
         line.push(b": the FMU ");
         match cause {

@@ -325,6 +325,8 @@ pub fn run(
         .iter_mut()
         .try_for_each(|o| o.start(columns))
         .and_then(|()| run_to_end(sys, opts, columns, observers, manipulator));
+    // no FMI call in progress any more: the observers finish (see crate::crash)
+    crate::crash::leave();
     let mut finished = Ok(());
     for o in observers.iter_mut() {
         let f = o.finish();

@@ -315,7 +315,8 @@ impl Fmu {
             .map_err(|_| Error::invalid(format!("instance name {name:?} contains NUL")))?;
         let guid = CString::new(self.md.guid.as_str()).unwrap_or_default();
         let uri = CString::new(self.resources_uri.as_str()).unwrap_or_default();
-        crate::crash::enter(c_name.as_ptr(), crate::crash::INSTANTIATE, f64::NAN);
+        let sites = crate::crash::sites(c_name.as_ptr());
+        crate::crash::at(&sites[crate::crash::INSTANTIATE as usize]);
         // SAFETY: all pointers are valid NUL-terminated strings / our callback struct, which
         // lives (boxed) as long as the instance.
         let c = unsafe {
@@ -341,7 +342,8 @@ impl Fmu {
             api: api.clone(),
             c,
             name: name.to_string(),
-            c_name,
+            _c_name: c_name,
+            sites,
             env,
             _callbacks: callbacks,
             booleans: Vec::new(),
@@ -459,8 +461,10 @@ pub struct Fmi2Instance {
     api: Arc<Api>,
     c: Component,
     name: String,
-    /// The name for a crash report ([`crate::crash`]).
-    c_name: CString,
+    /// The name for a crash report ([`crate::crash`]; the sites point into it), and the calls
+    /// it names.
+    _c_name: CString,
+    sites: Box<crate::crash::Sites>,
     env: Box<LogEnv>,
     _callbacks: Box<fmi2CallbackFunctions>,
     /// fmi2Boolean values of the current boolean call (reused: no allocation per call)
@@ -520,7 +524,7 @@ impl Fmi2Instance {
         let mut end = t;
         if let Some(f) = self.api.opt.get_real_status {
             let mut last = t;
-            crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_STATUS);
+            crate::crash::at(&self.sites[crate::crash::GET_STATUS as usize]);
             // SAFETY: valid instance; `last` is a valid fmi2Real to write.
             let status = unsafe { f(self.c, fmi2LastSuccessfulTime, &mut last) };
             crate::crash::leave();
@@ -531,7 +535,7 @@ impl Fmi2Instance {
         if let Some(f) = self.api.opt.get_boolean_status {
             let mut terminated: c_int = 0;
             // A Discard without fmi2Terminated means the step could not be completed.
-            crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_STATUS);
+            crate::crash::at(&self.sites[crate::crash::GET_STATUS as usize]);
             // SAFETY: valid instance; `terminated` is a valid fmi2Boolean to write.
             let status = unsafe { f(self.c, fmi2Terminated, &mut terminated) };
             crate::crash::leave();
@@ -563,7 +567,7 @@ impl Instance for Fmi2Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<()> {
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SETUP_EXPERIMENT);
+        crate::crash::at(&self.sites[crate::crash::SETUP_EXPERIMENT as usize]);
         // SAFETY: valid instance; plain values.
         let s = unsafe {
             (self.api.f.setup_experiment)(
@@ -580,10 +584,7 @@ impl Instance for Fmi2Instance {
     }
 
     fn enter_initialization_mode(&mut self) -> Result<()> {
-        crate::crash::enter_same_time(
-            self.c_name.as_ptr(),
-            crate::crash::ENTER_INITIALIZATION_MODE,
-        );
+        crate::crash::at(&self.sites[crate::crash::ENTER_INITIALIZATION_MODE as usize]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.enter_initialization_mode)(self.c) };
         crate::crash::leave();
@@ -591,7 +592,7 @@ impl Instance for Fmi2Instance {
     }
 
     fn exit_initialization_mode(&mut self) -> Result<()> {
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::EXIT_INITIALIZATION_MODE);
+        crate::crash::at(&self.sites[crate::crash::EXIT_INITIALIZATION_MODE as usize]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.exit_initialization_mode)(self.c) };
         crate::crash::leave();
@@ -599,7 +600,7 @@ impl Instance for Fmi2Instance {
     }
 
     fn terminate(&mut self) -> Result<()> {
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::TERMINATE);
+        crate::crash::at(&self.sites[crate::crash::TERMINATE as usize]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.terminate)(self.c) };
         crate::crash::leave();
@@ -609,26 +610,24 @@ impl Instance for Fmi2Instance {
     #[inline]
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_REAL);
+        crate::crash::at(&self.sites[crate::crash::GET_REAL as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.get_real)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
-        crate::crash::leave();
         self.check("fmi2GetReal", s).map(drop)
     }
 
     #[inline]
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_REAL);
+        crate::crash::at(&self.sites[crate::crash::SET_REAL as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_real)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
-        crate::crash::leave();
         self.check("fmi2SetReal", s).map(drop)
     }
 
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_INTEGER);
+        crate::crash::at(&self.sites[crate::crash::GET_INTEGER as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s =
             unsafe { (self.api.f.get_integer)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
@@ -638,7 +637,7 @@ impl Instance for Fmi2Instance {
 
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_INTEGER);
+        crate::crash::at(&self.sites[crate::crash::SET_INTEGER as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_integer)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
         crate::crash::leave();
@@ -648,7 +647,7 @@ impl Instance for Fmi2Instance {
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
         self.booleans.resize(vr.len(), 0);
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_BOOLEAN);
+        crate::crash::at(&self.sites[crate::crash::GET_BOOLEAN as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.get_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_mut_ptr())
@@ -665,7 +664,7 @@ impl Instance for Fmi2Instance {
         assert_eq!(vr.len(), values.len());
         self.booleans.clear();
         self.booleans.extend(values.iter().map(|&b| b as c_int));
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_BOOLEAN);
+        crate::crash::at(&self.sites[crate::crash::SET_BOOLEAN as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.set_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_ptr())
@@ -678,7 +677,7 @@ impl Instance for Fmi2Instance {
         assert_eq!(vr.len(), out.len());
         self.strings.clear();
         self.strings.resize(vr.len(), std::ptr::null());
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::GET_STRING);
+        crate::crash::at(&self.sites[crate::crash::GET_STRING as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.get_string)(self.c, vr.as_ptr(), vr.len(), self.strings.as_mut_ptr())
@@ -704,7 +703,7 @@ impl Instance for Fmi2Instance {
             .collect::<std::result::Result<_, _>>()
             .map_err(|_| Error::invalid(format!("{}: a string value contains NUL", self.name)))?;
         let ptrs: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
-        crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::SET_STRING);
+        crate::crash::at(&self.sites[crate::crash::SET_STRING as usize]);
         // SAFETY: both arrays hold vr.len() elements; the strings live until the call returns.
         let s = unsafe { (self.api.f.set_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
         crate::crash::leave();
@@ -714,10 +713,9 @@ impl Instance for Fmi2Instance {
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
-        crate::crash::enter(self.c_name.as_ptr(), crate::crash::DO_STEP, t);
+        crate::crash::at_time(&self.sites[crate::crash::DO_STEP as usize], t);
         // SAFETY: valid instance; plain values.
         let status = unsafe { (self.api.f.do_step)(self.c, t, h, 1) };
-        crate::crash::leave();
         if status == OK {
             Ok(StepResult::Completed)
         } else {
@@ -729,7 +727,7 @@ impl Instance for Fmi2Instance {
 impl Drop for Fmi2Instance {
     fn drop(&mut self) {
         if !self.api.fatal.load(std::sync::atomic::Ordering::Relaxed) {
-            crate::crash::enter_same_time(self.c_name.as_ptr(), crate::crash::FREE_INSTANCE);
+            crate::crash::at(&self.sites[crate::crash::FREE_INSTANCE as usize]);
             // SAFETY: created by fmi2Instantiate, freed exactly once.
             unsafe { (self.api.f.free_instance)(self.c) };
             crate::crash::leave();

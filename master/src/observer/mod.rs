@@ -158,6 +158,8 @@ impl Sampler {
                 texts[col].push_str(v);
             })?;
         }
+        // the FMI calls are done: the observers may touch their buffers (see crate::crash)
+        crate::crash::leave();
         let row = Row {
             time,
             numbers: &self.numbers,
