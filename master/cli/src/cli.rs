@@ -63,6 +63,9 @@ pub struct TimeArgs {
     /// uses its own]
     #[arg(long, allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
+    /// The most steps the run may take; more are refused up front [default: 100000000]
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<u64>,
     /// No progress bar
     #[arg(long, short)]
     pub quiet: bool,
@@ -210,6 +213,7 @@ fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> (RunOptions, boo
             .unwrap_or(step),
         algorithm: algorithm.into(),
         tolerance: t.tolerance,
+        max_steps: t.max_steps,
     };
     (opts, !t.quiet)
 }
@@ -269,6 +273,7 @@ fn execute(
     algorithm::initialization_order(sys)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
     let mut csv = CsvWriter::create(output, &columns)?;
+    csv.report_on_crash();
     let mut bar = ProgressBar::new();
     let mut observers: Vec<&mut dyn Observer> = vec![&mut csv];
     if *progress {
@@ -280,6 +285,18 @@ fn execute(
                 "{m}; results up to the failure are in {}",
                 output.display()
             )),
+            Error::Interrupted { code, message } => Error::Interrupted {
+                code,
+                message: format!(
+                    "{}; results up to it are in {}",
+                    message.replacen(
+                        "interrupted",
+                        &format!("interrupted by {}", crate::guard::signal_name(code)),
+                        1
+                    ),
+                    output.display()
+                ),
+            },
             other => other,
         })?;
     Ok(report(csv.path(), columns.len(), opts.start, &summary))
@@ -330,6 +347,7 @@ pub fn run(cli: Cli) -> Result<String> {
             algorithm,
             isolate,
         } => {
+            crate::guard::install();
             let pkg = SspPackage::open(&system)?;
             let mut sys = System::from_ssp_with(&pkg, true, &isolate.isolation()?)?;
             for s in &set {
@@ -355,6 +373,7 @@ pub fn run(cli: Cli) -> Result<String> {
             record,
             isolate,
         } => {
+            crate::guard::install();
             let isolation = isolate.isolation()?;
             let server = isolation.server.as_ref().filter(|_| isolation.all);
             let label = fmu.display().to_string();

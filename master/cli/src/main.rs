@@ -2,6 +2,7 @@
 //! `info` as text, `plot`, the progress bar, and the library's log messages on stderr.
 
 mod cli;
+mod guard;
 mod info;
 mod plot;
 mod progress;
@@ -41,6 +42,14 @@ static LOGGER: StderrLogger = StderrLogger;
 fn main() -> ExitCode {
     // an isolated FMU's process (see cosim::fmi::isolated): before anything else is set up
     if std::env::args_os().nth(1).as_deref() == Some(std::ffi::OsStr::new(cli::SERVER_COMMAND)) {
+        // Ctrl-C and a hang-up reach the whole process group: the parent handles them (stops
+        // after the step, then terminates its servers), so a server must not die of them
+        // first and be reported as a crash. The flag is never read: registering replaces the
+        // default action.
+        let ignored = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGHUP] {
+            let _ = signal_hook::flag::register(sig, ignored.clone());
+        }
         return match cosim::fmi::isolated::server::serve() {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
@@ -70,7 +79,13 @@ fn main() -> ExitCode {
         }
         Err(e) => {
             eprintln!("error: {}", e.to_string().replace('\n', " "));
-            ExitCode::FAILURE
+            match e {
+                // interrupted by a signal: 128 + its number, as a shell reports it
+                cosim::Error::Interrupted { code, .. } if (1..128).contains(&code) => {
+                    ExitCode::from(128 + code as u8)
+                }
+                _ => ExitCode::FAILURE,
+            }
         }
     }
 }

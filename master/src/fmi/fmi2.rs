@@ -302,7 +302,7 @@ impl Fmu {
         };
         let env = Box::new(LogEnv {
             sink,
-            held: Mutex::new(Vec::new()),
+            held: Mutex::new(Held::default()),
         });
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(cosim_fmi2_logger),
@@ -315,6 +315,8 @@ impl Fmu {
             .map_err(|_| Error::invalid(format!("instance name {name:?} contains NUL")))?;
         let guid = CString::new(self.md.guid.as_str()).unwrap_or_default();
         let uri = CString::new(self.resources_uri.as_str()).unwrap_or_default();
+        let sites = crate::crash::sites(c_name.as_ptr());
+        crate::crash::at(&sites[crate::crash::INSTANTIATE as usize]);
         // SAFETY: all pointers are valid NUL-terminated strings / our callback struct, which
         // lives (boxed) as long as the instance.
         let c = unsafe {
@@ -328,6 +330,7 @@ impl Fmu {
                 logging_on as c_int,
             )
         };
+        crate::crash::leave();
         if c.is_null() {
             let said = env.take_held();
             return Err(Error::Fmu(format!(
@@ -339,6 +342,8 @@ impl Fmu {
             api: api.clone(),
             c,
             name: name.to_string(),
+            _c_name: c_name,
+            sites,
             env,
             _callbacks: callbacks,
             booleans: Vec::new(),
@@ -352,18 +357,69 @@ impl Fmu {
 #[repr(C)]
 struct LogEnv {
     sink: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
-    held: Mutex<Vec<String>>,
+    held: Mutex<Held>,
+}
+
+/// The most bytes of one FMU message kept or printed (the rest is cut, and said so).
+pub const MAX_MESSAGE: usize = 2000;
+/// The most bytes of error messages held back for one failing call (later ones are dropped,
+/// and counted).
+pub const MAX_HELD: usize = 8000;
+
+/// Error messages held back until the failing call is reported, within [`MAX_HELD`].
+#[derive(Default)]
+struct Held {
+    messages: Vec<String>,
+    bytes: usize,
+    dropped: usize,
+    dropped_bytes: usize,
+}
+
+impl Held {
+    fn push(&mut self, message: String, full_len: usize) {
+        if self.bytes + message.len() > MAX_HELD {
+            self.dropped += 1;
+            self.dropped_bytes += full_len;
+        } else {
+            self.bytes += message.len();
+            self.messages.push(message);
+        }
+    }
+}
+
+/// At most [`MAX_MESSAGE`] bytes of a message (cut at a character boundary), saying how
+/// much was cut.
+fn capped(bytes: &[u8]) -> String {
+    if bytes.len() <= MAX_MESSAGE {
+        return String::from_utf8_lossy(bytes).into_owned();
+    }
+    let mut end = MAX_MESSAGE;
+    while end > 0 && (bytes[end] & 0xC0) == 0x80 {
+        end -= 1;
+    }
+    format!(
+        "{}... [{} more bytes cut]",
+        String::from_utf8_lossy(&bytes[..end]),
+        bytes.len() - end
+    )
 }
 
 impl LogEnv {
     /// The held messages as ` (FMU said: ...)`, or nothing.
     fn take_held(&self) -> String {
         let mut held = self.held.lock().unwrap_or_else(|e| e.into_inner());
-        if held.is_empty() {
+        let h = std::mem::take(&mut *held);
+        if h.messages.is_empty() && h.dropped == 0 {
             String::new()
         } else {
-            let s = format!(" (FMU said: {})", held.join("; "));
-            held.clear();
+            let mut s = format!(" (FMU said: {}", h.messages.join("; "));
+            if h.dropped > 0 {
+                s.push_str(&format!(
+                    "; [{} more messages of {} bytes dropped]",
+                    h.dropped, h.dropped_bytes
+                ));
+            }
+            s.push(')');
             s
         }
     }
@@ -380,13 +436,15 @@ unsafe extern "C" fn sink(
         // SAFETY: env is the LogEnv we registered; the strings come from the shim, non-NULL.
         let env = unsafe { &*(env as *const LogEnv) };
         let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-        let (instance, category, message) = (text(instance), text(category), text(message));
-        let message = message.replace(['\n', '\r'], " ");
+        let (instance, category) = (text(instance), text(category));
+        // SAFETY: as above.
+        let full = unsafe { CStr::from_ptr(message) }.to_bytes();
+        let message = capped(full).replace(['\n', '\r'], " ");
         if status >= Status::Error as c_int {
             env.held
                 .lock()
                 .unwrap_or_else(|e| e.into_inner())
-                .push(message);
+                .push(message, full.len());
         } else {
             let level = if status == OK {
                 log::Level::Info
@@ -403,6 +461,10 @@ pub struct Fmi2Instance {
     api: Arc<Api>,
     c: Component,
     name: String,
+    /// The name for a crash report ([`crate::crash`]; the sites point into it), and the calls
+    /// it names.
+    _c_name: CString,
+    sites: Box<crate::crash::Sites>,
     env: Box<LogEnv>,
     _callbacks: Box<fmi2CallbackFunctions>,
     /// fmi2Boolean values of the current boolean call (reused: no allocation per call)
@@ -462,16 +524,22 @@ impl Fmi2Instance {
         let mut end = t;
         if let Some(f) = self.api.opt.get_real_status {
             let mut last = t;
+            crate::crash::at(&self.sites[crate::crash::GET_STATUS as usize]);
             // SAFETY: valid instance; `last` is a valid fmi2Real to write.
-            if unsafe { f(self.c, fmi2LastSuccessfulTime, &mut last) } == OK && last.is_finite() {
+            let status = unsafe { f(self.c, fmi2LastSuccessfulTime, &mut last) };
+            crate::crash::leave();
+            if status == OK && last.is_finite() {
                 end = last;
             }
         }
         if let Some(f) = self.api.opt.get_boolean_status {
             let mut terminated: c_int = 0;
             // A Discard without fmi2Terminated means the step could not be completed.
+            crate::crash::at(&self.sites[crate::crash::GET_STATUS as usize]);
             // SAFETY: valid instance; `terminated` is a valid fmi2Boolean to write.
-            if unsafe { f(self.c, fmi2Terminated, &mut terminated) } == OK && terminated == 0 {
+            let status = unsafe { f(self.c, fmi2Terminated, &mut terminated) };
+            crate::crash::leave();
+            if status == OK && terminated == 0 {
                 return Err(Error::Fmu(format!(
                     "{}: fmi2DoStep returned fmi2Discard at t = {t} (step size {h} refused){}",
                     self.name,
@@ -499,6 +567,7 @@ impl Instance for Fmi2Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<()> {
+        crate::crash::at(&self.sites[crate::crash::SETUP_EXPERIMENT as usize]);
         // SAFETY: valid instance; plain values.
         let s = unsafe {
             (self.api.f.setup_experiment)(
@@ -510,30 +579,38 @@ impl Instance for Fmi2Instance {
                 stop.unwrap_or(0.0),
             )
         };
+        crate::crash::leave();
         self.check("fmi2SetupExperiment", s).map(drop)
     }
 
     fn enter_initialization_mode(&mut self) -> Result<()> {
+        crate::crash::at(&self.sites[crate::crash::ENTER_INITIALIZATION_MODE as usize]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.enter_initialization_mode)(self.c) };
+        crate::crash::leave();
         self.check("fmi2EnterInitializationMode", s).map(drop)
     }
 
     fn exit_initialization_mode(&mut self) -> Result<()> {
+        crate::crash::at(&self.sites[crate::crash::EXIT_INITIALIZATION_MODE as usize]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.exit_initialization_mode)(self.c) };
+        crate::crash::leave();
         self.check("fmi2ExitInitializationMode", s).map(drop)
     }
 
     fn terminate(&mut self) -> Result<()> {
+        crate::crash::at(&self.sites[crate::crash::TERMINATE as usize]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.terminate)(self.c) };
+        crate::crash::leave();
         self.check("fmi2Terminate", s).map(drop)
     }
 
     #[inline]
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
+        crate::crash::at(&self.sites[crate::crash::GET_REAL as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.get_real)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", s).map(drop)
@@ -542,6 +619,7 @@ impl Instance for Fmi2Instance {
     #[inline]
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
+        crate::crash::at(&self.sites[crate::crash::SET_REAL as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_real)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
         self.check("fmi2SetReal", s).map(drop)
@@ -549,26 +627,32 @@ impl Instance for Fmi2Instance {
 
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
+        crate::crash::at(&self.sites[crate::crash::GET_INTEGER as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s =
             unsafe { (self.api.f.get_integer)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        crate::crash::leave();
         self.check("fmi2GetInteger", s).map(drop)
     }
 
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
+        crate::crash::at(&self.sites[crate::crash::SET_INTEGER as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe { (self.api.f.set_integer)(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) };
+        crate::crash::leave();
         self.check("fmi2SetInteger", s).map(drop)
     }
 
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
         self.booleans.resize(vr.len(), 0);
+        crate::crash::at(&self.sites[crate::crash::GET_BOOLEAN as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.get_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_mut_ptr())
         };
+        crate::crash::leave();
         self.check("fmi2GetBoolean", s)?;
         for (o, &b) in out.iter_mut().zip(&self.booleans) {
             *o = b != 0;
@@ -580,10 +664,12 @@ impl Instance for Fmi2Instance {
         assert_eq!(vr.len(), values.len());
         self.booleans.clear();
         self.booleans.extend(values.iter().map(|&b| b as c_int));
+        crate::crash::at(&self.sites[crate::crash::SET_BOOLEAN as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.set_boolean)(self.c, vr.as_ptr(), vr.len(), self.booleans.as_ptr())
         };
+        crate::crash::leave();
         self.check("fmi2SetBoolean", s).map(drop)
     }
 
@@ -591,10 +677,12 @@ impl Instance for Fmi2Instance {
         assert_eq!(vr.len(), out.len());
         self.strings.clear();
         self.strings.resize(vr.len(), std::ptr::null());
+        crate::crash::at(&self.sites[crate::crash::GET_STRING as usize]);
         // SAFETY: both arrays hold vr.len() elements.
         let s = unsafe {
             (self.api.f.get_string)(self.c, vr.as_ptr(), vr.len(), self.strings.as_mut_ptr())
         };
+        crate::crash::leave();
         self.check("fmi2GetString", s)?;
         for (o, &p) in out.iter_mut().zip(&self.strings) {
             o.clear();
@@ -615,14 +703,17 @@ impl Instance for Fmi2Instance {
             .collect::<std::result::Result<_, _>>()
             .map_err(|_| Error::invalid(format!("{}: a string value contains NUL", self.name)))?;
         let ptrs: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
+        crate::crash::at(&self.sites[crate::crash::SET_STRING as usize]);
         // SAFETY: both arrays hold vr.len() elements; the strings live until the call returns.
         let s = unsafe { (self.api.f.set_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
+        crate::crash::leave();
         self.check("fmi2SetString", s).map(drop)
     }
 
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
+        crate::crash::at_time(&self.sites[crate::crash::DO_STEP as usize], t);
         // SAFETY: valid instance; plain values.
         let status = unsafe { (self.api.f.do_step)(self.c, t, h, 1) };
         if status == OK {
@@ -636,8 +727,10 @@ impl Instance for Fmi2Instance {
 impl Drop for Fmi2Instance {
     fn drop(&mut self) {
         if !self.api.fatal.load(std::sync::atomic::Ordering::Relaxed) {
+            crate::crash::at(&self.sites[crate::crash::FREE_INSTANCE as usize]);
             // SAFETY: created by fmi2Instantiate, freed exactly once.
             unsafe { (self.api.f.free_instance)(self.c) };
+            crate::crash::leave();
         }
         let said = self.env.take_held();
         if !said.is_empty() {

@@ -94,6 +94,10 @@ pub enum WireError {
     },
     Invalid(String),
     Fmu(String),
+    Interrupted {
+        code: i32,
+        message: String,
+    },
 }
 
 impl From<&Error> for WireError {
@@ -116,6 +120,10 @@ impl From<&Error> for WireError {
             },
             Error::Invalid(m) => WireError::Invalid(m.clone()),
             Error::Fmu(m) => WireError::Fmu(m.clone()),
+            Error::Interrupted { code, message } => WireError::Interrupted {
+                code: *code,
+                message: message.clone(),
+            },
         }
     }
 }
@@ -137,6 +145,7 @@ impl From<WireError> for Error {
             },
             WireError::Invalid(m) => Error::Invalid(m),
             WireError::Fmu(m) => Error::Fmu(m),
+            WireError::Interrupted { code, message } => Error::Interrupted { code, message },
         }
     }
 }
