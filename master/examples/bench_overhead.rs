@@ -60,7 +60,7 @@ struct Raw {
 impl Raw {
     fn load(fmu: &Path) -> Raw {
         let dir = tempfile::tempdir().unwrap();
-        extract_zip(fmu, "bench", dir.path(), "an FMU").unwrap();
+        extract_zip(fmu, "bench", dir.path(), "an FMU", &|_| true).unwrap();
         let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml")).unwrap();
         let md = cosim::model_description::ModelDescription::parse(&xml, "md").unwrap();
         let id = md.co_simulation.as_ref().unwrap().model_identifier.clone();

@@ -68,6 +68,37 @@ pub struct TimeArgs {
     pub quiet: bool,
 }
 
+/// Limits against zip bombs, for every archive opened (.ssp, .fmu).
+#[derive(Args, Debug, Clone)]
+pub struct LimitArgs {
+    /// Most bytes one archive (.ssp, .fmu) may unpack to, in all; suffixes K, M, G, T
+    /// (binary)
+    #[arg(long, value_name = "SIZE", default_value = "1G", value_parser = cosim::archive::parse_size)]
+    pub max_unpacked_size: u64,
+    /// Largest unpacked/compressed size ratio of an archive entry above 1 MiB unpacked
+    #[arg(long, value_name = "N", default_value_t = 200.0, value_parser = ratio)]
+    pub max_compression_ratio: f64,
+}
+
+fn ratio(text: &str) -> std::result::Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(r) if r.is_finite() && r >= 1.0 => Ok(r),
+        _ => Err(format!(
+            "\"{text}\" is not a ratio (a number of at least 1)"
+        )),
+    }
+}
+
+impl LimitArgs {
+    /// Make these the limits of every archive opened from now on.
+    fn apply(&self) {
+        cosim::archive::set_limits(cosim::archive::Limits {
+            max_unpacked_size: self.max_unpacked_size,
+            max_compression_ratio: self.max_compression_ratio,
+        });
+    }
+}
+
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Run an SSP system: a .ssp archive, a .ssd file or a directory with SystemStructure.ssd
@@ -93,6 +124,8 @@ pub enum Command {
         /// Co-simulation algorithm
         #[arg(long, value_enum, default_value_t = Algorithm::GaussSeidel)]
         algorithm: Algorithm,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Simulate a single FMU (like fmusim or fmpy simulate)
     Simulate {
@@ -113,6 +146,8 @@ pub enum Command {
         /// Record the variables matching this glob (repeatable) [default: every output]
         #[arg(long, value_name = "PATTERN")]
         record: Vec<String>,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Plot a result CSV as PNG or SVG: --y columns in one panel, --panel patterns stacked,
     /// else one panel per column; against time or --x
@@ -142,6 +177,8 @@ pub enum Command {
     Info {
         /// An .fmu, or a system (.ssp, .ssd, directory)
         path: PathBuf,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
 }
 
@@ -212,15 +249,64 @@ fn report(path: &Path, columns: usize, start: f64, summary: &RunSummary) -> Stri
     s
 }
 
+/// May `output` be written? Its directory must exist (cosim creates none), and it must not
+/// be one of the `inputs` (the same file after canonicalization, or a hard link to it).
+pub fn check_output(output: &Path, inputs: &[PathBuf]) -> Result<()> {
+    let dir = match output.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        let why = if dir.exists() {
+            "is not a directory"
+        } else {
+            "does not exist (cosim creates no directories: make it first)"
+        };
+        return Err(Error::invalid(format!(
+            "cannot write {}: {} {why}",
+            output.display(),
+            dir.display()
+        )));
+    }
+    let canonical = output
+        .canonicalize()
+        .ok()
+        .or_else(|| Some(dir.canonicalize().ok()?.join(output.file_name()?)));
+    let meta = std::fs::metadata(output).ok();
+    for input in inputs {
+        let same_path = canonical.is_some() && input.canonicalize().ok() == canonical;
+        #[cfg(unix)]
+        let same_file = {
+            use std::os::unix::fs::MetadataExt;
+            match (&meta, std::fs::metadata(input)) {
+                (Some(o), Ok(i)) => o.is_file() && o.dev() == i.dev() && o.ino() == i.ino(),
+                _ => false,
+            }
+        };
+        #[cfg(not(unix))]
+        let same_file = false;
+        if same_path || same_file {
+            return Err(Error::invalid(format!(
+                "{} is an input of this run ({}); refusing to overwrite it",
+                output.display(),
+                input.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
 fn execute(
     sys: &System,
     (opts, progress): &(RunOptions, bool),
     output: &Path,
+    inputs: &[PathBuf],
     record: &[String],
     qualified: bool,
     manipulator: Option<&mut dyn Manipulator>,
 ) -> Result<String> {
     // everything that can be checked before a file is written
+    check_output(output, inputs)?;
     algorithm::grid(opts)?;
     algorithm::initialization_order(sys)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
@@ -284,8 +370,13 @@ pub fn run(cli: Cli) -> Result<String> {
             every_output,
             set,
             algorithm,
+            limits,
         } => {
-            let mut sys = load_system(&system, true)?;
+            limits.apply();
+            let pkg = SspPackage::open(&system)?;
+            let mut sys = System::from_ssp(&pkg, true)?;
+            let mut inputs = pkg.input_files();
+            inputs.push(system.clone());
             for s in &set {
                 sys.set(s)?;
             }
@@ -298,7 +389,7 @@ pub fn run(cli: Cli) -> Result<String> {
             } else {
                 record
             };
-            execute(&sys, &opts, &output, &record, true, None)
+            execute(&sys, &opts, &output, &inputs, &record, true, None)
         }
         Command::Simulate {
             fmu,
@@ -307,7 +398,9 @@ pub fn run(cli: Cli) -> Result<String> {
             input_file,
             output_file,
             record,
+            limits,
         } => {
+            limits.apply();
             let mut sys = System::single(cosim::fmi::open(&fmu, &fmu.display().to_string(), true)?);
             for a in &start_value {
                 let (_, name, value) = split_assignment(a, false)?;
@@ -323,10 +416,12 @@ pub fn run(cli: Cli) -> Result<String> {
             };
             let opts = options(&sys, &time, Algorithm::GaussSeidel);
             let output = output_file.unwrap_or_else(|| default_output(&sys.name));
+            let inputs: Vec<PathBuf> = std::iter::once(fmu).chain(input_file).collect();
             execute(
                 &sys,
                 &opts,
                 &output,
+                &inputs,
                 &record,
                 false,
                 input.as_mut().map(|i| i as &mut dyn Manipulator),
@@ -355,7 +450,8 @@ pub fn run(cli: Cli) -> Result<String> {
             };
             crate::plot::plot(&csv, &png, &spec)
         }
-        Command::Info { path } => {
+        Command::Info { path, limits } => {
+            limits.apply();
             let is_fmu = path
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("fmu"));

@@ -7,6 +7,7 @@ mod plot;
 mod progress;
 
 use clap::Parser;
+use std::io::Write;
 use std::process::ExitCode;
 
 /// The library's messages on stderr: what FMUs say as they say it (`[car] fmi2Warning ...`),
@@ -51,12 +52,23 @@ fn main() -> ExitCode {
     }
     let cli = cli::Cli::parse();
     match cli::run(cli) {
-        Ok(out) => {
-            print!("{out}");
+        Ok(mut out) => {
             if !out.ends_with('\n') {
-                println!();
+                out.push('\n');
             }
-            ExitCode::SUCCESS
+            let mut stdout = std::io::stdout().lock();
+            match stdout
+                .write_all(out.as_bytes())
+                .and_then(|()| stdout.flush())
+            {
+                Ok(()) => ExitCode::SUCCESS,
+                // the reader stopped reading (`| head`): nobody is left to tell
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: cannot write to the standard output: {e}");
+                    ExitCode::FAILURE
+                }
+            }
         }
         Err(e) => {
             eprintln!("error: {}", e.to_string().replace('\n', " "));

@@ -279,9 +279,7 @@ pub fn plot(csv: &Path, out: &Path, spec: &PlotSpec) -> Result<String> {
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
-    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    }
+    crate::cli::check_output(out, &[csv.to_path_buf()])?;
     let drawn = match ext.as_str() {
         "png" => draw(
             BitMapBackend::new(out, size).into_drawing_area(),

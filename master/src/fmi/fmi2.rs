@@ -13,7 +13,6 @@ use fmi_standard::fmi2::ffi::{
 use fmi_standard::fmi2::Status;
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
@@ -123,6 +122,8 @@ pub struct Fmu {
     pub label: String,
     model_identifier: String,
     resources_uri: String,
+    /// The platforms the FMU has binaries for (`binaries/<platform>/` in the archive).
+    platforms: Vec<String>,
     /// The unpacked files until the binary is loaded (then `Api` owns them).
     dir: Option<tempfile::TempDir>,
     api: Option<Arc<Api>>,
@@ -138,21 +139,14 @@ fn file_uri(path: &Path) -> Result<String> {
 impl Fmu {
     /// Read only the modelDescription of a `.fmu` (for `cosim info`), without loading it.
     pub fn read_model_description(path: &Path) -> Result<ModelDescription> {
-        let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|_| {
-            Error::invalid(format!("{} is not an FMU (not a zip file)", path.display()))
-        })?;
-        let mut xml = String::new();
-        zip.by_name("modelDescription.xml")
-            .map_err(|_| {
+        let shown = path.display().to_string();
+        let xml = crate::archive::read_entry_text(path, &shown, "an FMU", "modelDescription.xml")?
+            .ok_or_else(|| {
                 Error::invalid(format!(
-                    "{} is not an FMU: it has no modelDescription.xml",
-                    path.display()
+                    "{shown} is not an FMU: it has no modelDescription.xml"
                 ))
-            })?
-            .read_to_string(&mut xml)
-            .map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
-        ModelDescription::parse(&xml, &format!("{}/modelDescription.xml", path.display()))
+            })?;
+        ModelDescription::parse(&xml, &format!("{shown}/modelDescription.xml"))
     }
 
     /// Unpack a Co-Simulation FMU and read its description, without loading the binary
@@ -166,7 +160,22 @@ impl Fmu {
             .prefix("cosim-fmu-")
             .tempdir()
             .map_err(|e| Error::io(std::env::temp_dir(), e))?;
-        crate::archive::extract_zip(path, label, dir.path(), "an FMU")?;
+        // only what is used: the description, this platform's binaries, the resources
+        let this_platform = format!("binaries/{}/", platform::PLATFORM);
+        let used = |name: &str| {
+            name == "modelDescription.xml"
+                || name.starts_with(&this_platform)
+                || name.starts_with("resources/")
+        };
+        let names = crate::archive::extract_zip(path, label, dir.path(), "an FMU", &used)?;
+        let mut platforms: Vec<String> = names
+            .iter()
+            .filter_map(|n| n.strip_prefix("binaries/")?.split_once('/'))
+            .map(|(p, _)| p.to_string())
+            .filter(|p| !p.is_empty())
+            .collect();
+        platforms.sort();
+        platforms.dedup();
         let md_path = dir.path().join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path).map_err(|_| {
             Error::invalid(format!(
@@ -189,6 +198,7 @@ impl Fmu {
             label: label.to_string(),
             model_identifier: id,
             resources_uri,
+            platforms,
             dir: Some(dir),
             api: None,
         })
@@ -209,14 +219,7 @@ impl Fmu {
         let binary = platform::binary_path(id);
         let so = dir.join(&binary);
         if !so.is_file() {
-            let mut platforms: Vec<String> = std::fs::read_dir(dir.join("binaries"))
-                .map(|d| {
-                    d.filter_map(|e| e.ok())
-                        .map(|e| e.file_name().to_string_lossy().into_owned())
-                        .collect()
-                })
-                .unwrap_or_default();
-            platforms.sort();
+            let platforms = &self.platforms;
             let has = if platforms.is_empty() {
                 "it has no binaries".to_string()
             } else {
@@ -241,6 +244,9 @@ impl Fmu {
                     "{label}: {binary} resolves outside the FMU; refusing to load it"
                 ))
             })?;
+        // A truncated or foreign file would be mapped past its end (SIGBUS) or not at all.
+        #[cfg(target_os = "linux")]
+        crate::fmi::elf::check(&so, &format!("{label}: {binary}")).map_err(Error::Fmu)?;
         // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
         let lib = unsafe { Library::new(&so) }.map_err(|e| {
             let e = e.to_string();
@@ -596,13 +602,17 @@ impl Instance for Fmi2Instance {
             (self.api.f.get_string)(self.c, vr.as_ptr(), vr.len(), self.strings.as_mut_ptr())
         };
         self.check("fmi2GetString", s)?;
-        for (o, &p) in out.iter_mut().zip(&self.strings) {
-            o.clear();
-            if !p.is_null() {
-                // SAFETY: the FMU returned NUL-terminated strings valid until its next call
-                // (checked non-null above).
-                o.push_str(&unsafe { CStr::from_ptr(p) }.to_string_lossy());
+        for ((o, &p), r) in out.iter_mut().zip(&self.strings).zip(vr) {
+            if p.is_null() {
+                return Err(Error::Fmu(format!(
+                    "{}: fmi2GetString returned NULL for value reference {r}, not a string",
+                    self.name
+                )));
             }
+            o.clear();
+            // SAFETY: the FMU returned NUL-terminated strings valid until its next call
+            // (checked non-null above).
+            o.push_str(&unsafe { CStr::from_ptr(p) }.to_string_lossy());
         }
         Ok(())
     }

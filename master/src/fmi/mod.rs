@@ -3,6 +3,7 @@
 //! interface, chosen by [`open`] (today FMI 2.0 Co-Simulation, loaded in
 //! process; Model Exchange, FMI 3.0 and out-of-process instances plug in beside it).
 
+pub mod elf;
 pub mod fmi2;
 pub mod instance;
 pub mod model;

@@ -18,6 +18,8 @@ pub struct SspPackage {
     /// set for a `.ssp` archive: its references must stay inside it (no absolute paths, no
     /// `..` out of it, no symbolic link leading out), so an archive reaches no other file
     confined: bool,
+    /// the SSD and the `.ssv` files read (absolute)
+    read: Vec<PathBuf>,
     _temp: Option<tempfile::TempDir>,
 }
 
@@ -57,6 +59,8 @@ impl SspPackage {
                 &path.display().to_string(),
                 temp.path(),
                 "an SSP archive",
+                // all of it: the SSD, the .ssv files and the FMUs are most of an archive
+                &|_| true,
             )?;
             let ssd = temp.path().join(SYSTEM_STRUCTURE);
             if !ssd.is_file() {
@@ -84,6 +88,7 @@ impl SspPackage {
         let mut structure = parse_ssd(&read_text(&ssd_path)?, &label(&ssd_path))?;
 
         let ssd_label = label(&ssd_path);
+        let mut read = vec![ssd_path.clone()];
         let system = &mut structure.system;
         let bindings = system.parameter_bindings.iter_mut().chain(
             system
@@ -109,18 +114,33 @@ impl SspPackage {
                 )));
             }
             binding.values = Some(parse_ssv(&read_text(&file)?, &label(&file))?);
+            read.push(file);
         }
 
         let package = SspPackage {
             structure,
             root,
             confined,
+            read,
             _temp: temp,
         };
         for component in &package.structure.system.components {
             package.source_path(component)?;
         }
         Ok(package)
+    }
+
+    /// The files this package reads from: the SSD, the `.ssv` files and the components'
+    /// sources (for an archive, the extracted copies: the archive itself is not among them).
+    /// A run must not write its results over any of them.
+    pub fn input_files(&self) -> Vec<PathBuf> {
+        let sources = self
+            .structure
+            .system
+            .components
+            .iter()
+            .filter_map(|c| self.source_path(c).ok());
+        self.read.iter().cloned().chain(sources).collect()
     }
 
     /// The absolute path of a component's source: a reference relative to [`SspPackage::root`]
@@ -134,6 +154,15 @@ impl SspPackage {
                 component.name, component.line
             ))
         })?;
+        if let Some(meta) = fs::metadata(&path).ok().filter(|m| !m.is_file()) {
+            return Err(Error::invalid(format!(
+                "component \"{}\" (line {}): source \"{source}\" is {}, not an FMU ({})",
+                component.name,
+                component.line,
+                crate::archive::file_kind(&meta),
+                path.display()
+            )));
+        }
         if !path.is_file() {
             return Err(Error::invalid(format!(
                 "component \"{}\" (line {}): source \"{source}\" not found (looked for {})",

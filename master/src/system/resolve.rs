@@ -119,6 +119,13 @@ impl System {
         let (st, file) = (&pkg.structure, FILE);
         let mut loaded: HashMap<PathBuf, usize> = HashMap::new();
         for c in &st.system.components {
+            // `instance.variable` names columns and --set targets: a dot would be ambiguous
+            if c.name.contains('.') {
+                return Err(Error::invalid(format!(
+                    "{file}:{}: component name \"{}\" contains \".\", which would make `instance.variable` names (result columns, --set) ambiguous; rename it",
+                    c.line, c.name
+                )));
+            }
             if self.instance_index(&c.name).is_some() {
                 return Err(Error::invalid(format!(
                     "{file}:{}: two components are named \"{}\"",
