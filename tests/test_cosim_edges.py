@@ -254,7 +254,8 @@ def test_ssp_namespaces_are_checked(cosim, tmp_path):
     # a wrong namespace in an .ssv
     ssv = ssv_xml({"ms": 250.0}).replace("http://ssp-standard.org/SSP1/SystemStructureParameterValues",
                                          "http://example.com/ssv")
-    ssp = make_ssp(tmp_path / "ssv.ssp", [q_comp(ssv="resources/p.ssv")], extra={"resources/p.ssv": ssv})
+    ssp = make_ssp(tmp_path / "ssv.ssp", [q_comp(ssv="resources/p.ssv")], extra={"resources/p.ssv": ssv},
+                   validate=False)
     assert_clean_error(run_cosim(["run", ssp, *RUN, "-o", tmp_path / "o.csv"], cwd=tmp_path),
                        "p.ssv", "http://example.com/ssv")
 

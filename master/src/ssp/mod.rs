@@ -22,6 +22,44 @@ use crate::error::Error;
 use crate::fmi::model_description::{BaseUnit, DefaultExperiment};
 use crate::xml::Element;
 
+/// The namespace of SSP 1.0 system structure descriptions (`ssd:`).
+pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+/// The namespace of SSP 1.0 parameter values (`ssv:`).
+pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+/// Check the namespace of the root element of the SSP document `text` (`file` in messages):
+/// another namespace than `expected` is refused (it is not this kind of SSP 1.0 document, as
+/// schema validation would say); none at all (or an undeclared prefix) is read with a warning.
+/// Malformed XML is left for the parser to report.
+pub(crate) fn check_root_namespace(text: &str, file: &str, expected: &str) -> crate::Result<()> {
+    use quick_xml::events::Event;
+    use quick_xml::name::ResolveResult;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut reader = quick_xml::NsReader::from_str(text);
+    loop {
+        match reader.read_resolved_event() {
+            Ok((ns, Event::Start(e) | Event::Empty(e))) => {
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                return match ns {
+                    ResolveResult::Bound(ns) if ns.as_ref() == expected.as_bytes() => Ok(()),
+                    ResolveResult::Bound(ns) => Err(Error::invalid(format!(
+                        "{file}: the root element <{name}> is in the namespace \"{}\", not SSP 1.0's \"{expected}\"",
+                        String::from_utf8_lossy(ns.as_ref())
+                    ))),
+                    _ => {
+                        log::warn!(
+                            "{file}: the root element <{name}> has no namespace (SSP 1.0 puts it in \"{expected}\"); read anyway"
+                        );
+                        Ok(())
+                    }
+                };
+            }
+            Ok((_, Event::Eof)) | Err(_) => return Ok(()),
+            Ok(_) => {}
+        }
+    }
+}
+
 /// The name of the system structure description in an SSP (archive or directory).
 pub const SYSTEM_STRUCTURE: &str = "SystemStructure.ssd";
 

@@ -19,6 +19,7 @@ pub fn parse_ssd(xml: &str, file: &str) -> Result<SystemStructure> {
             ),
         ));
     }
+    check_root_namespace(xml, file, NS_SSD)?;
     let what = "<ssd:SystemStructureDescription>";
     let version = cx.required(&root, "version", what)?.to_string();
     let name = cx.required(&root, "name", what)?.to_string();

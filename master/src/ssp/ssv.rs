@@ -18,6 +18,7 @@ pub fn parse_ssv(xml: &str, file: &str) -> Result<ParameterSet> {
             ),
         ));
     }
+    check_root_namespace(xml, file, NS_SSV)?;
     parse_parameter_set(&cx, &root)
 }
 

@@ -563,3 +563,24 @@ fn ssd_errors_name_file_line_and_column() {
     let message = invalid(parse_ssd(&doc("<ssd:ParameterBindings><ssd:ParameterBinding source=\"a.ssv\" sourceBase=\"component\"/></ssd:ParameterBindings>"), "d.ssd"));
     assert!(message.contains("sourceBase=\"component\""), "{message}");
 }
+
+#[test]
+fn root_namespaces_are_checked() {
+    let ssd = |ns: &str| {
+        format!("<ssd:SystemStructureDescription xmlns:ssd=\"{ns}\" version=\"1.0\" name=\"x\"><ssd:System name=\"s\"/></ssd:SystemStructureDescription>")
+    };
+    assert!(parse_ssd(&ssd(NS_SSD), "d.ssd").is_ok());
+    let message = invalid(parse_ssd(&ssd("http://example.com/ssd"), "d.ssd"));
+    assert!(
+        message.contains("d.ssd: the root element <ssd:SystemStructureDescription> is in the namespace \"http://example.com/ssd\""),
+        "{message}"
+    );
+    // none at all: read (with a warning)
+    assert!(parse_ssd(
+        "<SystemStructureDescription version=\"1.0\" name=\"x\"><System name=\"s\"/></SystemStructureDescription>",
+        "d.ssd"
+    )
+    .is_ok());
+    let ssv = format!("<ssv:ParameterSet xmlns:ssv=\"{NS_SSD}\" version=\"1.0\" name=\"p\"/>");
+    assert!(invalid(parse_ssv(&ssv, "p.ssv")).contains(NS_SSV));
+}

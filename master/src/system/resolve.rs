@@ -12,6 +12,36 @@ use crate::values::{parse_value, with_article, Value};
 use std::collections::HashMap;
 use std::path::PathBuf;
 
+/// Does a connector's `kind` agree with its FMU variable's causality?
+enum Agreement {
+    Yes,
+    /// not as SSP 1.0 pairs them, but usable (a parameter declared an input, ...): a warning
+    Loosely,
+    /// the opposite direction (an output declared an input, ...): refused
+    No,
+}
+
+fn kind_agrees(kind: ssp::ConnectorKind, causality: Causality) -> Agreement {
+    use ssp::ConnectorKind as K;
+    use Causality as C;
+    match (kind, causality) {
+        (K::Input, C::Input)
+        | (K::Output, C::Output)
+        | (K::Parameter, C::Parameter)
+        | (K::CalculatedParameter, C::CalculatedParameter)
+        | (K::Local, C::Local)
+        | (K::Inout, C::Input | C::Output) => Agreement::Yes,
+        // the opposite direction: set what the FMU computes, or read what it is given
+        (
+            K::Input | K::Parameter,
+            C::Output | C::CalculatedParameter | C::Local | C::Independent,
+        )
+        | (K::Output | K::CalculatedParameter, C::Input) => Agreement::No,
+        // e.g. a parameter declared an input, a local declared an output
+        _ => Agreement::Loosely,
+    }
+}
+
 /// How messages name the system structure description.
 const FILE: &str = "SystemStructure.ssd";
 
@@ -185,6 +215,21 @@ impl System {
                 let ctx = format!("{file}:{}: connector \"{}.{}\"", con.line, c.name, con.name);
                 let e = self.endpoint(&c.name, &con.name, &ctx)?;
                 let v = self.variable(e);
+                match kind_agrees(con.kind, v.causality) {
+                    Agreement::Yes => {}
+                    Agreement::Loosely => log::warn!(
+                        "{ctx}: kind=\"{}\" but the FMU variable is {}; used as the FMU declares it",
+                        con.kind.as_str(),
+                        with_article(v.causality)
+                    ),
+                    Agreement::No => {
+                        return Err(Error::invalid(format!(
+                            "{ctx}: kind=\"{}\" contradicts the FMU, whose variable is {}",
+                            con.kind.as_str(),
+                            with_article(v.causality)
+                        )))
+                    }
+                }
                 if let Some(ty) = &con.ty {
                     let matches = matches!(
                         (ty, v.ty),
@@ -255,6 +300,24 @@ impl System {
             };
             let from = self.endpoint(start_el, start_con, &ctx)?;
             let to = self.endpoint(end_el, &c.end_connector, &ctx)?;
+            // SSP 1.0 connects declared connectors; tools (OMSimulator, fmpy) also accept a
+            // variable of the FMU that the component does not declare: warn, as they do not
+            for (element, connector) in [
+                (start_el, start_con),
+                (end_el.as_str(), c.end_connector.as_str()),
+            ] {
+                let declared = st
+                    .system
+                    .components
+                    .iter()
+                    .find(|k| k.name == element)
+                    .is_none_or(|k| k.connectors.iter().any(|d| d.name == connector));
+                if !declared {
+                    log::warn!(
+                        "{ctx}: component \"{element}\" does not declare the connector {element}.{connector}; connected to the FMU's variable"
+                    );
+                }
+            }
             let (fv, tv) = (self.variable(from), self.variable(to));
             if !matches!(
                 fv.causality,
