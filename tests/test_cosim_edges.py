@@ -190,9 +190,8 @@ def test_a_truncated_binary_is_an_error(cosim, tmp_path):
                      replace={"binaries/linux64/QuarterCar.so": lambda data: data[:4096]})
     proc = run_cosim(["simulate", fmu, *RUN, "--output-file", tmp_path / "o.csv"], cwd=tmp_path)
     assert_clean_error(proc, "QuarterCar.so", "truncated")
-    # cut inside the segments, with the section headers moved in front: still caught
-    proc = run_cosim(["info", fmu], cwd=tmp_path)
-    check_ok(proc)  # info does not load the binary
+    # info reads only the description: the cut binary does not matter there
+    check_ok(run_cosim(["info", fmu], cwd=tmp_path))
 
 
 def test_a_null_version_string_is_an_error(cosim, tmp_path):
