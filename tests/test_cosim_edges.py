@@ -222,6 +222,14 @@ def test_a_source_that_is_a_directory_or_a_device_says_so(cosim, tmp_path):
     proc = run_cosim(["run", ssd, *RUN, "-o", tmp_path / "o.csv"], cwd=tmp_path)
     msg = assert_clean_error(proc, "/dev/null", "character device")
     assert "not found" not in msg, msg
+    # a parameter binding source that is a directory
+    (d / "resources" / "QuarterCar.fmu").rmdir()
+    shutil.copy(fmu_path(QC), d / "resources" / "QuarterCar.fmu")
+    (d / "p.ssv").mkdir()
+    ssd.write_text(ssd_xml("sys", [q_comp(ssv="p.ssv")]))
+    proc = run_cosim(["run", ssd, *RUN, "-o", tmp_path / "o.csv"], cwd=tmp_path)
+    msg = assert_clean_error(proc, "p.ssv", "is a directory")
+    assert "not found" not in msg, msg
 
 
 # ------------------------------------------------------------------ names

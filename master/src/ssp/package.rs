@@ -106,6 +106,14 @@ impl SspPackage {
                     binding.line
                 ))
             })?;
+            if let Some(meta) = fs::metadata(&file).ok().filter(|m| !m.is_file()) {
+                return Err(Error::invalid(format!(
+                    "{ssd_label}:{}: parameter binding source \"{source}\" is {}, not an .ssv file ({})",
+                    binding.line,
+                    crate::archive::file_kind(&meta),
+                    file.display()
+                )));
+            }
             if !file.is_file() {
                 return Err(Error::invalid(format!(
                     "{ssd_label}:{}: parameter binding source \"{source}\" not found (looked for {})",
