@@ -84,11 +84,22 @@ pub struct IsolateArgs {
     pub call_timeout: Option<f64>,
 }
 
-/// The hidden subcommand that serves an isolated FMU (`cosim __fmu-server`).
+/// The hidden subcommand that serves an isolated FMU: `cosim __fmu-server SIZE RATIO`, the
+/// archive limits of the parent (see [`server_limits`]).
 pub const SERVER_COMMAND: &str = "__fmu-server";
 
+/// The archive limits a server was started with (its arguments after the subcommand).
+pub fn server_limits(args: &[std::ffi::OsString]) -> Option<cosim::archive::Limits> {
+    let [size, ratio] = args else { return None };
+    Some(cosim::archive::Limits {
+        max_unpacked_size: size.to_str()?.parse().ok()?,
+        max_compression_ratio: ratio.to_str()?.parse().ok()?,
+    })
+}
+
 impl IsolateArgs {
-    fn isolation(&self) -> Result<cosim::system::Isolation> {
+    /// The isolation asked for; the servers unpack their FMU under the same archive `limits`.
+    fn isolation(&self, limits: &LimitArgs) -> Result<cosim::system::Isolation> {
         let call_timeout = match self.call_timeout {
             None => None,
             Some(s) if s.is_finite() && s > 0.0 => Some(std::time::Duration::from_secs_f64(s)),
@@ -103,11 +114,46 @@ impl IsolateArgs {
         Ok(cosim::system::Isolation {
             server: Some(cosim::fmi::IsolateOptions {
                 program,
-                args: vec![SERVER_COMMAND.into()],
+                args: vec![
+                    SERVER_COMMAND.into(),
+                    limits.max_unpacked_size.to_string().into(),
+                    limits.max_compression_ratio.to_string().into(),
+                ],
                 call_timeout,
             }),
             all: self.isolate,
         })
+    }
+}
+
+/// Limits against zip bombs, for every archive opened (.ssp, .fmu).
+#[derive(Args, Debug, Clone)]
+pub struct LimitArgs {
+    /// Most bytes one archive (.ssp, .fmu) may unpack to, in all; suffixes K, M, G, T
+    /// (binary)
+    #[arg(long, value_name = "SIZE", default_value = "1G", value_parser = cosim::archive::parse_size)]
+    pub max_unpacked_size: u64,
+    /// Largest unpacked/compressed size ratio of an archive entry above 1 MiB unpacked
+    #[arg(long, value_name = "N", default_value_t = 200.0, value_parser = ratio)]
+    pub max_compression_ratio: f64,
+}
+
+fn ratio(text: &str) -> std::result::Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(r) if r.is_finite() && r >= 1.0 => Ok(r),
+        _ => Err(format!(
+            "\"{text}\" is not a ratio (a number of at least 1)"
+        )),
+    }
+}
+
+impl LimitArgs {
+    /// Make these the limits of every archive opened from now on.
+    fn apply(&self) {
+        cosim::archive::set_limits(cosim::archive::Limits {
+            max_unpacked_size: self.max_unpacked_size,
+            max_compression_ratio: self.max_compression_ratio,
+        });
     }
 }
 
@@ -138,6 +184,8 @@ pub enum Command {
         algorithm: Algorithm,
         #[command(flatten)]
         isolate: IsolateArgs,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Simulate a single FMU (like fmusim or fmpy simulate)
     Simulate {
@@ -160,6 +208,8 @@ pub enum Command {
         record: Vec<String>,
         #[command(flatten)]
         isolate: IsolateArgs,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Plot a result CSV as PNG or SVG: --y columns in one panel, --panel patterns stacked,
     /// else one panel per column; against time or --x
@@ -189,6 +239,8 @@ pub enum Command {
     Info {
         /// An .fmu, or a system (.ssp, .ssd, directory)
         path: PathBuf,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
 }
 
@@ -260,15 +312,64 @@ fn report(path: &Path, columns: usize, start: f64, summary: &RunSummary) -> Stri
     s
 }
 
+/// May `output` be written? Its directory must exist (cosim creates none), and it must not
+/// be one of the `inputs` (the same file after canonicalization, or a hard link to it).
+pub fn check_output(output: &Path, inputs: &[PathBuf]) -> Result<()> {
+    let dir = match output.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        let why = if dir.exists() {
+            "is not a directory"
+        } else {
+            "does not exist (cosim creates no directories: make it first)"
+        };
+        return Err(Error::invalid(format!(
+            "cannot write {}: {} {why}",
+            output.display(),
+            dir.display()
+        )));
+    }
+    let canonical = output
+        .canonicalize()
+        .ok()
+        .or_else(|| Some(dir.canonicalize().ok()?.join(output.file_name()?)));
+    let meta = std::fs::metadata(output).ok();
+    for input in inputs {
+        let same_path = canonical.is_some() && input.canonicalize().ok() == canonical;
+        #[cfg(unix)]
+        let same_file = {
+            use std::os::unix::fs::MetadataExt;
+            match (&meta, std::fs::metadata(input)) {
+                (Some(o), Ok(i)) => o.is_file() && o.dev() == i.dev() && o.ino() == i.ino(),
+                _ => false,
+            }
+        };
+        #[cfg(not(unix))]
+        let same_file = false;
+        if same_path || same_file {
+            return Err(Error::invalid(format!(
+                "{} is an input of this run ({}); refusing to overwrite it",
+                output.display(),
+                input.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
 fn execute(
     sys: &System,
     (opts, progress): &(RunOptions, bool),
     output: &Path,
+    inputs: &[PathBuf],
     record: &[String],
     qualified: bool,
     manipulator: Option<&mut dyn Manipulator>,
 ) -> Result<String> {
     // everything that can be checked before a file is written
+    check_output(output, inputs)?;
     algorithm::grid(opts)?;
     algorithm::initialization_order(sys)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
@@ -346,10 +447,14 @@ pub fn run(cli: Cli) -> Result<String> {
             set,
             algorithm,
             isolate,
+            limits,
         } => {
             crate::guard::install();
+            limits.apply();
             let pkg = SspPackage::open(&system)?;
-            let mut sys = System::from_ssp_with(&pkg, true, &isolate.isolation()?)?;
+            let mut sys = System::from_ssp_with(&pkg, true, &isolate.isolation(&limits)?)?;
+            let mut inputs = pkg.input_files();
+            inputs.push(system.clone());
             for s in &set {
                 sys.set(s)?;
             }
@@ -362,7 +467,7 @@ pub fn run(cli: Cli) -> Result<String> {
             } else {
                 record
             };
-            execute(&sys, &opts, &output, &record, true, None)
+            execute(&sys, &opts, &output, &inputs, &record, true, None)
         }
         Command::Simulate {
             fmu,
@@ -372,9 +477,11 @@ pub fn run(cli: Cli) -> Result<String> {
             output_file,
             record,
             isolate,
+            limits,
         } => {
             crate::guard::install();
-            let isolation = isolate.isolation()?;
+            limits.apply();
+            let isolation = isolate.isolation(&limits)?;
             let server = isolation.server.as_ref().filter(|_| isolation.all);
             let label = fmu.display().to_string();
             let mut sys = System::single(cosim::fmi::open_with(&fmu, &label, true, server)?);
@@ -392,10 +499,12 @@ pub fn run(cli: Cli) -> Result<String> {
             };
             let opts = options(&sys, &time, Algorithm::GaussSeidel);
             let output = output_file.unwrap_or_else(|| default_output(&sys.name));
+            let inputs: Vec<PathBuf> = std::iter::once(fmu).chain(input_file).collect();
             execute(
                 &sys,
                 &opts,
                 &output,
+                &inputs,
                 &record,
                 false,
                 input.as_mut().map(|i| i as &mut dyn Manipulator),
@@ -424,7 +533,8 @@ pub fn run(cli: Cli) -> Result<String> {
             };
             crate::plot::plot(&csv, &png, &spec)
         }
-        Command::Info { path } => {
+        Command::Info { path, limits } => {
+            limits.apply();
             let is_fmu = path
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("fmu"));

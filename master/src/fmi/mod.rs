@@ -4,6 +4,7 @@
 //! process, or in a child process of its own: [`isolated`]; Model Exchange and FMI 3.0 plug in
 //! beside them).
 
+pub mod elf;
 pub mod fmi2;
 pub mod instance;
 pub mod isolated;
