@@ -187,17 +187,23 @@ def test_the_annotation_isolates_that_component_only(cosim, hostile, tmp_path):
     # Gauss-Seidel: inproc steps after iso and gets its value at t + h: inproc.y = 2t
     assert_close(res["inproc.y"][1:], 2 * res.time[1:], 1e-15, "inproc.y", res.time[1:])
 
-    # the other one runs in cosim's own process: its crash is not reported as an isolated one
+    # the other one runs in cosim's own process: its crash is caught by cosim's own crash
+    # handler ("results up to it"), not reported by an isolated server ("up to the failure");
+    # an in-process crash leaves the unpacked FMU behind, so in a private TMPDIR
     ssp = two_hostiles(tmp_path, hostile, 10.0, 0.3)
-    proc = run_cosim(["run", ssp, "-q", "--stop-time", "1", "--step-size", H, "--output", tmp_path / "b.csv"])
-    assert proc.returncode != 0
-    assert "inproc: the FMU crashed" not in proc.stderr
+    (tmp_path / "tmp").mkdir()
+    proc = run_cosim(["run", ssp, "-q", "--stop-time", "1", "--step-size", H, "--output", tmp_path / "b.csv"],
+                     env_extra={"TMPDIR": str(tmp_path / "tmp")})
+    assert proc.returncode == 1
+    assert_clean_error(proc, pattern=r"^error: inproc: the FMU crashed in fmi2DoStep \(signal 11 SIGSEGV\) "
+                                     r"at t = [0-9.]+; results up to it are in ")
 
     # ... unless --isolate isolates every component
     proc = run_cosim(["run", ssp, "-q", "--isolate", "--stop-time", "1", "--step-size", H,
                       "--output", tmp_path / "c.csv"])
     assert proc.returncode == 1
-    assert_clean_error(proc, pattern=r"^error: inproc: the FMU crashed in fmi2DoStep \(signal 11 SIGSEGV\)")
+    assert_clean_error(proc, pattern=r"^error: inproc: the FMU crashed in fmi2DoStep \(signal 11 SIGSEGV\) "
+                                     r"at t = [0-9.]+; results up to the failure are in ")
 
 
 def test_an_annotated_system_without_crash_gives_the_in_process_results(cosim, hostile, tmp_path):

@@ -62,6 +62,15 @@ fn main() -> ExitCode {
         }
         return match cosim::fmi::isolated::server::serve() {
             Ok(()) => ExitCode::SUCCESS,
+            // the parent went away (it ended, or died of its FMU's crash): nothing to say
+            Err(e)
+                if matches!(
+                    e.kind(),
+                    std::io::ErrorKind::BrokenPipe | std::io::ErrorKind::UnexpectedEof
+                ) =>
+            {
+                ExitCode::FAILURE
+            }
             Err(e) => {
                 eprintln!("error: cosim {}: {e}", cli::SERVER_COMMAND);
                 ExitCode::FAILURE

@@ -60,6 +60,8 @@ fn push_quoted(line: &mut Vec<u8>, s: &str) {
 /// Writes the rows of a run to a CSV file.
 pub struct CsvWriter {
     path: PathBuf,
+    /// The file `path` names (a symbolic link resolved); the partial file is renamed to it.
+    target: PathBuf,
     /// Where the rows go until [`Observer::finish`] renames it to `path`.
     partial: PathBuf,
     file: std::fs::File,
@@ -83,14 +85,33 @@ impl CsvWriter {
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         }
-        let name = path
-            .file_name()
-            .ok_or_else(|| Error::invalid(format!("{}: not a file name", path.display())))?;
-        let mut partial_name = std::ffi::OsString::from(".");
-        partial_name.push(name);
-        partial_name.push(format!(".partial-{}", std::process::id()));
-        let partial = path.with_file_name(partial_name);
-        let file = std::fs::File::create(&partial).map_err(|e| Error::io(path, e))?;
+        // A symbolic link is written through (the file it names is replaced), and a target
+        // that is not a regular file (/dev/stdout, a FIFO, /dev/full) is written directly:
+        // renaming onto a device would replace the device node with a plain file.
+        let target = match std::fs::symlink_metadata(path) {
+            Ok(m) if m.file_type().is_symlink() => {
+                std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
+            }
+            _ => path.to_path_buf(),
+        };
+        let direct = std::fs::metadata(&target).is_ok_and(|m| !m.is_file() && !m.is_dir());
+        let (partial, file) = if direct {
+            let file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(&target)
+                .map_err(|e| Error::io(path, e))?;
+            (target.clone(), file)
+        } else {
+            let name = target
+                .file_name()
+                .ok_or_else(|| Error::invalid(format!("{}: not a file name", path.display())))?;
+            let mut partial_name = std::ffi::OsString::from(".");
+            partial_name.push(name);
+            partial_name.push(format!(".partial-{}", std::process::id()));
+            let partial = target.with_file_name(partial_name);
+            let file = std::fs::File::create(&partial).map_err(|e| Error::io(path, e))?;
+            (partial, file)
+        };
         start_clock();
         let mut out = Vec::with_capacity(BUFFER);
         let mut header = b"time".to_vec();
@@ -111,6 +132,7 @@ impl CsvWriter {
             .collect();
         Ok(CsvWriter {
             path: path.to_path_buf(),
+            target,
             partial,
             file,
             buf: out,
@@ -135,7 +157,7 @@ impl CsvWriter {
         use std::os::unix::ffi::OsStrExt;
         use std::os::unix::io::AsRawFd;
         let c = |p: &Path| std::ffi::CString::new(p.as_os_str().as_bytes()).ok();
-        if let (Some(partial), Some(target)) = (c(&self.partial), c(&self.path)) {
+        if let (Some(partial), Some(target)) = (c(&self.partial), c(&self.target)) {
             use crate::crash::*;
             CSV_PARTIAL.store(partial.as_ptr() as *mut _, Ordering::Release);
             CSV_TARGET.store(target.as_ptr() as *mut _, Ordering::Release);
@@ -168,8 +190,11 @@ impl CsvWriter {
         if self.crash.take().is_some() {
             crate::crash::unregister_csv();
         }
-        let renamed =
-            std::fs::rename(&self.partial, &self.path).map_err(|e| Error::io(&self.path, e));
+        let renamed = if self.partial == self.target {
+            Ok(()) // written directly (not a regular file)
+        } else {
+            std::fs::rename(&self.partial, &self.target).map_err(|e| Error::io(&self.path, e))
+        };
         written.and(renamed)
     }
 }
@@ -289,6 +314,45 @@ mod tests {
              0.0,0.1,-3,1,plain,2\n\
              0.25,inf,7,0,\"say \"\"hi\"\", twice\",0\n"
         );
+    }
+
+    #[test]
+    fn links_are_written_through_and_devices_directly() {
+        let dir = tempfile::tempdir().unwrap();
+        let row = |w: &mut CsvWriter| {
+            w.observe(&Row {
+                time: 1.0,
+                numbers: &[2.0],
+                texts: &[String::new()],
+            })
+            .unwrap();
+            w.finish().unwrap();
+        };
+        // a link to a result: the file it names gets the rows, the link stays a link
+        let real = dir.path().join("real.csv");
+        std::fs::write(&real, "old\n").unwrap();
+        let link = dir.path().join("link.csv");
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        let mut w = CsvWriter::create(&link, &[col("x", VarType::Real)]).unwrap();
+        row(&mut w);
+        assert!(std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        assert_eq!(std::fs::read_to_string(&real).unwrap(), "time,x\n1.0,2.0\n");
+        // a device is written to, never replaced by a plain file
+        let mut w = CsvWriter::create(Path::new("/dev/null"), &[col("x", VarType::Real)]).unwrap();
+        row(&mut w);
+        use std::os::unix::fs::FileTypeExt;
+        assert!(std::fs::metadata("/dev/null")
+            .unwrap()
+            .file_type()
+            .is_char_device());
+        assert!(std::fs::read_dir("/dev").unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .contains(".partial-")));
     }
 
     #[test]
