@@ -297,6 +297,9 @@ impl IsolatedInstance {
             return Err(self.lost(call, e, started));
         }
         loop {
+            if let Err(e) = protocol::await_frame(&mut self.reader, protocol::SPIN) {
+                return Err(self.lost(call, e, started));
+            }
             let reply: Reply = match read_frame(&mut self.reader, &mut self.inbuf) {
                 Ok(r) => r,
                 Err(e) => return Err(self.lost(call, e, started)),

@@ -196,6 +196,43 @@ pub fn write_frame<T: Serialize>(
     w.write_all(buf)
 }
 
+/// How long a reader spins on a non-blocking socket before it blocks (see [`await_frame`]).
+pub const SPIN: std::time::Duration = std::time::Duration::from_micros(100);
+
+/// Wait for the next frame on `r`, polling a non-blocking read for up to `spin` (yielding between tries) before
+/// falling back to a blocking one. A blocked reader is woken by the scheduler, which on an
+/// idle machine costs tens of µs per call, far more than a call of a lab FMU; a short spin
+/// answers in a few µs. Returns when data (or the end of the stream) is there or the spin is
+/// over, with the socket blocking again.
+pub fn await_frame(
+    r: &mut std::io::BufReader<std::os::unix::net::UnixStream>,
+    spin: std::time::Duration,
+) -> io::Result<()> {
+    use std::io::BufRead;
+    if !r.buffer().is_empty() {
+        return Ok(());
+    }
+    r.get_ref().set_nonblocking(true)?;
+    let start = std::time::Instant::now();
+    let result = loop {
+        match r.fill_buf() {
+            Ok(_) => break Ok(()),
+            Err(e) if e.kind() == io::ErrorKind::WouldBlock => {
+                if start.elapsed() >= spin {
+                    break Ok(());
+                }
+                // give the core away when another process is runnable (on a machine with
+                // fewer cores than servers the one that must answer may be waiting for it)
+                std::thread::yield_now();
+            }
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+            Err(e) => break Err(e),
+        }
+    };
+    r.get_ref().set_nonblocking(false)?;
+    result
+}
+
 /// Read one frame into `buf` and decode it (borrowing from `buf`). A clean end of the
 /// stream before a frame starts is `UnexpectedEof`.
 pub fn read_frame<'b, T: Deserialize<'b>>(

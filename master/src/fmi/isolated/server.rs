@@ -107,6 +107,7 @@ pub fn serve() -> io::Result<()> {
 
     let mut reals = Vec::new();
     loop {
+        super::protocol::await_frame(&mut reader, super::protocol::SPIN)?;
         let request: Request = match read_frame(&mut reader, &mut inbuf) {
             Ok(r) => r,
             // the parent went away: free the instance and end
