@@ -12,7 +12,7 @@ import struct
 import pytest
 
 import fmi2_ctypes as fmi2
-from conftest import all_fmus, load_raw
+from conftest import all_fmus
 from fmi2_ctypes import ERROR, OK
 
 NAMES = [p.stem for p in all_fmus()]
@@ -20,17 +20,9 @@ H = 1e-3
 
 
 @pytest.fixture
-def fmus(tmp_path_factory):
-    used = []
-
-    def get(name):
-        r = load_raw(name, tmp_path_factory)
-        used.append(r)
-        return r
-
-    yield get
-    for r in used:
-        r.free_all()
+def fmus(raw_factory):
+    """conftest's raw_factory under a shorter name: fmus(name) -> RawFMU, freed afterwards."""
+    return raw_factory
 
 
 def test_every_lab_fmu_is_here():
