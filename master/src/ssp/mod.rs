@@ -229,6 +229,9 @@ pub struct Component {
     pub parameter_bindings: Vec<ParameterBinding>,
     /// the component carries the [`ISOLATE_ANNOTATION`]
     pub isolate: bool,
+    /// The component's own communication step (s), when the system gives one (an OSP
+    /// `stepSize`); None: the run's base step.
+    pub step_size: Option<f64>,
     pub line: usize,
 }
 

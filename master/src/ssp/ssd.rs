@@ -223,6 +223,7 @@ fn parse_component(cx: &Ctx, el: &Element) -> Result<Component> {
             .children_named("Annotations")
             .flat_map(|a| a.children_named("Annotation"))
             .any(|a| a.attr("type") == Some(ISOLATE_ANNOTATION)),
+        step_size: None,
         line: el.line,
         name,
     })

@@ -43,6 +43,8 @@ pub struct InstanceDecl {
     pub source: String,
     /// Index into `System::fmus`.
     pub fmu: usize,
+    /// The instance's own communication step (s); None: the run's base step.
+    pub step_size: Option<f64>,
 }
 
 /// Which components of a system run isolated (in FMU server processes), and how to start
@@ -124,6 +126,7 @@ impl System {
                 name,
                 source,
                 fmu: 0,
+                step_size: None,
             }],
             links: Vec::new(),
             start_values: Vec::new(),

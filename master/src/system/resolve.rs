@@ -224,6 +224,7 @@ impl System {
                 name: c.name.clone(),
                 source: c.source.clone(),
                 fmu,
+                step_size: c.step_size,
             });
         }
 
