@@ -25,7 +25,7 @@ use crate::fmi::{Fmu, Instance, Model, StepOutcome, StepResult};
 use protocol::{level_from_u8, level_to_u8, read_frame, Reply, Request};
 use std::borrow::Cow;
 use std::ffi::OsString;
-use std::io::{self, BufReader, Write};
+use std::io::{self, Write};
 use std::os::fd::OwnedFd;
 use std::os::unix::net::UnixStream;
 use std::os::unix::process::ExitStatusExt;
@@ -87,7 +87,7 @@ pub struct IsolatedInstance {
     name: String,
     child: Child,
     writer: UnixStream,
-    reader: BufReader<UnixStream>,
+    reader: protocol::Inbox,
     out: Vec<u8>,
     inbuf: Vec<u8>,
     timeout: Option<Duration>,
@@ -175,7 +175,7 @@ impl IsolatedInstance {
             name: name.to_string(),
             child,
             writer: ours,
-            reader: BufReader::new(reader),
+            reader: protocol::Inbox::new(reader),
             out: Vec::new(),
             inbuf: Vec::new(),
             timeout: options.call_timeout,
@@ -297,7 +297,7 @@ impl IsolatedInstance {
             return Err(self.lost(call, e, started));
         }
         loop {
-            if let Err(e) = protocol::await_frame(&mut self.reader, protocol::SPIN) {
+            if let Err(e) = self.reader.await_frame(protocol::SPIN) {
                 return Err(self.lost(call, e, started));
             }
             let reply: Reply = match read_frame(&mut self.reader, &mut self.inbuf) {

@@ -196,41 +196,95 @@ pub fn write_frame<T: Serialize>(
     w.write_all(buf)
 }
 
-/// How long a reader spins on a non-blocking socket before it blocks (see [`await_frame`]).
+/// How long a reader spins before it blocks (see [`Inbox::await_frame`]).
 pub const SPIN: std::time::Duration = std::time::Duration::from_micros(100);
 
-/// Wait for the next frame on `r`, polling a non-blocking read for up to `spin` (yielding between tries) before
-/// falling back to a blocking one. A blocked reader is woken by the scheduler, which on an
-/// idle machine costs tens of µs per call, far more than a call of a lab FMU; a short spin
-/// answers in a few µs. Returns when data (or the end of the stream) is there or the spin is
-/// over, with the socket blocking again.
-pub fn await_frame(
-    r: &mut std::io::BufReader<std::os::unix::net::UnixStream>,
-    spin: std::time::Duration,
-) -> io::Result<()> {
-    use std::io::BufRead;
-    if !r.buffer().is_empty() {
-        return Ok(());
-    }
-    r.get_ref().set_nonblocking(true)?;
-    let start = std::time::Instant::now();
-    let result = loop {
-        match r.fill_buf() {
-            Ok(_) => break Ok(()),
-            Err(e) if e.kind() == io::ErrorKind::WouldBlock => {
-                if start.elapsed() >= spin {
-                    break Ok(());
-                }
-                // give the core away when another process is runnable (on a machine with
-                // fewer cores than servers the one that must answer may be waiting for it)
-                std::thread::yield_now();
-            }
-            Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
-            Err(e) => break Err(e),
+/// The receiving side of a socket, buffered, that can wait for data by spinning on
+/// non-blocking receives (`MSG_DONTWAIT`, which leaves the socket itself blocking: its
+/// writing twin shares the file status flags, and toggling them cost two syscalls a call).
+pub struct Inbox {
+    stream: std::os::unix::net::UnixStream,
+    buf: Box<[u8]>,
+    pos: usize,
+    end: usize,
+}
+
+impl Inbox {
+    pub fn new(stream: std::os::unix::net::UnixStream) -> Inbox {
+        Inbox {
+            stream,
+            buf: vec![0; 64 * 1024].into_boxed_slice(),
+            pos: 0,
+            end: 0,
         }
-    };
-    r.get_ref().set_nonblocking(false)?;
-    result
+    }
+
+    /// Wait for the next frame, polling non-blocking receives for up to `spin` (yielding
+    /// between tries) before the next read blocks. A blocked reader is woken by the
+    /// scheduler, which on an idle machine costs tens of µs per call, far more than a call
+    /// of a lab FMU; a short spin answers in a few µs. Data received while spinning goes
+    /// straight into the buffer, so a call costs no syscall beyond the reads themselves.
+    pub fn await_frame(&mut self, spin: std::time::Duration) -> io::Result<()> {
+        use rustix::io::Errno;
+        use rustix::net::{recv, RecvFlags};
+        if self.pos < self.end {
+            return Ok(());
+        }
+        let start = std::time::Instant::now();
+        loop {
+            match recv(&self.stream, &mut self.buf[..], RecvFlags::DONTWAIT) {
+                // data, or the end of the stream (0), which the next read reports
+                Ok((n, _)) => {
+                    self.pos = 0;
+                    self.end = n;
+                    return Ok(());
+                }
+                Err(Errno::AGAIN) => {
+                    if start.elapsed() >= spin {
+                        return Ok(());
+                    }
+                    // give the core away when another process is runnable (on a machine
+                    // with fewer cores than servers the one that must answer may be
+                    // waiting for it)
+                    std::thread::yield_now();
+                }
+                Err(Errno::INTR) => {}
+                Err(e) => return Err(e.into()),
+            }
+        }
+    }
+}
+
+impl io::BufRead for Inbox {
+    fn fill_buf(&mut self) -> io::Result<&[u8]> {
+        if self.pos >= self.end {
+            self.end = (&self.stream).read(&mut self.buf)?;
+            self.pos = 0;
+        }
+        Ok(&self.buf[self.pos..self.end])
+    }
+
+    fn consume(&mut self, n: usize) {
+        self.pos = (self.pos + n).min(self.end);
+    }
+}
+
+impl Read for Inbox {
+    fn read(&mut self, out: &mut [u8]) -> io::Result<usize> {
+        use io::BufRead;
+        // large reads bypass the buffer, as std's BufReader does
+        if self.pos >= self.end && out.len() >= self.buf.len() {
+            return (&self.stream).read(out);
+        }
+        let n = {
+            let avail = self.fill_buf()?;
+            let n = avail.len().min(out.len());
+            out[..n].copy_from_slice(&avail[..n]);
+            n
+        };
+        self.consume(n);
+        Ok(n)
+    }
 }
 
 /// Read one frame into `buf` and decode it (borrowing from `buf`). A clean end of the

@@ -6,7 +6,7 @@
 use super::protocol::{level_from_u8, level_to_u8, read_frame, write_frame, Reply, Request, Step};
 use crate::error::Error;
 use crate::fmi;
-use std::io::{self, BufReader, Write};
+use std::io::{self, Write};
 use std::os::fd::AsFd;
 use std::os::unix::net::UnixStream;
 use std::path::Path;
@@ -76,7 +76,7 @@ pub fn serve() -> io::Result<()> {
     }))
     .map_err(|_| io::Error::other("serve() called twice"))?;
     log::set_logger(&FORWARD).map_err(|_| io::Error::other("a logger is already installed"))?;
-    let mut reader = BufReader::new(reader_side);
+    let mut reader = super::protocol::Inbox::new(reader_side);
     let mut inbuf = Vec::new();
 
     let first: Request = read_frame(&mut reader, &mut inbuf)?;
@@ -107,7 +107,7 @@ pub fn serve() -> io::Result<()> {
 
     let mut reals = Vec::new();
     loop {
-        super::protocol::await_frame(&mut reader, super::protocol::SPIN)?;
+        reader.await_frame(super::protocol::SPIN)?;
         let request: Request = match read_frame(&mut reader, &mut inbuf) {
             Ok(r) => r,
             // the parent went away: free the instance and end
