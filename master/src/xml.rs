@@ -11,12 +11,16 @@ use quick_xml::Reader;
 use crate::error::{Error, Result};
 
 /// An element: its local name (prefix dropped), attributes (raw name, unescaped value),
-/// child elements, and the 1-based line/column of its `<`. Text is not kept.
+/// child elements, the text directly inside it (unescaped, the pieces between its children
+/// joined; whitespace-only pieces dropped, so indentation costs nothing) and the 1-based
+/// line/column of its `<`.
 #[derive(Debug, Clone)]
 pub struct Element {
     pub name: String,
     pub attrs: Vec<(String, String)>,
     pub children: Vec<Element>,
+    /// e.g. the `1e-4` of `<BaseStepSize>1e-4</BaseStepSize>` (OSP puts values in text)
+    pub text: String,
     pub line: usize,
     pub column: usize,
 }
@@ -236,6 +240,7 @@ pub fn parse(text: &str, file: &str) -> Result<Element> {
             name,
             attrs,
             children: Vec::new(),
+            text: String::new(),
             line,
             column,
         })
@@ -288,11 +293,17 @@ pub fn parse(text: &str, file: &str) -> Result<Element> {
                     if !t.iter().all(|b| b.is_ascii_whitespace()) {
                         return Err(error_at(before, "text outside the root element".into()));
                     }
-                } else if let Err(err) = t.unescape().map(|_: Cow<str>| ()) {
-                    return Err(error_at(
-                        before,
-                        format!("{err} (XML knows &lt; &gt; &amp; &apos; &quot; and &#...;)"),
-                    ));
+                } else {
+                    let text: Cow<str> = t.unescape().map_err(|err| {
+                        error_at(
+                            before,
+                            format!("{err} (XML knows &lt; &gt; &amp; &apos; &quot; and &#...;)"),
+                        )
+                    })?;
+                    if !text.trim().is_empty() {
+                        let open = stack.last_mut().expect("inside an element");
+                        open.text.push_str(&text);
+                    }
                 }
                 None
             }
@@ -323,6 +334,107 @@ pub fn parse(text: &str, file: &str) -> Result<Element> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The 1-based (line, column) of byte `pos` in `text`, counted naively from the start of
+    /// the line (the reference the incremental count must equal).
+    fn naive(text: &str, pos: usize) -> (usize, usize) {
+        let before = &text[..pos];
+        let line = before.matches('\n').count() + 1;
+        let start = before.rfind('\n').map_or(0, |i| i + 1);
+        (line, before[start..].chars().count() + 1)
+    }
+
+    /// Every `<a ` element of `text` with the position the reader gave it, in document order.
+    fn positions(text: &str) -> Vec<((usize, usize), (usize, usize))> {
+        let root = parse(text, "t.xml").unwrap();
+        let mut got = Vec::new();
+        fn walk(e: &Element, out: &mut Vec<(usize, usize)>) {
+            if e.name == "a" {
+                out.push((e.line, e.column));
+            }
+            for c in &e.children {
+                walk(c, out);
+            }
+        }
+        walk(&root, &mut got);
+        let want: Vec<(usize, usize)> = text
+            .match_indices("<a ")
+            .map(|(i, _)| naive(text, i))
+            .collect();
+        assert_eq!(got.len(), want.len());
+        got.into_iter().zip(want).collect()
+    }
+
+    /// A document of `n` nested and sibling elements with multi-byte text, its elements joined
+    /// by `sep` (`""`: all on one line).
+    fn document(n: usize, sep: &str) -> String {
+        let mut parts = vec!["<?xml version=\"1.0\"?>".to_string(), "<r>".into()];
+        for i in 0..n {
+            parts.push(format!(
+                "<a i=\"{i}\" t=\"\u{e9}\u{2202}\u{1f697}\"><b/>\u{e9}<!-- \u{3bb} --></a>"
+            ));
+            if i % 7 == 0 {
+                parts.push("<g>".into());
+                parts.push(format!("<a i=\"in{i}\"/>"));
+                parts.push("</g>".into());
+            }
+        }
+        parts.push("</r>".into());
+        parts.join(sep)
+    }
+
+    #[test]
+    fn element_positions_are_exact_on_one_line_and_on_many() {
+        for sep in ["", "\n", "\r\n", "\n  \u{e9}  "] {
+            let text = document(300, sep);
+            for (got, want) in positions(&text) {
+                assert_eq!(got, want, "separator {sep:?}");
+            }
+        }
+    }
+
+    /// The `line:column` of an error message.
+    fn error_position(text: &str) -> (usize, usize) {
+        let e = parse(text, "t.xml").unwrap_err().to_string();
+        let rest = e.strip_prefix("t.xml:").unwrap_or_else(|| panic!("{e}"));
+        let mut it = rest.splitn(3, ':');
+        let line = it.next().unwrap().parse().unwrap();
+        let column = it.next().unwrap().parse().unwrap();
+        (line, column)
+    }
+
+    #[test]
+    fn error_positions_are_exact_on_one_line_and_on_many() {
+        for sep in ["", "\n", "\n\u{2202}\u{2202} "] {
+            let good = document(200, sep);
+            // a second root element after many: the error is at its `<`
+            let text = format!("{good}{sep}<second/>");
+            let at = text.rfind("<second").unwrap();
+            assert_eq!(
+                error_position(&text),
+                naive(&text, at),
+                "second root, {sep:?}"
+            );
+            // an attribute without a value deep in the document: at the attribute's `=`
+            let bad = good.replacen("<a i=\"150\"", "<a i=\"150\" broken= ", 1);
+            let at = bad.find("broken=").unwrap() + "broken".len();
+            let (line, column) = error_position(&bad);
+            let (want_line, want_column) = naive(&bad, at);
+            assert_eq!(line, want_line, "{sep:?}");
+            assert!(
+                column.abs_diff(want_column) <= 2,
+                "{sep:?}: {column} vs {want_column}"
+            );
+            // an unclosed element: the message names where it opened
+            let text = good.strip_suffix("</r>").unwrap().to_string();
+            let e = parse(&text, "t.xml").unwrap_err().to_string();
+            let (l, c) = naive(&text, text.find("<r>").unwrap());
+            assert!(
+                e.contains(&format!("<r> (line {l}, column {c}) is not closed")),
+                "{e}"
+            );
+        }
+    }
 
     #[test]
     fn deep_nesting_is_an_error_not_a_stack_overflow() {

@@ -159,10 +159,17 @@ impl LimitArgs {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Run an SSP system: a .ssp archive, a .ssd file or a directory with SystemStructure.ssd
+    /// Run a system: a .ssp archive, a .ssd file, an OSP OspSystemStructure.xml or a directory
+    /// with SystemStructure.ssd (or OspSystemStructure.xml)
     Run {
-        /// The system: a .ssp archive, a .ssd file or a directory with SystemStructure.ssd
+        /// The system: a .ssp archive, a .ssd file, an OspSystemStructure.xml or a directory
+        /// holding one of them
         system: PathBuf,
+        /// Run this variant of an .ssp archive or directory instead of SystemStructure.ssd:
+        /// a file name (with or without .ssd) or the system name inside (`cosim info` lists
+        /// them)
+        #[arg(long, value_name = "NAME")]
+        variant: Option<String>,
         #[command(flatten)]
         time: TimeArgs,
         /// Result file [default: <system name>.csv in the current directory]
@@ -237,8 +244,11 @@ pub enum Command {
     },
     /// Describe an FMU or a system: variables, capabilities, instances, connections
     Info {
-        /// An .fmu, or a system (.ssp, .ssd, directory)
+        /// An .fmu, or a system (.ssp, .ssd, OspSystemStructure.xml, directory)
         path: PathBuf,
+        /// Describe this variant of an .ssp archive or directory (see `cosim run --variant`)
+        #[arg(long, value_name = "NAME")]
+        variant: Option<String>,
         #[command(flatten)]
         limits: LimitArgs,
     },
@@ -440,6 +450,7 @@ pub fn run(cli: Cli) -> Result<String> {
     match cli.command {
         Command::Run {
             system,
+            variant,
             time,
             output,
             record,
@@ -451,7 +462,7 @@ pub fn run(cli: Cli) -> Result<String> {
         } => {
             crate::guard::install();
             limits.apply();
-            let pkg = SspPackage::open(&system)?;
+            let pkg = SspPackage::open_variant(&system, variant.as_deref())?;
             let mut sys = System::from_ssp_with(&pkg, true, &isolate.isolation(&limits)?)?;
             let mut inputs = pkg.input_files();
             inputs.push(system.clone());
@@ -533,17 +544,30 @@ pub fn run(cli: Cli) -> Result<String> {
             };
             crate::plot::plot(&csv, &png, &spec)
         }
-        Command::Info { path, limits } => {
+        Command::Info {
+            path,
+            variant,
+            limits,
+        } => {
             limits.apply();
             let is_fmu = path
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("fmu"));
             if is_fmu {
+                if let Some(v) = &variant {
+                    return Err(Error::invalid(format!(
+                        "--variant {v}: {} is an FMU; variants are the .ssd files of an .ssp archive or a directory",
+                        path.display()
+                    )));
+                }
                 let md = Fmu::read_model_description(&path)?;
                 Ok(info::describe_fmu(&path.display().to_string(), &md))
             } else {
-                let sys = load_system(&path, false)?;
-                info::describe_system(&path.display().to_string(), &sys)
+                let pkg = SspPackage::open_variant(&path, variant.as_deref())?;
+                let sys = System::from_ssp(&pkg, false)?;
+                let mut text = info::describe_system(&path.display().to_string(), &sys)?;
+                text.push_str(&info::describe_variants(&pkg));
+                Ok(text)
             }
         }
     }

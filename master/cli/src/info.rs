@@ -136,9 +136,12 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
     let de = &sys.default_experiment;
     let _ = writeln!(
         s,
-        "  default experiment: start {}, stop {}",
+        "  default experiment: start {}, stop {}{}",
         opt(de.start_time),
-        opt(de.stop_time)
+        opt(de.stop_time),
+        // an OSP configuration's BaseStepSize
+        de.step_size
+            .map_or(String::new(), |h| format!(", base step {h}"))
     );
     let r = &sys.results;
     if r.output_interval.is_some() || !r.record.is_empty() {
@@ -199,4 +202,25 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
         }
     }
     Ok(s)
+}
+
+/// The variants of a package (nothing when it has one description only).
+pub fn describe_variants(pkg: &cosim::ssp::SspPackage) -> String {
+    let mut s = String::new();
+    if pkg.variants.len() > 1 {
+        let _ = writeln!(
+            s,
+            "  variants ({}; choose with --variant NAME):",
+            pkg.variants.len()
+        );
+        for v in &pkg.variants {
+            let mark = if v.file == pkg.variant {
+                "  (this one)"
+            } else {
+                ""
+            };
+            let _ = writeln!(s, "    {}{mark}", v.describe());
+        }
+    }
+    s
 }

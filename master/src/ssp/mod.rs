@@ -1,4 +1,6 @@
-//! SSP 1.0: system structure descriptions (`.ssd`), parameter values (`.ssv`) and packages (`.ssp`).
+//! SSP 1.0: system structure descriptions (`.ssd`), parameter values (`.ssv`) and packages
+//! (`.ssp`, with their variants); and the Open Simulation Platform's `OspSystemStructure.xml`
+//! ([`parse_osp`]), read into the same [`SystemStructure`].
 //!
 //! [`parse_ssd`] and [`parse_ssv`] read the XML; elements are matched on their local names, so any
 //! namespace prefix (or none) works. [`SspPackage::open`] opens a `.ssp` archive, a bare `.ssd`
@@ -9,12 +11,17 @@
 //! nested systems, signal dictionaries, parameter mappings, binary parameter values, parameter
 //! bindings of another type or with `sourceBase="component"`.
 
+mod osp;
 mod package;
 mod ssd;
 mod ssv;
 mod uri;
 
-pub use package::SspPackage;
+pub use osp::{
+    parse_osp, parse_osp_model_description, SimulatorModel, VariableGroup, DEFAULT_BASE_STEP,
+    NS_OSP, OSP_SYSTEM_STRUCTURE,
+};
+pub use package::{SspPackage, Variant};
 pub use ssd::parse_ssd;
 pub use ssv::parse_ssv;
 
