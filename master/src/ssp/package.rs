@@ -109,8 +109,14 @@ fn variants_in(dir: &Path) -> Result<Vec<Variant>> {
 }
 
 /// The variant `wanted` names (else the default: `SystemStructure.ssd`, or for a directory
-/// without one `OspSystemStructure.xml`); `what` names the package in messages.
-fn choose_variant(variants: &[Variant], wanted: Option<&str>, what: &str) -> Result<String> {
+/// without one `OspSystemStructure.xml`); `what` names the package in messages, `kind` says
+/// what it is ("an SSP archive", "a directory SSP").
+fn choose_variant(
+    variants: &[Variant],
+    wanted: Option<&str>,
+    what: &str,
+    kind: &str,
+) -> Result<String> {
     let list = || {
         if variants.is_empty() {
             "none".to_string()
@@ -128,14 +134,18 @@ fn choose_variant(variants: &[Variant], wanted: Option<&str>, what: &str) -> Res
                 return Ok(default.to_string());
             }
         }
-        return Err(Error::invalid(if variants.is_empty() {
-            format!("{what} has no {SYSTEM_STRUCTURE} (an SSP needs it at the top level)")
-        } else {
-            format!(
-                "{what} has no {SYSTEM_STRUCTURE} (an SSP needs it at the top level); its variants: {}; choose one with --variant",
+        let mut message =
+            format!("{what} has no {SYSTEM_STRUCTURE} ({kind} needs it at the top level)");
+        if kind.starts_with("a directory") {
+            message.push_str(&format!(" and no {OSP_SYSTEM_STRUCTURE}"));
+        }
+        if !variants.is_empty() {
+            message.push_str(&format!(
+                "; its variants: {}; choose one with --variant",
                 list()
-            )
-        }));
+            ));
+        }
+        return Err(Error::invalid(message));
     };
     // a file name first, then the names inside
     if let Some(v) = variants.iter().find(|v| v.file == wanted) {
@@ -220,12 +230,12 @@ impl SspPackage {
             (Vec::new(), file.to_string_lossy().into_owned())
         } else {
             let variants = variants_in(&root)?;
-            let what = if confined {
-                "the SSP archive"
+            let kind = if confined {
+                "an SSP archive"
             } else {
-                "the directory"
+                "a directory SSP"
             };
-            let file = choose_variant(&variants, variant, &format!("{what} {}", path.display()))?;
+            let file = choose_variant(&variants, variant, &path.display().to_string(), kind)?;
             (variants, file)
         };
         let ssd_path = match meta.is_file() && temp.is_none() {

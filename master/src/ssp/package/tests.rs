@@ -116,7 +116,9 @@ fn opens_a_directory_and_a_bare_ssd() {
     let empty = tempfile::tempdir().unwrap();
     let message = invalid(SspPackage::open(empty.path()));
     assert!(
-        message.ends_with("has no SystemStructure.ssd (a directory SSP needs it at the top level)"),
+        message.ends_with(
+            "has no SystemStructure.ssd (a directory SSP needs it at the top level) and no OspSystemStructure.xml"
+        ),
         "{message}"
     );
     // a path that does not exist
@@ -209,7 +211,7 @@ fn refuses_bad_archives() {
     assert_eq!(
         invalid(SspPackage::open(&no_ssd)),
         format!(
-            "{} has no SystemStructure.ssd (an SSP archive needs it at the top level)",
+            "{} has no SystemStructure.ssd (an SSP archive needs it at the top level); its variants: Other.ssd (system \"QuarterCarTest\", \"Root\"); choose one with --variant",
             no_ssd.display()
         )
     );
