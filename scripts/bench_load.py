@@ -10,6 +10,7 @@ usage: python scripts/bench_load.py [N...]   (after scripts/build.sh; run via sc
 """
 
 import pathlib
+import resource
 import shutil
 import subprocess
 import sys
@@ -48,10 +49,16 @@ def ssd(n: int, sep: str) -> str:
     return sep.join(parts) + "\n"
 
 
-def load_time(path: pathlib.Path) -> float:
+def load_time(path: pathlib.Path) -> tuple[float, float]:
+    """(wall, CPU) seconds of `cosim info PATH`; CPU (user + system) is what a loaded shared
+    machine does not inflate."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run([COSIM, "info", path], check=True, capture_output=True)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
 
 
 def main() -> None:
@@ -59,10 +66,10 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         shutil.copy(GAIN, tmp / "Gain.fmu")
-        print("loading an SSD of N chained Gain components (`cosim info`, best of "
-              f"{RUNS} interleaved runs, seconds)")
+        print("loading an SSD of N chained Gain components (`cosim info`), best of "
+              f"{RUNS} interleaved runs, seconds: wall clock (CPU)")
         print()
-        print("| components | one element per line | one line | ratio |")
+        print("| components | one element per line | one line | one line / per line (CPU) |")
         print("|---|---|---|---|")
         for n in sizes:
             files = {}
@@ -70,12 +77,15 @@ def main() -> None:
                 f = tmp / f"chain_{n}_{layout}.ssd"
                 f.write_text(ssd(n, sep))
                 files[layout] = f
-            best = {k: float("inf") for k in files}
+            wall = {k: float("inf") for k in files}
+            cpu = {k: float("inf") for k in files}
             for _ in range(RUNS):
                 for k, f in files.items():
-                    best[k] = min(best[k], load_time(f))
-            print(f"| {n} | {best['lines']:.3f} | {best['one']:.3f} | "
-                  f"{best['one'] / best['lines']:.2f} |")
+                    w, c = load_time(f)
+                    wall[k], cpu[k] = min(wall[k], w), min(cpu[k], c)
+            ratio = cpu["one"] / cpu["lines"] if cpu["lines"] > 0 else float("nan")
+            print(f"| {n} | {wall['lines']:.3f} ({cpu['lines']:.3f}) | {wall['one']:.3f} ({cpu['one']:.3f}) | "
+                  f"{ratio:.2f} |")
 
 
 if __name__ == "__main__":

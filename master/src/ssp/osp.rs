@@ -181,13 +181,8 @@ pub fn parse_osp(
     }
 
     let functions = parse_functions(&cx, root.child("Functions"))?;
-    let mut signals: HashMap<
-        &str,
-        (
-            Option<(&Element, usize, usize)>,
-            Vec<(&Element, usize, usize)>,
-        ),
-    > = HashMap::new();
+    // per function: the endpoint on its input, those on its output
+    let mut signals: HashMap<&str, FunctionEnds> = HashMap::new();
     if let Some(connections) = root.child("Connections") {
         for c in &connections.children {
             match c.name.as_str() {
@@ -310,6 +305,10 @@ pub fn parse_osp(
         units: Vec::new(),
     })
 }
+
+/// A variable at a function signal: (its SignalConnection, component, variable).
+type SignalEnd<'e> = (&'e Element, usize, usize);
+type FunctionEnds<'e> = (Option<SignalEnd<'e>>, Vec<SignalEnd<'e>>);
 
 struct LinearFunction<'a> {
     name: &'a str,
