@@ -361,3 +361,19 @@ def test_archive_without_default_names_its_variants(tmp_path):
     assert proc.returncode == 1
     assert_clean_error(proc, "has no SystemStructure.ssd", 'a.ssd (system "a")', "--variant")
     check_ok(run_cosim(["run", ssp, "--variant", "a", "--output", tmp_path / "a.csv"]))
+
+
+def test_osp_demo_case_layout(tmp_path):
+    """As OSP's demo cases lay it out: config/OspSystemStructure.xml with the model descriptions
+    beside it, the FMUs in ../fmus/."""
+    (tmp_path / "case" / "fmus").mkdir(parents=True)
+    config = tmp_path / "case" / "config"
+    config.mkdir()
+    for name in (MSD, "Pulse"):
+        shutil.copy(fmu_path(name), tmp_path / "case" / "fmus")
+    (config / "OspSystemStructure.xml").write_text(CHAIN.replace('source="fmus/', 'source="../fmus/'))
+    (config / f"{MSD}_OspModelDescription.xml").write_text(MSD_GROUPS)
+    out = tmp_path / "case.csv"
+    check_ok(run_cosim(["run", config, "--output", out]))
+    r = Result(out)
+    assert len(r) == 1501 and "m2.x" in r.columns and r["m2.x"][-1] != 0.0
