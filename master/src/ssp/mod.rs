@@ -5,17 +5,24 @@
 //! file or a directory holding `SystemStructure.ssd`, loads the external `.ssv` files of the
 //! parameter bindings and checks that every component's source exists.
 //!
+//! Systems nest (`ssd:System` in `ssd:Elements`, and components that are `.ssp` packages);
+//! parameter bindings carry their mappings (`.ssm`, [`parse_ssm`], or inline). The resolver
+//! (`system/flatten.rs`) flattens the hierarchy.
+//!
 //! What the master does not support is refused with [`Error::Invalid`] naming the file and line:
-//! nested systems, signal dictionaries, parameter mappings, binary parameter values, parameter
-//! bindings of another type or with `sourceBase="component"`.
+//! signal dictionaries, binary parameter values, parameter bindings of another type or with
+//! `sourceBase="component"`.
 
+mod load;
 mod package;
 mod ssd;
+mod ssm;
 mod ssv;
 mod uri;
 
 pub use package::SspPackage;
 pub use ssd::parse_ssd;
+pub use ssm::parse_ssm;
 pub use ssv::parse_ssv;
 
 use crate::error::Error;
@@ -26,6 +33,8 @@ use crate::xml::Element;
 pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 /// The namespace of SSP 1.0 parameter values (`ssv:`).
 pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+/// The namespace of SSP 1.0 parameter mappings (`ssm:`).
+pub const NS_SSM: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterMapping";
 
 /// Check the namespace of the root element of the SSP document `text` (`file` in messages):
 /// another namespace than `expected` is refused (it is not this kind of SSP 1.0 document, as
@@ -65,6 +74,15 @@ pub const SYSTEM_STRUCTURE: &str = "SystemStructure.ssd";
 
 /// The only parameter binding type supported (SSP 1.0's default).
 pub const PARAMETER_SET_TYPE: &str = "application/x-ssp-parameter-set";
+
+/// The only parameter mapping type supported (SSP 1.0's default).
+pub const PARAMETER_MAPPING_TYPE: &str = "application/x-ssp-parameter-mapping";
+
+/// The component type of an FMU (SSP 1.0's default).
+pub const FMU_TYPE: &str = "application/x-fmu-sharedlibrary";
+
+/// The component type of an SSP inside an SSP: it runs as a nested system.
+pub const SSP_TYPE: &str = "application/x-ssp-package";
 
 /// `ssd:Connector@kind`, spelled as in the SSD.
 #[derive(
@@ -134,14 +152,56 @@ pub struct Connector {
     pub line: usize,
 }
 
-/// The transformation of a connection.
+/// The transformation of a connection or a parameter mapping entry.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Transformation {
     /// `ssc:LinearTransformation`: end = factor * start + offset (defaults 1 and 0)
     Linear { factor: f64, offset: f64 },
-    /// another `ssc:*Transformation` (BooleanMapping, IntegerMapping, EnumerationMapping...): its
-    /// local element name, for the resolver to report as unsupported
+    /// `ssc:BooleanMappingTransformation`: (source, target) pairs of its `ssc:MapEntry`s
+    BooleanMapping(Vec<(bool, bool)>),
+    /// `ssc:IntegerMappingTransformation`: (source, target) pairs
+    IntegerMapping(Vec<(i64, i64)>),
+    /// `ssc:EnumerationMappingTransformation`: (source, target) item names
+    EnumerationMapping(Vec<(String, String)>),
+    /// another `ssc:*Transformation`: its local element name, for the resolver to report as
+    /// unsupported
     Other(String),
+}
+
+impl Transformation {
+    /// The element name, as the SSD spells it without the prefix.
+    pub fn element_name(&self) -> &str {
+        match self {
+            Transformation::Linear { .. } => "LinearTransformation",
+            Transformation::BooleanMapping(_) => "BooleanMappingTransformation",
+            Transformation::IntegerMapping(_) => "IntegerMappingTransformation",
+            Transformation::EnumerationMapping(_) => "EnumerationMappingTransformation",
+            Transformation::Other(name) => name,
+        }
+    }
+}
+
+/// An `ssm:MappingEntry`: the parameter `source` of the parameter set gives the value of
+/// `target` (a name in the bound system or component), through the transformation.
+#[derive(Debug, Clone)]
+pub struct MappingEntry {
+    pub source: String,
+    pub target: String,
+    pub suppress_unit_conversion: bool,
+    pub transformation: Option<Transformation>,
+    pub line: usize,
+}
+
+/// An `ssd:ParameterMapping`: an external `.ssm` or inline `ssm:ParameterMapping`.
+#[derive(Debug, Clone)]
+pub struct ParameterMapping {
+    /// external `.ssm`, as written; `None` for an inline mapping
+    pub source: Option<String>,
+    /// the inline entries, or the external file's once loaded by [`SspPackage::open`]
+    pub entries: Option<Vec<MappingEntry>>,
+    /// the file the entries come from, for messages (the `.ssm`, or the SSD when inline)
+    pub file: Option<String>,
+    pub line: usize,
 }
 
 #[derive(Debug, Clone)]
@@ -213,6 +273,8 @@ pub struct ParameterBinding {
     /// inline `ssd:ParameterValues/ssv:ParameterSet`, or the external file once loaded by
     /// [`SspPackage::open`] (`None` for an external binding straight from [`parse_ssd`])
     pub values: Option<ParameterSet>,
+    /// its `ssd:ParameterMapping`
+    pub mapping: Option<ParameterMapping>,
     pub line: usize,
 }
 
@@ -232,6 +294,8 @@ pub struct Component {
     /// The component's own communication step (s), when the system gives one (an OSP
     /// `stepSize`); None: the run's base step.
     pub step_size: Option<f64>,
+    /// for a component of type [`SSP_TYPE`]: the SSP it names, opened by [`SspPackage::open`]
+    pub package: Option<std::sync::Arc<SspPackage>>,
     pub line: usize,
 }
 
@@ -268,8 +332,27 @@ pub struct System {
     pub name: String,
     pub connectors: Vec<Connector>,
     pub components: Vec<Component>,
+    /// the systems nested in this one (`ssd:System` in its `ssd:Elements`)
+    pub systems: Vec<System>,
     pub connections: Vec<Connection>,
     pub parameter_bindings: Vec<ParameterBinding>,
+    pub line: usize,
+}
+
+impl System {
+    pub fn connector(&self, name: &str) -> Option<&Connector> {
+        self.connectors.iter().find(|c| c.name == name)
+    }
+
+    /// Its components and those of the systems nested in it, depth first (not those inside
+    /// nested SSP packages).
+    pub fn all_components(&self) -> Box<dyn Iterator<Item = &Component> + '_> {
+        Box::new(
+            self.components
+                .iter()
+                .chain(self.systems.iter().flat_map(|s| s.all_components())),
+        )
+    }
 }
 
 #[derive(Debug, Clone)]

@@ -1,9 +1,9 @@
 //! Opening an SSP: a `.ssp` archive, a bare `.ssd` or a directory, with its `.ssv` files.
 
 use std::fs;
-use std::io;
 use std::path::{Path, PathBuf};
 
+use super::load::read_text;
 use super::uri::resolve_reference;
 use super::*;
 use crate::error::{Error, Result};
@@ -89,41 +89,14 @@ impl SspPackage {
 
         let ssd_label = label(&ssd_path);
         let mut read = vec![ssd_path.clone()];
-        let system = &mut structure.system;
-        let bindings = system.parameter_bindings.iter_mut().chain(
-            system
-                .components
-                .iter_mut()
-                .flat_map(|c| c.parameter_bindings.iter_mut()),
-        );
-        for binding in bindings {
-            let (Some(source), None) = (&binding.source, &binding.values) else {
-                continue;
-            };
-            let file = resolve_reference(&root, source, confined).map_err(|why| {
-                Error::invalid(format!(
-                    "{ssd_label}:{}: parameter binding source \"{source}\": {why}",
-                    binding.line
-                ))
-            })?;
-            if let Some(meta) = fs::metadata(&file).ok().filter(|m| !m.is_file()) {
-                return Err(Error::invalid(format!(
-                    "{ssd_label}:{}: parameter binding source \"{source}\" is {}, not an .ssv file ({})",
-                    binding.line,
-                    crate::archive::file_kind(&meta),
-                    file.display()
-                )));
-            }
-            if !file.is_file() {
-                return Err(Error::invalid(format!(
-                    "{ssd_label}:{}: parameter binding source \"{source}\" not found (looked for {})",
-                    binding.line,
-                    file.display()
-                )));
-            }
-            binding.values = Some(parse_ssv(&read_text(&file)?, &label(&file))?);
-            read.push(file);
+        super::load::Loader {
+            root: &root,
+            confined,
+            label: &label,
+            ssd_label: &ssd_label,
+            read: &mut read,
         }
+        .load_system(&mut structure.system)?;
 
         let package = SspPackage {
             structure,
@@ -132,7 +105,7 @@ impl SspPackage {
             read,
             _temp: temp,
         };
-        for component in &package.structure.system.components {
+        for component in package.structure.system.all_components() {
             package.source_path(component)?;
         }
         Ok(package)
@@ -145,10 +118,15 @@ impl SspPackage {
         let sources = self
             .structure
             .system
-            .components
-            .iter()
+            .all_components()
             .filter_map(|c| self.source_path(c).ok());
-        self.read.iter().cloned().chain(sources).collect()
+        let nested = self
+            .structure
+            .system
+            .all_components()
+            .filter_map(|c| c.package.as_ref())
+            .flat_map(|p| p.input_files());
+        self.read.iter().cloned().chain(sources).chain(nested).collect()
     }
 
     /// The absolute path of a component's source: a reference relative to [`SspPackage::root`]
@@ -181,16 +159,6 @@ impl SspPackage {
         }
         Ok(path)
     }
-}
-
-fn read_text(path: &Path) -> Result<String> {
-    let bytes = fs::read(path).map_err(|e| Error::io(path, e))?;
-    String::from_utf8(bytes).map_err(|_| {
-        Error::io(
-            path,
-            io::Error::new(io::ErrorKind::InvalidData, "not UTF-8 text"),
-        )
-    })
 }
 
 #[cfg(test)]

@@ -29,7 +29,14 @@ pub fn parse_ssd(xml: &str, file: &str) -> Result<SystemStructure> {
             format!("system structure \"{name}\" has no <ssd:System>"),
         )
     })?;
-    let system = parse_system(&cx, system_el)?;
+    if let Some(dicts) = root.child("SignalDictionaries") {
+        return Err(unsupported(
+            file,
+            dicts,
+            "signal dictionaries (ssd:SignalDictionaries) are not supported: connect the signals with ssd:Connection",
+        ));
+    }
+    let system = parse_system(&cx, system_el, 0)?;
     let default_experiment = match root.child("DefaultExperiment") {
         Some(el) => DefaultExperiment {
             start_time: cx.real(el, "startTime", "<ssd:DefaultExperiment>")?,
@@ -85,38 +92,34 @@ fn parse_results(cx: &Ctx, experiment: &Element) -> Result<ResultSettings> {
     Ok(settings)
 }
 
-fn parse_system(cx: &Ctx, el: &Element) -> Result<System> {
+/// Deeper nesting than this is refused (a recursion limit, far beyond what tools write).
+const MAX_DEPTH: usize = 64;
+
+fn parse_system(cx: &Ctx, el: &Element, depth: usize) -> Result<System> {
     let name = cx.required(el, "name", "<ssd:System>")?.to_string();
+    if depth > MAX_DEPTH {
+        return Err(cx.error(
+            el,
+            format!("system \"{name}\" is nested more than {MAX_DEPTH} levels deep"),
+        ));
+    }
     let connectors = parse_connectors(cx, el)?;
-    let mut components = Vec::new();
+    let mut components: Vec<Component> = Vec::new();
+    let mut systems: Vec<System> = Vec::new();
     for elements in el.children_named("Elements") {
         for child in &elements.children {
-            match child.name.as_str() {
+            let (element, line) = match child.name.as_str() {
                 "Component" => {
                     let component = parse_component(cx, child)?;
-                    if let Some(first) = components
-                        .iter()
-                        .find(|c: &&Component| c.name == component.name)
-                    {
-                        return Err(cx.error(
-                            child,
-                            format!(
-                                "system \"{name}\" has two elements named \"{}\" (first on line {})",
-                                component.name, first.line
-                            ),
-                        ));
-                    }
+                    let e = (component.name.clone(), component.line);
                     components.push(component);
+                    e
                 }
                 "System" => {
-                    let inner = child.attr("name").unwrap_or("(unnamed)");
-                    return Err(unsupported(
-                        cx.file,
-                        child,
-                        format_args!(
-                            "system \"{name}\" contains the system \"{inner}\": nested systems are not supported (flatten it into the top-level ssd:System)"
-                        ),
-                    ));
+                    let system = parse_system(cx, child, depth + 1)?;
+                    let e = (system.name.clone(), system.line);
+                    systems.push(system);
+                    e
                 }
                 "SignalDictionaryReference" => {
                     let inner = child.attr("name").unwrap_or("(unnamed)");
@@ -124,11 +127,26 @@ fn parse_system(cx: &Ctx, el: &Element) -> Result<System> {
                         cx.file,
                         child,
                         format_args!(
-                            "system \"{name}\": signal dictionary reference \"{inner}\": signal dictionaries are not supported"
+                            "system \"{name}\": signal dictionary reference \"{inner}\": signal dictionaries are not supported (connect the signals with ssd:Connection)"
                         ),
                     ));
                 }
-                _ => {} // annotations, vendor extensions
+                _ => continue, // annotations, vendor extensions
+            };
+            let mut same = components
+                .iter()
+                .map(|c| (&c.name, c.line))
+                .chain(systems.iter().map(|s| (&s.name, s.line)))
+                .filter(|(n, _)| **n == element)
+                .map(|(_, l)| l);
+            if let (Some(first), Some(_)) = (same.next(), same.next()) {
+                let first = first.min(line);
+                return Err(cx.error(
+                    child,
+                    format!(
+                        "system \"{name}\" has two elements named \"{element}\" (first on line {first})"
+                    ),
+                ));
             }
         }
     }
@@ -143,8 +161,10 @@ fn parse_system(cx: &Ctx, el: &Element) -> Result<System> {
         name,
         connectors,
         components,
+        systems,
         connections,
         parameter_bindings,
+        line: el.line,
     })
 }
 
@@ -224,6 +244,7 @@ fn parse_component(cx: &Ctx, el: &Element) -> Result<Component> {
             .flat_map(|a| a.children_named("Annotation"))
             .any(|a| a.attr("type") == Some(ISOLATE_ANNOTATION)),
         step_size: None,
+        package: None,
         line: el.line,
         name,
     })
@@ -261,13 +282,10 @@ fn parse_binding(cx: &Ctx, el: &Element) -> Result<ParameterBinding> {
             "parameter binding with sourceBase=\"component\" is not supported (only sources relative to the SSD)",
         ));
     }
-    if let Some(mapping) = el.child("ParameterMapping") {
-        return Err(unsupported(
-            cx.file,
-            mapping,
-            "parameter mappings (ssd:ParameterMapping) are not supported",
-        ));
-    }
+    let mapping = match el.child("ParameterMapping") {
+        Some(m) => Some(super::ssm::parse_binding_mapping(cx, m)?),
+        None => None,
+    };
     let values = match el.child("ParameterValues") {
         Some(pv) => {
             let set = pv
@@ -290,6 +308,7 @@ fn parse_binding(cx: &Ctx, el: &Element) -> Result<ParameterBinding> {
             source,
             prefix: el.attr("prefix").map(str::to_string),
             values,
+            mapping,
             line: el.line,
         }),
     }
@@ -303,24 +322,7 @@ fn parse_connection(cx: &Ctx, el: &Element) -> Result<Connection> {
             .filter(|s| !s.is_empty())
             .map(str::to_string)
     };
-    let mut transformation = None;
-    for child in &el.children {
-        let t = if child.name == "LinearTransformation" {
-            let twhat = "<ssc:LinearTransformation>";
-            Transformation::Linear {
-                factor: cx.real(child, "factor", twhat)?.unwrap_or(1.0),
-                offset: cx.real(child, "offset", twhat)?.unwrap_or(0.0),
-            }
-        } else if child.name.ends_with("Transformation") {
-            Transformation::Other(child.name.clone())
-        } else {
-            continue; // geometry, annotations
-        };
-        if transformation.is_some() {
-            return Err(cx.error(child, "connection has two transformations"));
-        }
-        transformation = Some(t);
-    }
+    let transformation = parse_transformation(cx, el, "connection")?;
     Ok(Connection {
         start_element: element("startElement"),
         start_connector: cx.required(el, "startConnector", what)?.to_string(),
@@ -332,4 +334,67 @@ fn parse_connection(cx: &Ctx, el: &Element) -> Result<Connection> {
         transformation,
         line: el.line,
     })
+}
+
+/// The transformation child of a connection or mapping entry (`what` in messages), if any.
+pub(super) fn parse_transformation(
+    cx: &Ctx,
+    el: &Element,
+    what: &str,
+) -> Result<Option<Transformation>> {
+    let mut transformation = None;
+    for child in &el.children {
+        let twhat = format!("<ssc:{}>", child.name);
+        let t = match child.name.as_str() {
+            "LinearTransformation" => Transformation::Linear {
+                factor: cx.real(child, "factor", &twhat)?.unwrap_or(1.0),
+                offset: cx.real(child, "offset", &twhat)?.unwrap_or(0.0),
+            },
+            "BooleanMappingTransformation" => {
+                Transformation::BooleanMapping(map_entries(cx, child, &twhat, |e, key| {
+                    cx.required(e, key, &twhat)?;
+                    Ok(cx.boolean(e, key, &twhat)?.expect("present"))
+                })?)
+            }
+            "IntegerMappingTransformation" => {
+                Transformation::IntegerMapping(map_entries(cx, child, &twhat, |e, key| {
+                    cx.required_number::<i64>(e, key, &twhat, "an integer")
+                })?)
+            }
+            "EnumerationMappingTransformation" => {
+                Transformation::EnumerationMapping(map_entries(cx, child, &twhat, |e, key| {
+                    Ok(cx.required(e, key, &twhat)?.trim().to_string())
+                })?)
+            }
+            n if n.ends_with("Transformation") => Transformation::Other(n.to_string()),
+            _ => continue, // geometry, annotations
+        };
+        if transformation.is_some() {
+            return Err(cx.error(child, format!("{what} has two transformations")));
+        }
+        transformation = Some(t);
+    }
+    Ok(transformation)
+}
+
+/// The `ssc:MapEntry` (source, target) pairs of a mapping transformation; a source given
+/// twice is refused (the table would be ambiguous).
+fn map_entries<T: PartialEq + std::fmt::Debug>(
+    cx: &Ctx,
+    el: &Element,
+    what: &str,
+    value: impl Fn(&Element, &str) -> Result<T>,
+) -> Result<Vec<(T, T)>> {
+    let mut out: Vec<(T, T)> = Vec::new();
+    for e in el.children_named("MapEntry") {
+        let (source, target) = (value(e, "source")?, value(e, "target")?);
+        if out.iter().any(|(s, _)| *s == source) {
+            return Err(cx.error(e, format!("{what}: source {source:?} is mapped twice")));
+        }
+        out.push((source, target));
+    }
+    if out.is_empty() {
+        return Err(cx.error(el, format!("{what} has no <ssc:MapEntry>")));
+    }
+    Ok(out)
 }

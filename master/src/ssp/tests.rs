@@ -6,10 +6,6 @@ impl System {
     pub(super) fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)
     }
-
-    pub(super) fn connector(&self, name: &str) -> Option<&Connector> {
-        self.connectors.iter().find(|c| c.name == name)
-    }
 }
 
 pub(super) const SSD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
@@ -360,9 +356,10 @@ fn parses_every_element() {
     );
     assert_eq!(
         c[3].transformation,
-        Some(Transformation::Other(
-            "EnumerationMappingTransformation".into()
-        ))
+        Some(Transformation::EnumerationMapping(vec![(
+            "A".into(),
+            "B".into()
+        )]))
     );
     assert_eq!(c[4].start_element, None, "startElement=\"\" is the system");
     assert_eq!(c[4].transformation, None);
@@ -542,17 +539,22 @@ fn ssd_errors_name_file_line_and_column() {
         "{message}"
     );
 
+    // two elements of one name, a component and a system
+    let (_, line, _, message) = parse_err(parse_ssd(&doc("<ssd:Elements>\n<ssd:Component name=\"c\" source=\"c.fmu\"/>\n  <ssd:System name=\"c\"/>\n</ssd:Elements>"), "d.ssd"));
+    assert_eq!(line, 5);
+    assert_eq!(
+        message,
+        "system \"S\" has two elements named \"c\" (first on line 4)"
+    );
     // unsupported features
-    let message = invalid(parse_ssd(&doc("<ssd:Elements>\n<ssd:Component name=\"c\" source=\"c.fmu\"/>\n  <ssd:System name=\"Inner\"/>\n</ssd:Elements>"), "d.ssd"));
-    assert_eq!(message, "d.ssd:5: system \"S\" contains the system \"Inner\": nested systems are not supported (flatten it into the top-level ssd:System)");
     let message = invalid(parse_ssd(&doc("<ssd:Elements><ssd:SignalDictionaryReference name=\"sd\" dictionary=\"d\"/></ssd:Elements>"), "d.ssd"));
     assert!(
         message.contains("signal dictionaries are not supported"),
         "{message}"
     );
-    let message = invalid(parse_ssd(&doc("<ssd:ParameterBindings><ssd:ParameterBinding source=\"a.ssv\"><ssd:ParameterMapping source=\"m.ssm\"/></ssd:ParameterBinding></ssd:ParameterBindings>"), "d.ssd"));
+    let message = invalid(parse_ssd(&doc("<ssd:ParameterBindings><ssd:ParameterBinding source=\"a.ssv\"><ssd:ParameterMapping type=\"text/csv\" source=\"m.csv\"/></ssd:ParameterBinding></ssd:ParameterBindings>"), "d.ssd"));
     assert!(
-        message.starts_with("d.ssd:3: parameter mappings"),
+        message.starts_with("d.ssd:3: parameter mapping of type \"text/csv\""),
         "{message}"
     );
     let message = invalid(parse_ssd(&doc("<ssd:ParameterBindings><ssd:ParameterBinding source=\"a.xml\" type=\"application/xml\"/></ssd:ParameterBindings>"), "d.ssd"));
@@ -607,4 +609,94 @@ fn root_namespaces_are_checked() {
     .is_ok());
     let ssv = format!("<ssv:ParameterSet xmlns:ssv=\"{NS_SSD}\" version=\"1.0\" name=\"p\"/>");
     assert!(invalid(parse_ssv(&ssv, "p.ssv")).contains(NS_SSV));
+}
+
+#[test]
+fn nested_systems_and_parameter_mappings() {
+    let ssd = format!(
+        r#"<ssd:SystemStructureDescription xmlns:ssd="{NS_SSD}" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssm="{NS_SSM}" version="1.0" name="h">
+  <ssd:System name="root">
+    <ssd:Connectors><ssd:Connector name="k" kind="parameter"><ssc:Real/></ssd:Connector></ssd:Connectors>
+    <ssd:ParameterBindings>
+      <ssd:ParameterBinding source="p.ssv"><ssd:ParameterMapping source="m.ssm"/></ssd:ParameterBinding>
+      <ssd:ParameterBinding source="q.ssv">
+        <ssd:ParameterMapping><ssm:ParameterMapping version="1.0">
+          <ssm:MappingEntry source="a" target="sub.x" suppressUnitConversion="true"><ssc:LinearTransformation factor="2"/></ssm:MappingEntry>
+          <ssm:MappingEntry source="b" target="sub.g.on"><ssc:BooleanMappingTransformation><ssc:MapEntry source="true" target="false"/><ssc:MapEntry source="false" target="true"/></ssc:BooleanMappingTransformation></ssm:MappingEntry>
+          <ssm:MappingEntry source="n" target="sub.g.n"><ssc:IntegerMappingTransformation><ssc:MapEntry source="1" target="10"/></ssc:IntegerMappingTransformation></ssm:MappingEntry>
+        </ssm:ParameterMapping></ssd:ParameterMapping>
+      </ssd:ParameterBinding>
+    </ssd:ParameterBindings>
+    <ssd:Elements>
+      <ssd:System name="sub">
+        <ssd:Connectors><ssd:Connector name="x" kind="input"/></ssd:Connectors>
+        <ssd:Elements><ssd:System name="deeper"/><ssd:Component name="g" source="g.fmu"/></ssd:Elements>
+      </ssd:System>
+    </ssd:Elements>
+  </ssd:System>
+</ssd:SystemStructureDescription>"#
+    );
+    let st = parse_ssd(&ssd, "h.ssd").unwrap();
+    let root = &st.system;
+    assert_eq!(root.systems.len(), 1);
+    let sub = &root.systems[0];
+    assert_eq!(sub.name, "sub");
+    assert_eq!(sub.systems[0].name, "deeper");
+    assert_eq!(sub.components[0].name, "g");
+    assert_eq!(sub.connector("x").unwrap().kind, ConnectorKind::Input);
+    assert_eq!(root.all_components().count(), 1);
+    let m = root.parameter_bindings[0].mapping.as_ref().unwrap();
+    assert_eq!(m.source.as_deref(), Some("m.ssm"));
+    assert!(m.entries.is_none(), "an external mapping is loaded by SspPackage::open");
+    let entries = root.parameter_bindings[1]
+        .mapping
+        .as_ref()
+        .unwrap()
+        .entries
+        .as_ref()
+        .unwrap();
+    assert_eq!(entries.len(), 3);
+    assert_eq!((entries[0].source.as_str(), entries[0].target.as_str()), ("a", "sub.x"));
+    assert!(entries[0].suppress_unit_conversion);
+    assert_eq!(
+        entries[0].transformation,
+        Some(Transformation::Linear {
+            factor: 2.0,
+            offset: 0.0
+        })
+    );
+    assert_eq!(
+        entries[1].transformation,
+        Some(Transformation::BooleanMapping(vec![(true, false), (false, true)]))
+    );
+    assert_eq!(
+        entries[2].transformation,
+        Some(Transformation::IntegerMapping(vec![(1, 10)]))
+    );
+
+    let ssm = format!(
+        r#"<ssm:ParameterMapping xmlns:ssm="{NS_SSM}" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0">
+  <ssm:MappingEntry source="s" target="t1"/>
+  <ssm:MappingEntry source="s" target="t2"><ssc:EnumerationMappingTransformation><ssc:MapEntry source="Dry" target="Wet"/></ssc:EnumerationMappingTransformation></ssm:MappingEntry>
+</ssm:ParameterMapping>"#
+    );
+    let e = parse_ssm(&ssm, "m.ssm").unwrap();
+    assert_eq!(e.len(), 2);
+    assert_eq!(e[1].line, 3);
+    assert_eq!(
+        e[1].transformation,
+        Some(Transformation::EnumerationMapping(vec![("Dry".into(), "Wet".into())]))
+    );
+    // one target twice, an empty table, the wrong root, a foreign namespace
+    let twice = ssm.replace("target=\"t2\"", "target=\"t1\"");
+    let (_, _, _, message) = parse_err(parse_ssm(&twice, "m.ssm"));
+    assert!(message.contains("target \"t1\" is mapped twice (first on line 2)"), "{message}");
+    let empty = ssm.replace("<ssc:MapEntry source=\"Dry\" target=\"Wet\"/>", "");
+    let (_, line, _, message) = parse_err(parse_ssm(&empty, "m.ssm"));
+    assert_eq!(line, 3);
+    assert!(message.contains("has no <ssc:MapEntry>"), "{message}");
+    let (_, _, _, message) = parse_err(parse_ssm(SSD, "m.ssm"));
+    assert!(message.contains("expected <ssm:ParameterMapping>"), "{message}");
+    let message = invalid(parse_ssm(&ssm.replace(NS_SSM, NS_SSV), "m.ssm"));
+    assert!(message.contains("not SSP 1.0's"), "{message}");
 }

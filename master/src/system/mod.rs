@@ -3,9 +3,13 @@
 //! ([`resolve`]); then the values a user gives on top ([`System::set`]), which
 //! [`System::reset`] takes back.
 //!
-//! Instances are named by their path from the root system, joined with `.` (one level
-//! today: `car`; nested systems give `vehicle.car`), variables as `instance.variable`.
+//! Instances are named by their path from the root system, joined with `.` (`car` at the
+//! top, `vehicle.car` in the nested system `vehicle`), variables as `instance.variable`
+//! (`vehicle.car.zs`). The hierarchy is flattened on the way (`flatten.rs`): a run sees
+//! instances and links only.
 
+mod bindings;
+mod flatten;
 mod resolve;
 mod units;
 
@@ -157,11 +161,31 @@ impl System {
         }
     }
 
-    /// `--set INSTANCE.VAR=VALUE`.
+    /// The variable `path.variable` (`sub.car.zs`): the longest instance name that is a
+    /// prefix of it names the instance (variable names may hold dots too: `Car.v`).
+    pub fn qualified_endpoint(&self, name: &str, context: &str) -> Result<Endpoint> {
+        let inst = self
+            .instances
+            .iter()
+            .filter(|i| {
+                name.strip_prefix(i.name.as_str())
+                    .is_some_and(|rest| rest.len() > 1 && rest.starts_with('.'))
+            })
+            .max_by_key(|i| i.name.len());
+        match inst {
+            Some(i) => self.endpoint(&i.name.clone(), &name[i.name.len() + 1..], context),
+            None => {
+                let (inst, var) = name.split_once('.').unwrap_or((name, ""));
+                self.endpoint(inst, var, context)
+            }
+        }
+    }
+
+    /// `--set INSTANCE.VAR=VALUE` (INSTANCE a path for nested systems: `sub.car.ms=200`).
     pub fn set(&mut self, assignment: &str) -> Result<()> {
         let (inst, var, value) = split_assignment(assignment, true)?;
         let ctx = format!("--set {assignment}");
-        let e = self.endpoint(inst.unwrap_or_default(), var, &ctx)?;
+        let e = self.qualified_endpoint(&format!("{}.{var}", inst.unwrap_or_default()), &ctx)?;
         self.check_settable(e, &ctx)?;
         let v = parse_value(self.variable(e), value)
             .map_err(|err| Error::invalid(format!("{ctx}: {err}")))?;

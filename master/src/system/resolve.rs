@@ -1,15 +1,17 @@
-//! Resolution of an SSP, in phases: components (FMUs opened once per file), connector
-//! declarations, connections (causality, types, transformations, units), then parameter
-//! bindings (the components', then the system's, which win).
+//! Resolution of an SSP, in phases: the hierarchy flattened (`flatten.rs`), components
+//! (FMUs opened once per file), connector declarations, connections (followed through system
+//! connectors; causality, types, transformations, units), then parameter bindings
+//! (`bindings.rs`: inner levels first, the outer ones win).
 
+use super::flatten::{Flat, Port};
 use super::units::{base_of, unit_conversion};
 use super::{Endpoint, InstanceDecl, Isolation, Link, System};
 use crate::error::{Error, Result};
 use crate::fmi;
-use crate::fmi::model_description::{Causality, VarType};
-use crate::ssp::{self, ParameterSet, ParameterValue, SspPackage, Transformation};
-use crate::values::{parse_value, with_article, Value};
-use std::collections::HashMap;
+use crate::fmi::model_description::{BaseUnit, Causality, VarType};
+use crate::ssp::{self, SspPackage, Transformation};
+use crate::values::with_article;
+use std::collections::{HashMap, HashSet};
 use std::path::PathBuf;
 
 /// Does a connector's `kind` agree with its FMU variable's causality?
@@ -42,89 +44,21 @@ fn kind_agrees(kind: ssp::ConnectorKind, causality: Causality) -> Agreement {
     }
 }
 
-/// How messages name the system structure description.
-const FILE: &str = "SystemStructure.ssd";
+/// Where a connection's value comes from, once followed back through system connectors.
+pub(super) struct Chain {
+    /// the connections from the source to the consumer (indices into `Flat::connections`)
+    pub hops: Vec<usize>,
+    /// the source: a variable, or a system connector nothing drives
+    pub source: Port,
+}
+
+/// Connector units by (instance, variable name), as the components declare them.
+pub(super) type ConnectorUnits = HashMap<(usize, String), String>;
 
 impl System {
-    /// Apply a parameter set whose names are `prefix` + variable (component bindings) or
-    /// `component.variable` (system bindings, `inst` = None).
-    fn bind(
-        &mut self,
-        inst: Option<usize>,
-        set: &ParameterSet,
-        prefix: &str,
-        units: &[ssp::SspUnit],
-        file: &str,
-    ) -> Result<()> {
-        for p in &set.parameters {
-            let ctx = format!("{file}:{}: parameter \"{}\"", p.line, p.name);
-            let name = p.name.strip_prefix(prefix).unwrap_or(&p.name);
-            let found = match inst {
-                Some(i) => {
-                    let inst_name = self.instances[i].name.clone();
-                    self.endpoint(&inst_name, name, &ctx)
-                }
-                None => match name.split_once('.') {
-                    Some((c, v)) => self.endpoint(c, v, &ctx),
-                    None => Err(Error::invalid(format!(
-                        "{ctx}: names no component.variable"
-                    ))),
-                },
-            };
-            // SSP 1.0: parameters that match no variable are ignored; say so, a typo is likely
-            let e = match found {
-                Ok(e) => e,
-                Err(err) => {
-                    log::warn!("{err}; ignored");
-                    continue;
-                }
-            };
-            self.check_settable(e, &ctx)?;
-            let var = self.variable(e);
-            let mismatch = |want: &str| {
-                Error::invalid(format!(
-                    "{ctx}: {} is {} variable, the binding gives {want}",
-                    self.qualified(e),
-                    with_article(var.ty)
-                ))
-            };
-            let value = match (&p.value, var.ty) {
-                (ParameterValue::Real { value, unit }, VarType::Real) => {
-                    let (f, o) = match (unit, &var.unit) {
-                        (Some(pu), Some(vu)) => {
-                            let md = self.md(e.inst);
-                            let from = (
-                                pu.as_str(),
-                                base_of(md, &set.units, pu).or_else(|| base_of(md, units, pu)),
-                            );
-                            let to = (vu.as_str(), base_of(md, units, vu));
-                            unit_conversion(from, to, &ctx)?
-                        }
-                        _ => (1.0, 0.0),
-                    };
-                    Value::Real(f * value + o)
-                }
-                (ParameterValue::Integer(v), VarType::Integer | VarType::Enumeration) => {
-                    Value::Integer(
-                        i32::try_from(*v).map_err(|_| mismatch("an out-of-range integer"))?,
-                    )
-                }
-                (ParameterValue::Integer(v), VarType::Real) => Value::Real(*v as f64),
-                (ParameterValue::Boolean(b), VarType::Boolean) => Value::Boolean(*b),
-                (ParameterValue::String(s), VarType::String) => Value::String(s.clone()),
-                (ParameterValue::Enumeration(s), VarType::Enumeration) => {
-                    parse_value(var, s).map_err(|err| Error::invalid(format!("{ctx}: {err}")))?
-                }
-                (v, _) => return Err(mismatch(&v.to_string())),
-            };
-            self.start_values.push((e, value));
-        }
-        Ok(())
-    }
-
     /// Resolve an opened SSP: open its FMUs (loading their binaries when `load`), check every
-    /// connection and binding. In phases: components, connector declarations, connections,
-    /// parameter bindings.
+    /// connection and binding. In phases: the hierarchy flattened, components, connector
+    /// declarations, connections, parameter bindings.
     pub fn from_ssp(pkg: &SspPackage, load: bool) -> Result<System> {
         System::from_ssp_with(pkg, load, &Isolation::default())
     }
@@ -143,45 +77,33 @@ impl System {
             default_experiment: st.default_experiment,
             results: st.results.clone(),
         };
-        sys.add_components(pkg, load, isolation)?;
-        let connector_units = sys.check_connectors(st)?;
-        sys.add_connections(st, &connector_units)?;
-        sys.apply_bindings(st)?;
+        let flat = Flat::new(pkg)?;
+        sys.add_components(&flat, load, isolation)?;
+        let connector_units = sys.check_connectors(&flat)?;
+        let assignments = sys.assignments(&flat)?;
+        let bound: HashSet<&Port> = assignments.iter().map(|a| &a.target).collect();
+        sys.add_connections(&flat, &connector_units, &bound)?;
+        sys.apply_assignments(&flat, &connector_units, &assignments)?;
         Ok(sys)
     }
 
-    /// The components, each FMU file opened once.
-    fn add_components(
-        &mut self,
-        pkg: &SspPackage,
-        load: bool,
-        isolation: &Isolation,
-    ) -> Result<()> {
-        let (st, file) = (&pkg.structure, FILE);
+    /// The FMU components, each FMU file opened once.
+    fn add_components(&mut self, flat: &Flat, load: bool, isolation: &Isolation) -> Result<()> {
         let mut loaded: HashMap<(PathBuf, bool), usize> = HashMap::new();
-        for c in &st.system.components {
-            // `instance.variable` names columns and --set targets: a dot would be ambiguous
-            if c.name.contains('.') {
-                return Err(Error::invalid(format!(
-                    "{file}:{}: component name \"{}\" contains \".\", which would make `instance.variable` names (result columns, --set) ambiguous; rename it",
-                    c.line, c.name
-                )));
-            }
-            if self.instance_index(&c.name).is_some() {
-                return Err(Error::invalid(format!(
-                    "{file}:{}: two components are named \"{}\"",
-                    c.line, c.name
-                )));
-            }
+        for fc in &flat.components {
+            let (c, file) = (fc.comp, &fc.file);
             if let Some(t) = &c.component_type {
-                if t != "application/x-fmu-sharedlibrary" && !t.is_empty() {
+                if t.trim() != ssp::FMU_TYPE && !t.trim().is_empty() {
                     return Err(Error::invalid(format!(
-                        "{file}:{}: component \"{}\" has type \"{t}\"; cosim runs FMUs (application/x-fmu-sharedlibrary)",
-                        c.line, c.name
+                        "{file}:{}: component \"{}\" has type \"{t}\"; cosim runs FMUs ({}) and SSPs ({})",
+                        c.line,
+                        fc.path,
+                        ssp::FMU_TYPE,
+                        ssp::SSP_TYPE
                     )));
                 }
             }
-            let path = pkg.source_path(c)?;
+            let path = fc.pkg.source_path(c)?;
             let isolate = isolation.all || c.isolate;
             let server = match (isolate && load, &isolation.server) {
                 (false, _) => None,
@@ -190,7 +112,7 @@ impl System {
                     return Err(Error::invalid(format!(
                         "{file}:{}: component \"{}\" asks to be isolated ({}) but no FMU server was given",
                         c.line,
-                        c.name,
+                        fc.path,
                         ssp::ISOLATE_ANNOTATION
                     )))
                 }
@@ -205,7 +127,7 @@ impl System {
                     let f =
                         fmi::open_with(&path, &c.source, load, server).map_err(|e| match e {
                             Error::Invalid(m) => {
-                                Error::Invalid(format!("component \"{}\": {m}", c.name))
+                                Error::Invalid(format!("component \"{}\": {m}", fc.path))
                             }
                             other => other,
                         })?;
@@ -217,32 +139,42 @@ impl System {
             if c.implementation.as_deref() == Some("ModelExchange") {
                 return Err(Error::invalid(format!(
                     "{file}:{}: component \"{}\" asks for implementation=\"ModelExchange\"; cosim runs Co-Simulation",
-                    c.line, c.name
+                    c.line, fc.path
                 )));
             }
             self.instances.push(InstanceDecl {
-                name: c.name.clone(),
+                name: fc.path.clone(),
                 source: c.source.clone(),
                 fmu,
                 step_size: c.step_size,
             });
         }
-
         Ok(())
+    }
+
+    /// The variable `var` of instance `inst` (an index), or an error naming what is missing.
+    pub(super) fn var_endpoint(&self, inst: usize, var: &str, context: &str) -> Result<Endpoint> {
+        let md = self.md(inst);
+        match md.variables.iter().position(|v| v.name == var) {
+            Some(v) => Ok(Endpoint { inst, var: v }),
+            None => Err(Error::invalid(format!(
+                "{context}: component \"{}\" ({}) has no variable \"{var}\"",
+                self.instances[inst].name, md.model_name
+            ))),
+        }
     }
 
     /// Connector declarations must name real variables of the right type; returns the
     /// connectors' declared units by (instance, variable name).
-    fn check_connectors(
-        &self,
-        st: &ssp::SystemStructure,
-    ) -> Result<HashMap<(usize, String), String>> {
-        let file = FILE;
-        let mut connector_unit: HashMap<(usize, String), String> = HashMap::new();
-        for (i, c) in st.system.components.iter().enumerate() {
-            for con in &c.connectors {
-                let ctx = format!("{file}:{}: connector \"{}.{}\"", con.line, c.name, con.name);
-                let e = self.endpoint(&c.name, &con.name, &ctx)?;
+    fn check_connectors(&self, flat: &Flat) -> Result<ConnectorUnits> {
+        let mut connector_unit = ConnectorUnits::new();
+        for (i, fc) in flat.components.iter().enumerate() {
+            for con in &fc.comp.connectors {
+                let ctx = format!(
+                    "{}:{}: connector \"{}.{}\"",
+                    fc.file, con.line, fc.path, con.name
+                );
+                let e = self.var_endpoint(i, &con.name, &ctx)?;
                 let v = self.variable(e);
                 match kind_agrees(con.kind, v.causality) {
                     Agreement::Yes => {}
@@ -260,15 +192,7 @@ impl System {
                     }
                 }
                 if let Some(ty) = &con.ty {
-                    let matches = matches!(
-                        (ty, v.ty),
-                        (ssp::ConnectorType::Real { .. }, VarType::Real)
-                            | (ssp::ConnectorType::Integer, VarType::Integer)
-                            | (ssp::ConnectorType::Boolean, VarType::Boolean)
-                            | (ssp::ConnectorType::String, VarType::String)
-                            | (ssp::ConnectorType::Enumeration { .. }, VarType::Enumeration)
-                    );
-                    if !matches {
+                    if !type_matches(ty, v.ty) {
                         return Err(Error::invalid(format!(
                             "{ctx}: declared {} but the FMU variable is {}",
                             ty.name(),
@@ -281,72 +205,197 @@ impl System {
                 }
             }
         }
-
         Ok(connector_unit)
     }
 
-    /// The connections: causality, types, transformations and unit conversion.
-    fn add_connections(
-        &mut self,
-        st: &ssp::SystemStructure,
-        connector_unit: &HashMap<(usize, String), String>,
-    ) -> Result<()> {
-        let file = FILE;
-        // Connections through the system's own connectors are followed to their source.
-        let mut via_system: HashMap<&str, (&str, &str)> = HashMap::new();
-        for c in &st.system.connections {
-            if let (Some(se), None) = (&c.start_element, &c.end_element) {
-                via_system.insert(
-                    c.end_connector.as_str(),
-                    (se.as_str(), c.start_connector.as_str()),
-                );
+    /// The unit of a port: a system connector's declared unit; a component connector's
+    /// declared unit, else its FMU variable's.
+    pub(super) fn port_unit(
+        &self,
+        flat: &Flat,
+        units: &ConnectorUnits,
+        p: &Port,
+    ) -> Option<String> {
+        match p {
+            Port::Sys(s, c) => match flat.systems[*s].connector(c).and_then(|k| k.ty.as_ref()) {
+                Some(ssp::ConnectorType::Real { unit }) => unit.clone(),
+                _ => None,
+            },
+            Port::Var(i, v) => units.get(&(*i, v.clone())).cloned().or_else(|| {
+                let md = self.md(*i);
+                md.variables
+                    .iter()
+                    .find(|x| x.name == *v)
+                    .and_then(|x| x.unit.clone())
+            }),
+        }
+    }
+
+    /// The SI base of unit `name`: from `ssd_units` (the SSD's), the FMU of `inst`, else any
+    /// FMU of the system.
+    pub(super) fn unit_base(
+        &self,
+        ssd_units: &[ssp::SspUnit],
+        inst: Option<usize>,
+        name: &str,
+    ) -> Option<BaseUnit> {
+        let mds = inst
+            .map(|i| self.md(i))
+            .into_iter()
+            .chain(self.fmus.iter().map(|f| f.description()));
+        let mut found = None;
+        for md in mds {
+            found = base_of(md, ssd_units, name);
+            if found.is_some() {
+                break;
             }
         }
-        for c in &st.system.connections {
-            let ctx = format!(
-                "{file}:{}: connection {}.{} -> {}.{}",
-                c.line,
-                c.start_element.as_deref().unwrap_or(&st.system.name),
-                c.start_connector,
-                c.end_element.as_deref().unwrap_or(&st.system.name),
-                c.end_connector
-            );
-            let Some(end_el) = &c.end_element else {
-                continue; // into a system output: an alias, nothing to transfer
-            };
-            let (start_el, start_con) = match &c.start_element {
-                Some(e) => (e.as_str(), c.start_connector.as_str()),
-                None => match via_system.get(c.start_connector.as_str()) {
-                    Some(&src) => src,
-                    None => {
-                        log::warn!(
-                            "{ctx}: system input \"{}\" is not driven; the input keeps its start value",
-                            c.start_connector
-                        );
-                        continue;
-                    }
-                },
-            };
-            let from = self.endpoint(start_el, start_con, &ctx)?;
-            let to = self.endpoint(end_el, &c.end_connector, &ctx)?;
-            // SSP 1.0 connects declared connectors; tools (OMSimulator, fmpy) also accept a
-            // variable of the FMU that the component does not declare: warn, as they do not
-            for (element, connector) in [
-                (start_el, start_con),
-                (end_el.as_str(), c.end_connector.as_str()),
-            ] {
-                let declared = st
-                    .system
-                    .components
-                    .iter()
-                    .find(|k| k.name == element)
-                    .is_none_or(|k| k.connectors.iter().any(|d| d.name == connector));
-                if !declared {
-                    log::warn!(
-                        "{ctx}: component \"{element}\" does not declare the connector {element}.{connector}; connected to the FMU's variable"
-                    );
+        found
+    }
+
+    /// `(factor, offset)` of one hop of a connection from a value in unit `cur` (updated to
+    /// the unit at the hop's end): the transformation, then the unit conversion.
+    pub(super) fn hop(
+        &self,
+        flat: &Flat,
+        units: &ConnectorUnits,
+        k: usize,
+        real: bool,
+        cur: &mut Option<String>,
+        ctx: &str,
+    ) -> Result<(f64, f64)> {
+        let fc = &flat.connections[k];
+        let c = fc.conn;
+        let (mut factor, mut offset) = (1.0, 0.0);
+        match &c.transformation {
+            None => {}
+            Some(Transformation::Linear {
+                factor: f,
+                offset: o,
+            }) => {
+                if !real {
+                    return Err(Error::invalid(format!(
+                        "{ctx}: a LinearTransformation needs Real connectors"
+                    )));
                 }
+                (factor, offset) = (*f, *o);
             }
+            Some(t) => {
+                return Err(Error::invalid(format!(
+                    "{ctx}: {} is not supported in connections (only ssc:LinearTransformation; the mapping transformations work in parameter mappings)",
+                    t.element_name()
+                )))
+            }
+        }
+        if real {
+            let target = self.port_unit(flat, units, &fc.to);
+            if !c.suppress_unit_conversion {
+                if let (Some(fu), Some(tu)) = (cur.as_deref(), target.as_deref()) {
+                    let ssd_units = flat.systems[fc.sys].units;
+                    let inst_of = |p: &Port| match p {
+                        Port::Var(i, _) => Some(*i),
+                        Port::Sys(..) => None,
+                    };
+                    let fb = self.unit_base(ssd_units, inst_of(&fc.from), fu);
+                    let tb = self.unit_base(ssd_units, inst_of(&fc.to), tu);
+                    let (uf, uo) = unit_conversion((fu, fb), (tu, tb), ctx)?;
+                    // transformation first (in the start connector's unit), then the unit change
+                    offset = uf * offset + uo;
+                    factor *= uf;
+                }
+                if target.is_some() {
+                    *cur = target;
+                }
+            } else {
+                // no conversion: the value is taken to be in the end's unit
+                *cur = target.or(cur.take());
+            }
+        }
+        Ok((factor, offset))
+    }
+
+    /// Follow the connection `k` back through system connectors to its source.
+    fn chain(
+        flat: &Flat,
+        driver: &HashMap<&Port, usize>,
+        k: usize,
+        ctx: &str,
+    ) -> Result<Chain> {
+        let mut hops = vec![k];
+        let mut source = &flat.connections[k].from;
+        while let Port::Sys(..) = source {
+            let Some(&d) = driver.get(source) else { break };
+            if hops.contains(&d) {
+                return Err(Error::invalid(format!(
+                    "{ctx}: the connections through {} form a cycle of system connectors",
+                    flat.port_name(source)
+                )));
+            }
+            hops.push(d);
+            source = &flat.connections[d].from;
+        }
+        hops.reverse();
+        Ok(Chain {
+            hops,
+            source: source.clone(),
+        })
+    }
+
+    /// The connections: followed through system connectors from variable to variable, then
+    /// checked for causality, types, transformations and units.
+    fn add_connections(
+        &mut self,
+        flat: &Flat,
+        units: &ConnectorUnits,
+        bound: &HashSet<&Port>,
+    ) -> Result<()> {
+        // who drives each system connector, and who reads it
+        let mut driver: HashMap<&Port, usize> = HashMap::new();
+        let mut read: HashSet<&Port> = HashSet::new();
+        for (k, fc) in flat.connections.iter().enumerate() {
+            if let Port::Sys(..) = fc.from {
+                read.insert(&fc.from);
+            }
+            if let Port::Sys(..) = fc.to {
+                if let Some(&prev) = driver.get(&fc.to) {
+                    return Err(Error::invalid(format!(
+                        "{}: {} is already driven by {}",
+                        flat.connection_context(fc.sys, fc.conn),
+                        flat.port_name(&fc.to),
+                        flat.port_name(&flat.connections[prev].from)
+                    )));
+                }
+                driver.insert(&fc.to, k);
+            }
+        }
+        for (k, fc) in flat.connections.iter().enumerate() {
+            let ctx = flat.connection_context(fc.sys, fc.conn);
+            let Port::Var(to_inst, to_var) = &fc.to else {
+                // into a system connector: a dead end loses nothing, but is likely a mistake
+                if let Port::Sys(s, c) = &fc.to {
+                    if *s != 0 && !read.contains(&fc.to) {
+                        log::warn!(
+                            "{ctx}: {} \"{c}\" of {} leads nowhere (nothing is connected to it on the other side)",
+                            connector_kind(flat, &fc.to),
+                            flat.systems[*s].label()
+                        );
+                    }
+                }
+                continue;
+            };
+            let chain = System::chain(flat, &driver, k, &ctx)?;
+            let to = self.var_endpoint(*to_inst, to_var, &ctx)?;
+            self.warn_undeclared(flat, &fc.to, &ctx);
+            let (from_inst, from_var) = match &chain.source {
+                Port::Var(i, v) => (*i, v.as_str()),
+                Port::Sys(s, c) => {
+                    self.from_system_connector(flat, &chain, to, bound, &ctx)?;
+                    let _ = (s, c);
+                    continue;
+                }
+            };
+            let from = self.var_endpoint(from_inst, from_var, &ctx)?;
+            self.warn_undeclared(flat, &chain.source, &ctx);
             let (fv, tv) = (self.variable(from), self.variable(to));
             if !matches!(
                 fv.causality,
@@ -377,6 +426,7 @@ impl System {
                     tv.ty
                 )));
             }
+            self.check_chain_types(flat, &chain, fv.ty, &ctx)?;
             if let Some(prev) = self.links.iter().find(|l| l.to == to) {
                 return Err(Error::invalid(format!(
                     "{ctx}: {} is already driven by {}",
@@ -384,40 +434,21 @@ impl System {
                     self.qualified(prev.from)
                 )));
             }
+            let real = fv.ty == VarType::Real;
+            let mut cur = if real {
+                self.port_unit(flat, units, &chain.source)
+            } else {
+                None
+            };
             let (mut factor, mut offset) = (1.0, 0.0);
-            match &c.transformation {
-                None => {}
-                Some(Transformation::Linear {
-                    factor: f,
-                    offset: o,
-                }) => {
-                    if fv.ty != VarType::Real {
-                        return Err(Error::invalid(format!(
-                            "{ctx}: a LinearTransformation needs Real connectors"
-                        )));
-                    }
-                    (factor, offset) = (*f, *o);
-                }
-                Some(Transformation::Other(name)) => {
-                    return Err(Error::invalid(format!(
-                        "{ctx}: {name} is not supported (only ssc:LinearTransformation)"
-                    )))
-                }
-            }
-            if fv.ty == VarType::Real && !c.suppress_unit_conversion {
-                let unit_of = |e: Endpoint| -> Option<String> {
-                    connector_unit
-                        .get(&(e.inst, self.variable(e).name.clone()))
-                        .cloned()
-                        .or_else(|| self.variable(e).unit.clone())
-                };
-                if let (Some(fu), Some(tu)) = (unit_of(from), unit_of(to)) {
-                    let fb = base_of(self.md(from.inst), &st.units, &fu);
-                    let tb = base_of(self.md(to.inst), &st.units, &tu);
-                    let (uf, uo) = unit_conversion((&fu, fb), (&tu, tb), &ctx)?;
-                    // transformation first (in the start connector's unit), then the unit change
-                    offset = uf * offset + uo;
-                    factor *= uf;
+            for &h in &chain.hops {
+                let hctx = flat.connection_context(flat.connections[h].sys, flat.connections[h].conn);
+                let (f, o) = self.hop(flat, units, h, real, &mut cur, &hctx)?;
+                if chain.hops.len() == 1 {
+                    (factor, offset) = (f, o);
+                } else {
+                    offset = f * offset + o;
+                    factor *= f;
                 }
             }
             self.links.push(Link {
@@ -428,41 +459,110 @@ impl System {
                 offset,
             });
         }
-
         Ok(())
     }
 
-    /// Parameter bindings: each component's, then the system's.
-    fn apply_bindings(&mut self, st: &ssp::SystemStructure) -> Result<()> {
-        let file = FILE;
-        // Parameter bindings: each component's, then the system's, which take precedence
-        // (SSP 1.0: bindings higher in the hierarchy win); within a level, later ones win.
-        for (i, c) in st.system.components.iter().enumerate() {
-            for b in &c.parameter_bindings {
-                if let Some(set) = &b.values {
-                    let units = st.units.clone();
-                    self.bind(
-                        Some(i),
-                        set,
-                        b.prefix.as_deref().unwrap_or(""),
-                        &units,
-                        b.source.as_deref().unwrap_or(file),
-                    )?;
+    /// SSP 1.0 connects declared connectors; tools (OMSimulator, fmpy) also accept a variable
+    /// of the FMU that the component does not declare: warn, as they do not.
+    fn warn_undeclared(&self, flat: &Flat, p: &Port, ctx: &str) {
+        if let Port::Var(i, v) = p {
+            let fc = &flat.components[*i];
+            if fc.comp.connector(v).is_none() {
+                log::warn!(
+                    "{ctx}: component \"{}\" does not declare the connector {}.{v}; connected to the FMU's variable",
+                    fc.path, fc.path
+                );
+            }
+        }
+    }
+
+    /// A system connector's declared type must agree with the variables it carries.
+    fn check_chain_types(&self, flat: &Flat, chain: &Chain, ty: VarType, ctx: &str) -> Result<()> {
+        for &h in &chain.hops {
+            let p = &flat.connections[h].to;
+            if let Port::Sys(s, c) = p {
+                if let Some(t) = flat.systems[*s].connector(c).and_then(|k| k.ty.as_ref()) {
+                    if !type_matches(t, ty) {
+                        return Err(Error::invalid(format!(
+                            "{ctx}: {} is declared {} but carries {} value",
+                            flat.port_name(p),
+                            t.name(),
+                            with_article(ty)
+                        )));
+                    }
                 }
             }
         }
-        for b in &st.system.parameter_bindings {
-            if let Some(set) = &b.values {
-                let units = st.units.clone();
-                self.bind(
-                    None,
-                    set,
-                    b.prefix.as_deref().unwrap_or(""),
-                    &units,
-                    b.source.as_deref().unwrap_or(file),
-                )?;
-            }
-        }
         Ok(())
     }
+
+    /// A connection whose source is a system connector that nothing drives: its value comes
+    /// from the parameter bindings (applied later); a root input nobody binds keeps the
+    /// consumer's start value; a nested one is a dangling connector.
+    fn from_system_connector(
+        &self,
+        flat: &Flat,
+        chain: &Chain,
+        to: Endpoint,
+        bound: &HashSet<&Port>,
+        ctx: &str,
+    ) -> Result<()> {
+        let tv = self.variable(to);
+        if !matches!(tv.causality, Causality::Input | Causality::Parameter) {
+            return Err(Error::invalid(format!(
+                "{ctx}: the end {} is {}, not an input or a parameter",
+                self.qualified(to),
+                with_article(tv.causality)
+            )));
+        }
+        self.check_chain_types(flat, chain, tv.ty, ctx)?;
+        let Port::Sys(s, c) = &chain.source else {
+            unreachable!("a system connector")
+        };
+        if bound.contains(&chain.source) {
+            return Ok(());
+        }
+        let kind = flat.systems[*s].connector(c).map(|k| k.kind);
+        let parameter = matches!(
+            kind,
+            Some(ssp::ConnectorKind::Parameter | ssp::ConnectorKind::CalculatedParameter)
+        );
+        if *s == 0 || parameter {
+            let what = if parameter { "parameter" } else { "input" };
+            log::warn!(
+                "{ctx}: system {what} \"{}\" is not driven and no parameter binding gives it a value; {} keeps its start value",
+                flat.port_name(&chain.source),
+                self.qualified(to)
+            );
+            return Ok(());
+        }
+        Err(Error::invalid(format!(
+            "{ctx}: dangling system connector: {} {} is not driven (no connection reaches it and no parameter binding gives it a value), so {} would get no value",
+            connector_kind(flat, &chain.source),
+            flat.port_name(&chain.source),
+            self.qualified(to)
+        )))
+    }
+}
+
+/// `input connector`, `output connector`, ... for messages.
+fn connector_kind(flat: &Flat, p: &Port) -> String {
+    match p {
+        Port::Sys(s, c) => match flat.systems[*s].connector(c) {
+            Some(k) => format!("{} connector", k.kind.as_str()),
+            None => "connector".to_string(),
+        },
+        Port::Var(..) => "variable".to_string(),
+    }
+}
+
+pub(super) fn type_matches(ty: &ssp::ConnectorType, v: VarType) -> bool {
+    matches!(
+        (ty, v),
+        (ssp::ConnectorType::Real { .. }, VarType::Real)
+            | (ssp::ConnectorType::Integer, VarType::Integer)
+            | (ssp::ConnectorType::Boolean, VarType::Boolean)
+            | (ssp::ConnectorType::String, VarType::String)
+            | (ssp::ConnectorType::Enumeration { .. }, VarType::Enumeration)
+    )
 }
