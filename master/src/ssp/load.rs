@@ -83,15 +83,21 @@ impl Loader<'_> {
         if let Some(mapping) = &mut binding.mapping {
             match (&mapping.source, &mapping.entries) {
                 (Some(source), None) => {
-                    let file =
-                        self.file(mapping.line, "parameter mapping source", source, "an .ssm file")?;
+                    let file = self.file(
+                        mapping.line,
+                        "parameter mapping source",
+                        source,
+                        "an .ssm file",
+                    )?;
                     let label = (self.label)(&file);
                     mapping.entries = Some(parse_ssm(&read_text(&file)?, &label)?);
                     mapping.file = Some(label);
                     self.read.push(file);
                 }
                 _ => {
-                    mapping.file.get_or_insert_with(|| self.ssd_label.to_string());
+                    mapping
+                        .file
+                        .get_or_insert_with(|| self.ssd_label.to_string());
                 }
             }
         }

@@ -126,7 +126,12 @@ impl SspPackage {
             .all_components()
             .filter_map(|c| c.package.as_ref())
             .flat_map(|p| p.input_files());
-        self.read.iter().cloned().chain(sources).chain(nested).collect()
+        self.read
+            .iter()
+            .cloned()
+            .chain(sources)
+            .chain(nested)
+            .collect()
     }
 
     /// The absolute path of a component's source: a reference relative to [`SspPackage::root`]

@@ -647,7 +647,10 @@ fn nested_systems_and_parameter_mappings() {
     assert_eq!(root.all_components().count(), 1);
     let m = root.parameter_bindings[0].mapping.as_ref().unwrap();
     assert_eq!(m.source.as_deref(), Some("m.ssm"));
-    assert!(m.entries.is_none(), "an external mapping is loaded by SspPackage::open");
+    assert!(
+        m.entries.is_none(),
+        "an external mapping is loaded by SspPackage::open"
+    );
     let entries = root.parameter_bindings[1]
         .mapping
         .as_ref()
@@ -656,7 +659,10 @@ fn nested_systems_and_parameter_mappings() {
         .as_ref()
         .unwrap();
     assert_eq!(entries.len(), 3);
-    assert_eq!((entries[0].source.as_str(), entries[0].target.as_str()), ("a", "sub.x"));
+    assert_eq!(
+        (entries[0].source.as_str(), entries[0].target.as_str()),
+        ("a", "sub.x")
+    );
     assert!(entries[0].suppress_unit_conversion);
     assert_eq!(
         entries[0].transformation,
@@ -667,7 +673,10 @@ fn nested_systems_and_parameter_mappings() {
     );
     assert_eq!(
         entries[1].transformation,
-        Some(Transformation::BooleanMapping(vec![(true, false), (false, true)]))
+        Some(Transformation::BooleanMapping(vec![
+            (true, false),
+            (false, true)
+        ]))
     );
     assert_eq!(
         entries[2].transformation,
@@ -685,18 +694,27 @@ fn nested_systems_and_parameter_mappings() {
     assert_eq!(e[1].line, 3);
     assert_eq!(
         e[1].transformation,
-        Some(Transformation::EnumerationMapping(vec![("Dry".into(), "Wet".into())]))
+        Some(Transformation::EnumerationMapping(vec![(
+            "Dry".into(),
+            "Wet".into()
+        )]))
     );
     // one target twice, an empty table, the wrong root, a foreign namespace
     let twice = ssm.replace("target=\"t2\"", "target=\"t1\"");
     let (_, _, _, message) = parse_err(parse_ssm(&twice, "m.ssm"));
-    assert!(message.contains("target \"t1\" is mapped twice (first on line 2)"), "{message}");
+    assert!(
+        message.contains("target \"t1\" is mapped twice (first on line 2)"),
+        "{message}"
+    );
     let empty = ssm.replace("<ssc:MapEntry source=\"Dry\" target=\"Wet\"/>", "");
     let (_, line, _, message) = parse_err(parse_ssm(&empty, "m.ssm"));
     assert_eq!(line, 3);
     assert!(message.contains("has no <ssc:MapEntry>"), "{message}");
     let (_, _, _, message) = parse_err(parse_ssm(SSD, "m.ssm"));
-    assert!(message.contains("expected <ssm:ParameterMapping>"), "{message}");
+    assert!(
+        message.contains("expected <ssm:ParameterMapping>"),
+        "{message}"
+    );
     let message = invalid(parse_ssm(&ssm.replace(NS_SSM, NS_SSV), "m.ssm"));
     assert!(message.contains("not SSP 1.0's"), "{message}");
 }

@@ -56,10 +56,11 @@ impl System {
                 Owner::System(s) => flat.systems[s].label(),
             };
             let entries = b.mapping.as_ref().and_then(|m| m.entries.as_deref());
+            // as the .ssv is named: the source as written (the SSD when inline)
             let map_file = b
                 .mapping
                 .as_ref()
-                .and_then(|m| m.file.clone())
+                .and_then(|m| m.source.clone())
                 .unwrap_or_else(|| fb.file.clone());
             if let Some(entries) = entries {
                 for e in entries {
@@ -138,7 +139,7 @@ impl System {
         assignments: &[Assignment],
     ) -> Result<()> {
         for a in assignments {
-            let (value, unit) = self.into_port(flat, units, a)?;
+            let (value, unit) = self.value_at_port(flat, units, a)?;
             match &a.target {
                 Port::Var(i, v) => {
                     let e = match self.var_endpoint(*i, v, &a.ctx) {
@@ -171,7 +172,7 @@ impl System {
     /// The assignment's value at its target port: unit converted into the port's unit when
     /// both are known, then the mapping's LinearTransformation (SSP 1.0: in the target unit).
     /// Returns the value and the unit it is in (None: take it as the target's).
-    fn into_port(
+    fn value_at_port(
         &self,
         flat: &Flat,
         units: &ConnectorUnits,
@@ -208,7 +209,13 @@ impl System {
         if let Some((f, o)) = a.linear {
             v = f * v + o;
         }
-        Ok((ParameterValue::Real { value: v, unit: u.clone() }, u))
+        Ok((
+            ParameterValue::Real {
+                value: v,
+                unit: u.clone(),
+            },
+            u,
+        ))
     }
 
     /// Send a value from a system connector along its connections; returns how many
@@ -336,14 +343,12 @@ fn map_value(
         (Some(Transformation::Linear { factor, offset }), ParameterValue::Real { .. }) => {
             (value.clone(), Some((*factor, *offset)))
         }
-        (Some(Transformation::BooleanMapping(m)), ParameterValue::Boolean(b)) => (
-            ParameterValue::Boolean(lookup(m, b).unwrap_or(*b)),
-            None,
-        ),
-        (Some(Transformation::IntegerMapping(m)), ParameterValue::Integer(i)) => (
-            ParameterValue::Integer(lookup(m, i).unwrap_or(*i)),
-            None,
-        ),
+        (Some(Transformation::BooleanMapping(m)), ParameterValue::Boolean(b)) => {
+            (ParameterValue::Boolean(lookup(m, b).unwrap_or(*b)), None)
+        }
+        (Some(Transformation::IntegerMapping(m)), ParameterValue::Integer(i)) => {
+            (ParameterValue::Integer(lookup(m, i).unwrap_or(*i)), None)
+        }
         (Some(Transformation::EnumerationMapping(m)), ParameterValue::Enumeration(s)) => (
             ParameterValue::Enumeration(lookup(m, s).unwrap_or_else(|| s.clone())),
             None,

@@ -167,7 +167,10 @@ impl<'a> Flat<'a> {
                     if element.is_ok() { "component name" } else { "system name" }
                 )));
             }
-            if self.systems[me].elements.contains_key(element_name.as_str()) {
+            if self.systems[me]
+                .elements
+                .contains_key(element_name.as_str())
+            {
                 return Err(Error::invalid(format!(
                     "{file}:{line}: two components are named \"{element_name}\""
                 )));
@@ -272,13 +275,7 @@ impl<'a> Flat<'a> {
         )
     }
 
-    fn port(
-        &self,
-        sys: usize,
-        element: Option<&str>,
-        connector: &str,
-        ctx: &str,
-    ) -> Result<Port> {
+    fn port(&self, sys: usize, element: Option<&str>, connector: &str, ctx: &str) -> Result<Port> {
         let s = &self.systems[sys];
         let system_port = |t: usize| {
             let target = &self.systems[t];

@@ -315,12 +315,7 @@ impl System {
     }
 
     /// Follow the connection `k` back through system connectors to its source.
-    fn chain(
-        flat: &Flat,
-        driver: &HashMap<&Port, usize>,
-        k: usize,
-        ctx: &str,
-    ) -> Result<Chain> {
+    fn chain(flat: &Flat, driver: &HashMap<&Port, usize>, k: usize, ctx: &str) -> Result<Chain> {
         let mut hops = vec![k];
         let mut source = &flat.connections[k].from;
         while let Port::Sys(..) = source {
@@ -388,9 +383,9 @@ impl System {
             self.warn_undeclared(flat, &fc.to, &ctx);
             let (from_inst, from_var) = match &chain.source {
                 Port::Var(i, v) => (*i, v.as_str()),
-                Port::Sys(s, c) => {
-                    self.from_system_connector(flat, &chain, to, bound, &ctx)?;
-                    let _ = (s, c);
+                Port::Sys(..) => {
+                    // no link: the value comes from the bindings, given at the start
+                    self.check_system_source(flat, &chain, to, bound, &ctx)?;
                     continue;
                 }
             };
@@ -442,7 +437,8 @@ impl System {
             };
             let (mut factor, mut offset) = (1.0, 0.0);
             for &h in &chain.hops {
-                let hctx = flat.connection_context(flat.connections[h].sys, flat.connections[h].conn);
+                let hctx =
+                    flat.connection_context(flat.connections[h].sys, flat.connections[h].conn);
                 let (f, o) = self.hop(flat, units, h, real, &mut cur, &hctx)?;
                 if chain.hops.len() == 1 {
                     (factor, offset) = (f, o);
@@ -499,7 +495,7 @@ impl System {
     /// A connection whose source is a system connector that nothing drives: its value comes
     /// from the parameter bindings (applied later); a root input nobody binds keeps the
     /// consumer's start value; a nested one is a dangling connector.
-    fn from_system_connector(
+    fn check_system_source(
         &self,
         flat: &Flat,
         chain: &Chain,
