@@ -474,8 +474,12 @@ impl System {
 
     /// A system connector's declared type must agree with the variables it carries.
     fn check_chain_types(&self, flat: &Flat, chain: &Chain, ty: VarType, ctx: &str) -> Result<()> {
-        for &h in &chain.hops {
-            let p = &flat.connections[h].to;
+        let ports = chain
+            .hops
+            .iter()
+            .map(|&h| &flat.connections[h].to)
+            .chain(std::iter::once(&chain.source));
+        for p in ports {
             if let Port::Sys(s, c) = p {
                 if let Some(t) = flat.systems[*s].connector(c).and_then(|k| k.ty.as_ref()) {
                     if !type_matches(t, ty) {
