@@ -292,8 +292,10 @@ pub fn parse_osp(
             name: name.to_string(),
             connectors: Vec::new(),
             components,
+            systems: Vec::new(),
             connections,
             parameter_bindings: Vec::new(),
+            line: root.line,
         },
         default_experiment: DefaultExperiment {
             start_time,
@@ -465,6 +467,7 @@ impl Builder<'_> {
                     parameters,
                     units: Vec::new(),
                 }),
+                mapping: None,
                 line: el.line,
             }]
         };
@@ -478,6 +481,7 @@ impl Builder<'_> {
             parameter_bindings,
             isolate: false,
             step_size,
+            package: None,
             line: el.line,
         });
         self.models.push(m);
