@@ -16,6 +16,39 @@ struct Signal {
     values: Vec<f64>,
 }
 
+impl Signal {
+    /// The input `name` of `md`, checked (`file` names the table in messages).
+    fn new(name: &str, file: &str, md: &ModelDescription) -> Result<Signal> {
+        let Some(v) = md.variable(name) else {
+            return Err(Error::invalid(format!(
+                "{}: column \"{name}\" is not a variable of {}",
+                file, md.model_name
+            )));
+        };
+        if v.causality != Causality::Input {
+            return Err(Error::invalid(format!(
+                "{}: column \"{name}\" is not an input of {} (it is {})",
+                file,
+                md.model_name,
+                crate::values::with_article(v.causality)
+            )));
+        }
+        if v.ty == VarType::String {
+            return Err(Error::invalid(format!(
+                "{}: String input \"{name}\" cannot come from an input file",
+                file
+            )));
+        }
+        Ok(Signal {
+            vr: v.value_reference,
+            ty: v.ty,
+            discrete: v.ty != VarType::Real
+                || matches!(v.variability, Variability::Discrete | Variability::Tunable),
+            values: Vec::new(),
+        })
+    }
+}
+
 pub struct InputTable {
     times: Vec<f64>,
     signals: Vec<Signal>,
@@ -53,34 +86,7 @@ impl InputTable {
         }
         let mut signals = Vec::new();
         for name in header.iter().skip(1) {
-            let name = name.trim_matches('"');
-            let Some(v) = md.variable(name) else {
-                return Err(Error::invalid(format!(
-                    "{}: column \"{name}\" is not a variable of {}",
-                    file, md.model_name
-                )));
-            };
-            if v.causality != Causality::Input {
-                return Err(Error::invalid(format!(
-                    "{}: column \"{name}\" is not an input of {} (it is {})",
-                    file,
-                    md.model_name,
-                    crate::values::with_article(v.causality)
-                )));
-            }
-            if v.ty == VarType::String {
-                return Err(Error::invalid(format!(
-                    "{}: String input \"{name}\" cannot come from an input file",
-                    file
-                )));
-            }
-            signals.push(Signal {
-                vr: v.value_reference,
-                ty: v.ty,
-                discrete: v.ty != VarType::Real
-                    || matches!(v.variability, Variability::Discrete | Variability::Tunable),
-                values: Vec::new(),
-            });
+            signals.push(Signal::new(name.trim_matches('"'), file, md)?);
         }
         let mut times = Vec::new();
         for (row, rec) in r.records().enumerate() {
@@ -117,6 +123,48 @@ impl InputTable {
         }
         if times.is_empty() {
             return Err(Error::invalid(format!("{}: no rows", file)));
+        }
+        Ok(InputTable { times, signals })
+    }
+
+    /// An input table from columns already in memory (the Python package's input arrays):
+    /// `times`, and for each of `names` its values (Boolean as 0/1), checked as [`Self::parse`]
+    /// checks a file; `label` names the table in messages.
+    pub fn from_columns(
+        label: &str,
+        times: Vec<f64>,
+        columns: Vec<(String, Vec<f64>)>,
+        md: &ModelDescription,
+    ) -> Result<InputTable> {
+        if times.is_empty() {
+            return Err(Error::invalid(format!("{label}: no rows")));
+        }
+        if let Some(k) = times.iter().position(|t| !t.is_finite()) {
+            return Err(Error::invalid(format!(
+                "{label}: row {}: time {} is not finite",
+                k + 1,
+                times[k]
+            )));
+        }
+        if let Some(k) = times.windows(2).position(|w| w[1] < w[0]) {
+            return Err(Error::invalid(format!(
+                "{label}: row {}: time {} goes backwards",
+                k + 2,
+                times[k + 1]
+            )));
+        }
+        let mut signals = Vec::with_capacity(columns.len());
+        for (name, values) in columns {
+            if values.len() != times.len() {
+                return Err(Error::invalid(format!(
+                    "{label}: column \"{name}\" has {} values for {} times",
+                    values.len(),
+                    times.len()
+                )));
+            }
+            let mut s = Signal::new(&name, label, md)?;
+            s.values = values;
+            signals.push(s);
         }
         Ok(InputTable { times, signals })
     }
