@@ -77,7 +77,10 @@ fn describe_fmu<'py>(
         None => d.set_item("co_simulation", py.None())?,
     }
     d.set_item("model_exchange", &md.model_exchange)?;
-    d.set_item("default_experiment", experiment(py, &md.default_experiment)?)?;
+    d.set_item(
+        "default_experiment",
+        experiment(py, &md.default_experiment)?,
+    )?;
     let vars = PyList::empty(py);
     for v in &md.variables {
         let x = PyDict::new(py);
@@ -118,7 +121,10 @@ pub fn info(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("kind", "system")?;
     d.set_item("path", &shown)?;
     d.set_item("name", &sys.name)?;
-    d.set_item("default_experiment", experiment(py, &sys.default_experiment)?)?;
+    d.set_item(
+        "default_experiment",
+        experiment(py, &sys.default_experiment)?,
+    )?;
     let r = PyDict::new(py);
     r.set_item("record", sys.results.record.clone())?;
     r.set_item("output_interval", sys.results.output_interval)?;

@@ -95,16 +95,31 @@ impl Manipulator for Hook<'_> {
 /// The run options `cosim run`/`simulate` would use for these arguments (cli.rs `options`):
 /// unset times from the system's DefaultExperiment, the step from it or else the smallest
 /// FMU stepSize, else 1e-3; rows at the system's output interval, else every step.
-fn options(
-    sys: &System,
+/// The times a caller gives (None: the default), in seconds.
+#[derive(Default)]
+struct Times {
     start: Option<f64>,
     stop: Option<f64>,
     step: Option<f64>,
     output_interval: Option<f64>,
+}
+
+/// One FMU's inputs from Python: the times, and per input its name and values.
+type InputColumns = (Vec<f64>, Vec<(String, Vec<f64>)>);
+
+fn options(
+    sys: &System,
+    times: Times,
     algorithm: &str,
     tolerance: Option<f64>,
     max_steps: Option<u64>,
 ) -> cosim::Result<RunOptions> {
+    let Times {
+        start,
+        stop,
+        step,
+        output_interval,
+    } = times;
     let de = sys.default_experiment;
     let fmu_step = sys
         .fmus
@@ -252,10 +267,7 @@ impl Loaded {
                 let var = self.sys.variable(e);
                 let v = parse_value(var, text)
                     .map_err(|err| Error::invalid(format!("{ctx}: {err}")))?;
-                v.apply(
-                    stepping.run.instances[e.inst].as_mut(),
-                    var.value_reference,
-                )
+                v.apply(stepping.run.instances[e.inst].as_mut(), var.value_reference)
             })
         } else if self.single {
             // as `cosim simulate --start-value NAME=VALUE`
@@ -306,20 +318,17 @@ impl Loaded {
         record: Option<Vec<String>>,
         tolerance: Option<f64>,
         max_steps: Option<u64>,
-        input: Option<(Vec<f64>, Vec<(String, Vec<f64>)>)>,
+        input: Option<InputColumns>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let fail = |e: &Error| results::error(py, e, &self.instance_names(), None, None);
-        let opts = options(
-            &self.sys,
+        let times = Times {
             start,
             stop,
             step,
             output_interval,
-            algorithm,
-            tolerance,
-            max_steps,
-        )
-        .map_err(|e| fail(&e))?;
+        };
+        let opts =
+            options(&self.sys, times, algorithm, tolerance, max_steps).map_err(|e| fail(&e))?;
         let record = record.unwrap_or_else(|| self.sys.results.record.clone());
         // what `cosim` checks before it writes a file
         let columns = algorithm::grid(&opts)
@@ -328,9 +337,10 @@ impl Loaded {
             .map_err(|e| fail(&e))?;
         let mut table = match input {
             None => None,
-            Some((times, cols)) => {
-                Some(InputTable::from_columns("input", times, cols, self.sys.md(0)).map_err(|e| fail(&e))?)
-            }
+            Some((times, cols)) => Some(
+                InputTable::from_columns("input", times, cols, self.sys.md(0))
+                    .map_err(|e| fail(&e))?,
+            ),
         };
         let sys = &self.sys;
         let mut memory = MemoryObserver::new();
@@ -377,8 +387,18 @@ impl Loaded {
         tolerance: Option<f64>,
     ) -> PyResult<f64> {
         self.terminate(py)?;
-        let opts = options(&self.sys, start, stop, None, None, algorithm, tolerance, None)
-            .map_err(|e| self.fail(py, &e))?;
+        let opts = options(
+            &self.sys,
+            Times {
+                start,
+                stop,
+                ..Times::default()
+            },
+            algorithm,
+            tolerance,
+            None,
+        )
+        .map_err(|e| self.fail(py, &e))?;
         let sys = &self.sys;
         let run = py
             .allow_threads(|| Run::initialize(sys, &opts, None))

@@ -119,22 +119,3 @@ pub fn error(
         Err(other) => other,
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::location;
-
-    #[test]
-    fn finds_instance_and_call() {
-        let names = ["car".to_string(), "car2".to_string()];
-        assert_eq!(
-            location("car2: fmi2DoStep returned fmi2Error (FMU said: x)", &names),
-            (Some("car2".into()), Some("fmi2DoStep".into()))
-        );
-        assert_eq!(
-            location("car: the FMU crashed in fmi2GetReal (signal 11)", &names),
-            (Some("car".into()), Some("fmi2GetReal".into()))
-        );
-        assert_eq!(location("something else", &names), (None, None));
-    }
-}

@@ -73,6 +73,13 @@ class Result(np.ndarray):
         for k in ("end_time", "terminated_by", "stepping_seconds"):
             setattr(self, k, getattr(obj, k, None))
 
+    def __getitem__(self, key):
+        out = super().__getitem__(key)
+        # a column is a plain array (np.max(rows["x"]) a number, not a 0-d Result)
+        if isinstance(out, np.ndarray) and out.dtype.names is None:
+            return out.view(np.ndarray)
+        return out
+
     def to_dataframe(self):
         """The rows as a pandas DataFrame (the columns as here; needs pandas)."""
         return to_dataframe(self)
