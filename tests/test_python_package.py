@@ -436,3 +436,16 @@ def test_plot_panels_follow_cosim_plot(tmp_path):
     assert (tmp_path / "qc.png").stat().st_size > 1000
     with pytest.raises(vdcosim.SimulationError, match="--panel nope: matches no column"):
         vdcosim.plot(rows, panels=["nope"])
+
+
+# ------------------------------------------------------------------ the examples (examples/*.py)
+
+@pytest.mark.parametrize("script", sorted(p.name for p in (ROOT / "examples").glob("*.py")))
+def test_example_runs(tmp_path, script):
+    """Each example asserts the physics it shows (damping regimes, grip order, LQR vs
+    passive, the comfort/travel trade-off) and draws its figure."""
+    proc = subprocess.run([sys.executable, ROOT / "examples" / script, tmp_path], capture_output=True, text=True,
+                          timeout=120, env={**os.environ, "MPLBACKEND": "Agg"})
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    pngs = list(tmp_path.glob("*.png"))
+    assert len(pngs) == 1 and pngs[0].stat().st_size > 10_000, proc.stdout

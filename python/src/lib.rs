@@ -15,7 +15,7 @@ mod results;
 use pyo3::prelude::*;
 
 pyo3::create_exception!(
-    _vdcosim,
+    vdcosim,
     SimulationError,
     pyo3::exceptions::PyException,
     "A run failed: bad input, an FMU error, an interrupted run. `str(e)` is the one-line \
