@@ -330,6 +330,16 @@ def test_step_wise_errors():
     with pytest.raises(vdcosim.SimulationError, match="step size must be > 0"):
         s.step(0.0)
     s.terminate()
+    # a fixed parameter cannot change during the run: the FMU's own error, where and when
+    q = vdcosim.System(fmu_path(QC))
+    q.initialize(stop_time=1.0)
+    q.step(0.25)
+    with pytest.raises(vdcosim.SimulationError) as info:
+        q.set("cs", 3000.0)
+    e = info.value
+    assert (e.kind, e.instance, e.call, e.time) == ("fmu", "QuarterCar", "fmi2SetReal", 0.25)
+    assert "cannot be set" in str(e)
+    q.terminate()
 
 
 # ------------------------------------------------------------------ the GIL, Ctrl-C, memory

@@ -254,6 +254,7 @@ impl Loaded {
     /// now.
     fn set(&mut self, py: Python<'_>, name: &str, text: &str) -> PyResult<()> {
         let assignment = format!("{name}={text}");
+        let time = slot(&mut self.stepping).as_ref().map(|s| s.time);
         let done = if let Some(stepping) = slot(&mut self.stepping).as_mut() {
             let ctx = format!("set {name}");
             let e = match self.single {
@@ -284,7 +285,7 @@ impl Loaded {
             // as `cosim run --set INSTANCE.VAR=VALUE`
             self.sys.set(&assignment)
         };
-        done.map_err(|e| self.fail(py, &e))
+        done.map_err(|e| results::error(py, &e, &self.instance_names(), time, None))
     }
 
     /// Take back every value given with `set`: the next run is the system as loaded.
