@@ -370,7 +370,7 @@ CTRL_C_SCRIPT = textwrap.dedent("""
         print("running", len(os.listdir(tmp)), flush=True)
     threading.Timer(0.5, report).start()
     try:
-        vdcosim.run(sys.argv[1], stop_time=1e4, record=["car.zs"])
+        vdcosim.run(sys.argv[1], stop_time=1e4, output_interval=0.01, record=["car.zs"])
         print("finished", flush=True)
     except KeyboardInterrupt as e:
         print("interrupted", len(e.rows), e.rows["time"][-1], flush=True)
