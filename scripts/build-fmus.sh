@@ -6,11 +6,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The FMU crates: workspace members with a cdylib target.
+# The FMU crates: workspace members under fmus/ with a cdylib target (python/ is a cdylib
+# too: the Python extension, built by scripts/build-python.sh).
 mapfile -t fmus < <(cargo metadata --no-deps --format-version 1 --locked | python3 -c '
-import json, sys
-for p in json.load(sys.stdin)["packages"]:
-    if any("cdylib" in t["crate_types"] for t in p["targets"]):
+import json, os, sys
+meta = json.load(sys.stdin)
+fmus_dir = os.path.join(meta["workspace_root"], "fmus") + os.sep
+for p in meta["packages"]:
+    if p["manifest_path"].startswith(fmus_dir) and any("cdylib" in t["crate_types"] for t in p["targets"]):
         print(p["name"])
 ')
 [ ${#fmus[@]} -gt 0 ] || { echo "error: no FMU crates found" >&2; exit 1; }

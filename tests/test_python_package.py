@@ -204,6 +204,19 @@ def test_bad_input_raises_the_cli_message(tmp_path, case):
     assert e.instance is None and e.call is None
 
 
+def test_malformed_system_raises_the_cli_parse_message(tmp_path):
+    bad = tmp_path / "bad.ssd"
+    bad.write_text('<?xml version="1.0"?>\n<ssd:SystemStructureDescription version="1.0">\n  <ssd:System\n')
+    expected = cli_error(["run", bad, "--output", tmp_path / "x.csv"])
+    with pytest.raises(vdcosim.SimulationError) as info:
+        vdcosim.run(bad)
+    assert str(info.value) == expected
+    assert info.value.kind == "parse"
+    with pytest.raises(vdcosim.SimulationError) as info:
+        vdcosim.info(bad)
+    assert str(info.value) == expected
+
+
 def test_simulate_bad_input_raises_the_cli_message(tmp_path):
     fmu = str(fmu_path(MSD))
     expected = cli_error(["simulate", fmu, "--start-value", "nope=1", "--output-file", tmp_path / "x.csv"])
