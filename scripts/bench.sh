@@ -3,7 +3,8 @@
 #  1. cosim's per-FMU-step overhead against a hand-written loop over the same FMUs;
 #  2. cosim run against fmpy on the lab quarter-car system, 10 s at 1e-4 s;
 #  3. the braking TestRun (Vehicle + Driver, 1 kHz): real-time factors;
-#  4. loading a system of 1000-4000 components, one element per line against all on one line.
+#  4. loading a system of 1000-4000 components, one element per line against all on one line;
+#  5. the Python package vdcosim against fmpy: one run, a 1,000-case loop, memory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
@@ -15,3 +16,5 @@ echo
 "$PY" scripts/bench_testrun.py
 echo
 "$PY" scripts/bench_load.py
+echo
+"$PY" scripts/bench_python.py
