@@ -152,11 +152,13 @@ def run_lab(ssp, tmp_path, *args) -> "Result":
 
 # ------------------------------------------------------------------ pythonfmu FMUs
 
-def build_third_party_fmus(dest: pathlib.Path) -> dict[str, pathlib.Path]:
-    """Build every tests/third_party_fmus/<Model>.py into dest/<Model>.fmu with pythonfmu
-    (in a subprocess, so the model modules never enter this interpreter's module cache)."""
+def build_third_party_fmus(dest: pathlib.Path, models: Sequence[str] = THIRD_PARTY_MODELS
+                           ) -> dict[str, pathlib.Path]:
+    """Build tests/third_party_fmus/<Model>.py (every one in THIRD_PARTY_MODELS, or `models`)
+    into dest/<Model>.fmu with pythonfmu (in a subprocess, so the model modules never enter
+    this interpreter's module cache)."""
     out = {}
-    for model in THIRD_PARTY_MODELS:
+    for model in models:
         script = THIRD_PARTY_DIR / f"{model}.py"
         proc = subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", str(script), "--dest", str(dest)],
                               capture_output=True, text=True, timeout=120,

@@ -232,6 +232,8 @@ fn cosim_run(
         algorithm: Algorithm::GaussSeidel,
         tolerance: None,
         max_steps: None,
+        loop_tolerance: None,
+        loop_max_iterations: None,
     };
     let cols = algorithm::columns(sys, only, true).unwrap();
     // the previous case's file is deleted here, untimed, as File::create's truncation was: the

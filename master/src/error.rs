@@ -21,7 +21,8 @@ pub enum Error {
     /// Anything else wrong with the input (unknown names, bad values, unsupported features).
     #[error("{0}")]
     Invalid(String),
-    /// An FMU returned fmi2Error/fmi2Fatal (or failed to load).
+    /// An FMU returned fmi2Error/fmi2Fatal (or failed to load), or the run failed otherwise
+    /// on the way (an algebraic loop that did not converge).
     #[error("{0}")]
     Fmu(String),
     /// The run was asked to stop ([`crate::crash::request_stop`] with `code`, e.g. a

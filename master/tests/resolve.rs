@@ -1,8 +1,8 @@
 //! Resolution and ordering on real FMUs (target/fmus/ from scripts/build.sh, else built by
-//! the tests themselves, see common/): algebraic loops found by name, feedthrough-aware
+//! the tests themselves, see common/): algebraic loops found and named, feedthrough-aware
 //! Gauss-Seidel order, connection checks.
 
-use cosim::algorithm::{initialization_order, step_order};
+use cosim::algorithm::{loop_name, ordering, step_order, InitStep};
 use cosim::ssp::SspPackage;
 use cosim::system::System;
 
@@ -42,7 +42,7 @@ fn system(
 }
 
 #[test]
-fn an_algebraic_loop_through_direct_feedthrough_is_named() {
+fn an_algebraic_loop_through_direct_feedthrough_is_found_and_named() {
     // MassSpringDamper.a depends directly on x_base: a1 -> x_base2, a2 -> x_base1 is a loop
     let (_d, sys) = system(
         &[
@@ -51,15 +51,16 @@ fn an_algebraic_loop_through_direct_feedthrough_is_named() {
         ],
         &[("m1.a", "m2.x_base"), ("m2.a", "m1.x_base")],
     );
-    let e = initialization_order(&sys).unwrap_err().to_string();
-    assert!(
-        e.starts_with("algebraic loop through direct feedthrough:"),
-        "{e}"
+    let o = ordering(&sys);
+    assert_eq!(o.loops, vec![vec![0, 1]]);
+    // initialization solves the loop as one block
+    assert_eq!(o.init, vec![InitStep::Loop(0)]);
+    assert_eq!(
+        loop_name(&sys, &o.loops[0]),
+        "m1.a -> m2.x_base, m2.a -> m1.x_base"
     );
-    assert!(
-        e.contains("m1.a -> m2.x_base") && e.contains("m2.a -> m1.x_base"),
-        "{e}"
-    );
+    // the loop's instances step together, in declaration order
+    assert_eq!(step_order(&sys), vec![0, 1]);
 }
 
 #[test]
@@ -72,9 +73,10 @@ fn a_loop_through_states_is_no_algebraic_loop() {
         ],
         &[("m1.x", "m2.x_base"), ("m2.a", "m1.x_base")],
     );
-    let order = initialization_order(&sys).unwrap();
+    let o = ordering(&sys);
+    assert!(o.loops.is_empty());
     // m1.x is known first, then m2.a (which depends on m2.x_base) can be computed
-    assert_eq!(order, vec![0, 1]);
+    assert_eq!(o.init, vec![InitStep::Link(0), InitStep::Link(1)]);
     // Gauss-Seidel: a cycle whose consumers both have direct feedthrough (a depends on
     // x_base): no better entry point than the declaration order
     assert_eq!(step_order(&sys), vec![0, 1]);

@@ -51,6 +51,8 @@ fn run(sys: &System) -> MemoryObserver {
         algorithm: Algorithm::GaussSeidel,
         tolerance: None,
         max_steps: None,
+        loop_tolerance: None,
+        loop_max_iterations: None,
     };
     let columns = algorithm::columns(sys, &[], true).unwrap();
     let mut memory = MemoryObserver::new();

@@ -71,6 +71,18 @@ pub struct TimeArgs {
     pub quiet: bool,
 }
 
+/// How algebraic loops are iterated (`algorithm::LoopLimits`).
+#[derive(Args, Debug, Clone)]
+pub struct LoopArgs {
+    /// Relative tolerance of algebraic-loop iteration: a loop is solved when no input
+    /// changes by more than TOL x |value| + TOL/100 [default: 1e-10]
+    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
+    pub loop_tolerance: Option<f64>,
+    /// The most iterations per algebraic loop and communication point [default: 100]
+    #[arg(long, value_name = "N")]
+    pub loop_max_iterations: Option<usize>,
+}
+
 /// Isolation: FMUs in processes of their own (`fmi::isolated`).
 #[derive(Args, Debug, Clone)]
 pub struct IsolateArgs {
@@ -183,6 +195,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Algorithm::GaussSeidel)]
         algorithm: Algorithm,
         #[command(flatten)]
+        loops: LoopArgs,
+        #[command(flatten)]
         isolate: IsolateArgs,
         #[command(flatten)]
         limits: LimitArgs,
@@ -266,6 +280,8 @@ fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> (RunOptions, boo
         algorithm: algorithm.into(),
         tolerance: t.tolerance,
         max_steps: t.max_steps,
+        loop_tolerance: None,
+        loop_max_iterations: None,
     };
     (opts, !t.quiet)
 }
@@ -371,7 +387,7 @@ fn execute(
     // everything that can be checked before a file is written
     check_output(output, inputs)?;
     algorithm::grid(opts)?;
-    algorithm::initialization_order(sys)?;
+    algorithm::check(sys, opts)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
     let mut csv = CsvWriter::create(output, &columns)?;
     csv.report_on_crash();
@@ -446,6 +462,7 @@ pub fn run(cli: Cli) -> Result<String> {
             every_output,
             set,
             algorithm,
+            loops,
             isolate,
             limits,
         } => {
@@ -458,7 +475,9 @@ pub fn run(cli: Cli) -> Result<String> {
             for s in &set {
                 sys.set(s)?;
             }
-            let opts = options(&sys, &time, algorithm);
+            let mut opts = options(&sys, &time, algorithm);
+            opts.0.loop_tolerance = loops.loop_tolerance;
+            opts.0.loop_max_iterations = loops.loop_max_iterations;
             let output = output.unwrap_or_else(|| default_output(&sys.name));
             // the system's own choice unless the command line makes one (no patterns: every
             // output)

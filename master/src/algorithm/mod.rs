@@ -3,12 +3,19 @@
 //! The instances are [`Instance`] trait objects; values cross connections through the typed
 //! port table ([`ports`]); what is recorded goes to [`Observer`]s.
 
+mod loops;
 mod order;
 mod ports;
+mod rates;
 
 pub use crate::manipulator::Manipulator;
 pub use crate::observer::select::{columns, glob_match};
-pub use order::{initialization_order, step_order};
+pub use loops::{
+    loop_name, LoopLimits, DEFAULT_LOOP_MAX_ITERATIONS, DEFAULT_LOOP_TOLERANCE, MAX_RELAXATION,
+    MIN_RELAXATION,
+};
+pub use order::{ordering, step_order, step_order_with, InitStep, Ordering};
+pub use rates::factors;
 
 use crate::error::{Error, Result};
 use crate::fmi::{Instance, StepResult};
@@ -46,6 +53,39 @@ pub struct RunOptions {
     pub tolerance: Option<f64>,
     /// The most steps a run may take (None: [`DEFAULT_MAX_STEPS`]); more are refused up front.
     pub max_steps: Option<u64>,
+    /// Relative tolerance of algebraic-loop iteration (None: [`DEFAULT_LOOP_TOLERANCE`]).
+    pub loop_tolerance: Option<f64>,
+    /// The most iterations per loop and communication point (None:
+    /// [`DEFAULT_LOOP_MAX_ITERATIONS`]).
+    pub loop_max_iterations: Option<usize>,
+}
+
+impl Default for RunOptions {
+    /// 0 to 1 s at 1e-3 s, a row every step, Gauss-Seidel, every limit at its default.
+    fn default() -> Self {
+        RunOptions {
+            start: 0.0,
+            stop: 1.0,
+            step: 1e-3,
+            output_interval: 1e-3,
+            algorithm: Algorithm::GaussSeidel,
+            tolerance: None,
+            max_steps: None,
+            loop_tolerance: None,
+            loop_max_iterations: None,
+        }
+    }
+}
+
+impl RunOptions {
+    /// How algebraic loops are iterated.
+    pub fn loop_limits(&self) -> LoopLimits {
+        let d = LoopLimits::default();
+        LoopLimits {
+            tolerance: self.loop_tolerance.unwrap_or(d.tolerance),
+            max_iterations: self.loop_max_iterations.unwrap_or(d.max_iterations),
+        }
+    }
 }
 
 /// The most steps a run takes unless [`RunOptions::max_steps`] says otherwise: 1e8 (at a
@@ -71,6 +111,87 @@ pub struct Run {
     algorithm: Algorithm,
     /// The first instance that ended the simulation, and when.
     pub ended: Option<(usize, f64)>,
+    /// Single rate and no loop iterated while stepping: the plain (fast) step.
+    plain: bool,
+    /// The loops iterated while stepping (Gauss-Seidel), and after which position of
+    /// `order` each is solved.
+    loops: Vec<loops::Loop>,
+    solve_after: Vec<Vec<usize>>,
+    limits: LoopLimits,
+    /// Each instance's step in base steps, and when its current window began.
+    factors: Vec<usize>,
+    window_start: Vec<f64>,
+    /// Base steps taken, and how many the run has (the last window ends with it).
+    step_index: usize,
+    steps: usize,
+}
+
+/// What a run is made of beyond its instances: the dependency order, the loops, the rates;
+/// checked before anything is instantiated.
+pub struct Plan {
+    pub ordering: Ordering,
+    pub factors: Vec<usize>,
+    pub limits: LoopLimits,
+}
+
+/// Plan a run of `sys`: an error for a non-integer rate, for bad loop limits, and (with
+/// Gauss-Seidel, which iterates loops at every base step) for a loop through a component
+/// with a step size of its own.
+pub fn plan(sys: &System, opts: &RunOptions) -> Result<Plan> {
+    let limits = opts.loop_limits();
+    limits.check()?;
+    let factors = factors(sys, opts.step)?;
+    let ordering = ordering(sys);
+    if opts.algorithm == Algorithm::GaussSeidel {
+        for lp in &ordering.loops {
+            let slow = lp.iter().find_map(|&l| {
+                let link = &sys.links[l];
+                [link.from.inst, link.to.inst]
+                    .into_iter()
+                    .find(|&i| factors[i] > 1)
+            });
+            if let Some(i) = slow {
+                return Err(Error::invalid(format!(
+                    "the algebraic loop {} passes through component \"{}\", which has a step \
+                     size of its own: Gauss-Seidel iterates loops at every base step, which \
+                     would change its held inputs; give it the base step, or use --algorithm \
+                     jacobi",
+                    loop_name(sys, lp),
+                    sys.instances[i].name
+                )));
+            }
+        }
+    }
+    Ok(Plan {
+        ordering,
+        factors,
+        limits,
+    })
+}
+
+/// [`plan`], and name every algebraic loop once (log, info): what a command line does
+/// before it writes anything.
+pub fn check(sys: &System, opts: &RunOptions) -> Result<Plan> {
+    let p = plan(sys, opts)?;
+    let l = p.limits;
+    for lp in &p.ordering.loops {
+        let how = match opts.algorithm {
+            Algorithm::GaussSeidel => "iterated at initialization and at every communication point",
+            Algorithm::Jacobi => {
+                "iterated at initialization; jacobi then takes every input from the previous \
+                 communication point"
+            }
+        };
+        log::info!(
+            "algebraic loop {}: {how} (tolerance {:e} relative + {:e} absolute, at most {} \
+             iterations)",
+            loop_name(sys, lp),
+            l.tolerance,
+            l.tolerance * 1e-2,
+            l.max_iterations
+        );
+    }
+    Ok(p)
 }
 
 /// Copy one connection's current source value into its destination.
@@ -79,33 +200,12 @@ fn transfer(
     instances: &mut [Box<dyn Instance>],
     l: &crate::system::Link,
 ) -> Result<()> {
-    use crate::fmi::model_description::VarType;
     use crate::values::Value;
     let vr_from = sys.variable(l.from).value_reference;
     let vr_to = sys.variable(l.to).value_reference;
-    let from = instances[l.from.inst].as_mut();
-    let value = match l.ty {
-        VarType::Real => {
-            let mut v = [0.0];
-            from.get_real(&[vr_from], &mut v)?;
-            Value::Real(l.factor * v[0] + l.offset)
-        }
-        VarType::Integer | VarType::Enumeration => {
-            let mut v = [0];
-            from.get_integer(&[vr_from], &mut v)?;
-            Value::Integer(v[0])
-        }
-        VarType::Boolean => {
-            let mut v = [false];
-            from.get_boolean(&[vr_from], &mut v)?;
-            Value::Boolean(v[0])
-        }
-        VarType::String => {
-            let mut v = [String::new()];
-            from.get_string(&[vr_from], &mut v)?;
-            let [v] = v;
-            Value::String(v)
-        }
+    let value = match loops::read_value(instances[l.from.inst].as_mut(), vr_from, l.ty)? {
+        Value::Real(v) => Value::Real(l.factor * v + l.offset),
+        other => other,
     };
     value.apply(instances[l.to.inst].as_mut(), vr_to)
 }
@@ -117,7 +217,7 @@ impl Run {
         opts: &RunOptions,
         manipulator: Option<&mut (dyn Manipulator + 'm)>,
     ) -> Result<Run> {
-        let init_order = initialization_order(sys)?;
+        let plan = plan(sys, opts)?;
         let mut instances = Vec::with_capacity(sys.instances.len());
         for d in &sys.instances {
             instances.push(sys.fmus[d.fmu].instantiate(&d.name, false)?);
@@ -134,18 +234,64 @@ impl Run {
         for inst in &mut instances {
             inst.enter_initialization_mode()?;
         }
-        for &i in &init_order {
-            transfer(sys, &mut instances, &sys.links[i])?;
+        let mut ports = ports::build(sys);
+        let mut lps: Vec<loops::Loop> = plan
+            .ordering
+            .loops
+            .iter()
+            .map(|l| loops::Loop::new(sys, l, &ports))
+            .collect();
+        for step in &plan.ordering.init {
+            match *step {
+                InitStep::Link(i) => transfer(sys, &mut instances, &sys.links[i])?,
+                InitStep::Loop(k) => {
+                    let lp = &mut lps[k];
+                    for &s in lp.sources() {
+                        ports[s].read_outputs(instances[s].as_mut())?;
+                    }
+                    match lp.solve(&mut instances, &mut ports, opts.start, true, &plan.limits) {
+                        Ok(()) => {}
+                        // jacobi runs any system (as libcosim does): it goes on from there
+                        Err(Error::Fmu(m)) if opts.algorithm == Algorithm::Jacobi => {
+                            log::warn!("{m}; jacobi goes on from the last iterate")
+                        }
+                        Err(e) => return Err(e),
+                    }
+                }
+            }
         }
         for inst in &mut instances {
             inst.exit_initialization_mode()?;
         }
+        let order = step_order_with(sys, &plan.ordering.loops);
+        // the loops Gauss-Seidel iterates, each after the last of its instances has stepped
+        let mut solve_after = vec![Vec::new(); order.len()];
+        if opts.algorithm == Algorithm::GaussSeidel {
+            for (k, lp) in lps.iter().enumerate() {
+                let last = order
+                    .iter()
+                    .rposition(|i| lp.instances.contains(i))
+                    .expect("a loop's instances are stepped");
+                solve_after[last].push(k);
+            }
+        } else {
+            lps.clear();
+        }
+        let n = instances.len();
         let mut run = Run {
             instances,
-            ports: ports::build(sys),
-            order: step_order(sys),
+            ports,
+            order,
             algorithm: opts.algorithm,
             ended: None,
+            plain: lps.is_empty() && plan.factors.iter().all(|&d| d == 1),
+            loops: lps,
+            solve_after,
+            limits: plan.limits,
+            factors: plan.factors,
+            window_start: vec![opts.start; n],
+            step_index: 0,
+            steps: usize::MAX,
         };
         for i in 0..run.instances.len() {
             run.read_outputs(i)?;
@@ -167,6 +313,9 @@ impl Run {
     /// `ended` (the first one, with its time); the step is still completed by the others.
     #[inline]
     pub fn step(&mut self, t: f64, h: f64) -> Result<()> {
+        if !self.plain {
+            return self.step_general(t, h);
+        }
         match self.algorithm {
             Algorithm::GaussSeidel => {
                 for k in 0..self.order.len() {
@@ -349,6 +498,7 @@ fn run_to_end(
     let g = grid(opts)?;
     let mut sampler = Sampler::new(columns, sys.instances.len());
     let mut run = Run::initialize(sys, opts, manipulator.as_deref_mut())?;
+    run.steps = g.n;
     sampler.sample(opts.start, &mut run.instances, observers)?;
     let started = Instant::now();
     let (start, step, stop, n) = (opts.start, opts.step, opts.stop, g.n);
@@ -432,6 +582,8 @@ mod tests {
             algorithm: Algorithm::GaussSeidel,
             tolerance: None,
             max_steps: None,
+            loop_tolerance: None,
+            loop_max_iterations: None,
         }
     }
 

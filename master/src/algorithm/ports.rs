@@ -127,6 +127,18 @@ impl InstancePorts {
         K::table_mut(&mut ports[to]).add_input(vr_to, Source { index, ..src });
     }
 
+    /// The index of Real output `vr` among the cached outputs, if it is a connection's
+    /// source.
+    pub fn real_output_index(&self, vr: u32) -> Option<usize> {
+        self.real.out_vr.iter().position(|&v| v == vr)
+    }
+
+    /// Cached Real output `index` (see [`InstancePorts::real_output_index`]).
+    #[inline]
+    pub fn real_output(&self, index: usize) -> f64 {
+        self.real.out[index]
+    }
+
     /// Read instance `inst`'s cached outputs.
     #[inline]
     pub fn read_outputs(&mut self, inst: &mut dyn Instance) -> Result<()> {

@@ -230,7 +230,7 @@ pub struct Component {
     /// the component carries the [`ISOLATE_ANNOTATION`]
     pub isolate: bool,
     /// The component's own communication step (s), when the system gives one (an OSP
-    /// `stepSize`); None: the run's base step.
+    /// `stepSize`, or the [`OSP_ANNOTATION`]'s `StepSizeHint`); None: the run's base step.
     pub step_size: Option<f64>,
     pub line: usize,
 }
@@ -249,6 +249,13 @@ pub struct Component {
 ///
 /// It has no content; the caller says how to start the process (`cosim` does it itself).
 pub const ISOLATE_ANNOTATION: &str = "org.vdcosim.isolate";
+
+/// The type of the Open Simulation Platform's `ssc:Annotation` (as libcosim reads it): on an
+/// `ssd:Component`, `<osp:StepSizeHint value="0.01"/>` gives the component its own step
+/// size ([`Component::step_size`]); on the `ssd:DefaultExperiment`,
+/// `<osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/></osp:Algorithm>` the base
+/// step. The `osp` prefix stands for `http://opensimulationplatform.com/SSP/OSPAnnotations`.
+pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
 
 impl Component {
     pub fn connector(&self, name: &str) -> Option<&Connector> {

@@ -35,7 +35,7 @@ pub fn parse_ssd(xml: &str, file: &str) -> Result<SystemStructure> {
             start_time: cx.real(el, "startTime", "<ssd:DefaultExperiment>")?,
             stop_time: cx.real(el, "stopTime", "<ssd:DefaultExperiment>")?,
             tolerance: None,
-            step_size: None,
+            step_size: osp_base_step(&cx, el)?,
         },
         None => DefaultExperiment::default(),
     };
@@ -223,10 +223,58 @@ fn parse_component(cx: &Ctx, el: &Element) -> Result<Component> {
             .children_named("Annotations")
             .flat_map(|a| a.children_named("Annotation"))
             .any(|a| a.attr("type") == Some(ISOLATE_ANNOTATION)),
-        step_size: None,
+        step_size: osp_step_size_hint(cx, el, &what)?,
         line: el.line,
         name,
     })
+}
+
+/// The `ssc:Annotation`s of type [`OSP_ANNOTATION`] under `owner`'s `ssd:Annotations`.
+fn osp_annotations(owner: &Element) -> impl Iterator<Item = &Element> {
+    owner
+        .children_named("Annotations")
+        .flat_map(|a| a.children_named("Annotation"))
+        .filter(|a| a.attr("type") == Some(OSP_ANNOTATION))
+}
+
+fn positive_step(cx: &Ctx, el: &Element, key: &str, what: &str) -> Result<Option<f64>> {
+    match cx.real(el, key, what)? {
+        Some(v) if !(v.is_finite() && v > 0.0) => Err(cx.error(
+            el,
+            format!("{what}: {key}=\"{v}\" must be a finite number > 0"),
+        )),
+        v => Ok(v),
+    }
+}
+
+/// A component's own step size as libcosim reads it: `<osp:StepSizeHint value="0.01"/>` in
+/// its OSP annotation.
+fn osp_step_size_hint(cx: &Ctx, el: &Element, what: &str) -> Result<Option<f64>> {
+    let mut step = None;
+    for a in osp_annotations(el) {
+        for hint in a.children_named("StepSizeHint") {
+            let w = format!("{what}: <osp:StepSizeHint>");
+            step = Some(
+                positive_step(cx, hint, "value", &w)?
+                    .ok_or_else(|| cx.error(hint, format!("{w} has no value")))?,
+            );
+        }
+    }
+    Ok(step)
+}
+
+/// The base step of the OSP annotation on the default experiment:
+/// `<osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.01"/></osp:Algorithm>`.
+fn osp_base_step(cx: &Ctx, experiment: &Element) -> Result<Option<f64>> {
+    let mut step = None;
+    for a in osp_annotations(experiment) {
+        for algorithm in a.children_named("Algorithm") {
+            for fixed in algorithm.children_named("FixedStepAlgorithm") {
+                step = positive_step(cx, fixed, "baseStepSize", "<osp:FixedStepAlgorithm>")?;
+            }
+        }
+    }
+    Ok(step)
 }
 
 fn parse_bindings(cx: &Ctx, owner: &Element) -> Result<Vec<ParameterBinding>> {

@@ -1,0 +1,282 @@
+"""Algebraic loops solved by iteration, and multi-rate components (issue 10, items 1 and 4).
+
+- A true algebraic loop of this project's Add FMUs (which declare their dependencies):
+  y1 = 0.5 u1 + 1 and y2 = 0.5 u2 + 1 crosswise, whose fixed point is 2; the same with a
+  ramp moving the fixed point; gains of 2 (a loop the iteration cannot converge) fail with
+  one `error:` line, the rows before kept.
+- A power bond of pythonfmu FMUs that declare no `dependencies` (as libcosim's examples):
+  a mass and a damper bonded by force and velocity, against the closed form of each
+  algorithm (Gauss-Seidel: v_k = v0 (1 - c h / m)^k; Jacobi: the force one step late) and
+  against the continuous solution v0 exp(-c t / m).
+- Multi-rate components given their step size by the OSP annotation
+  (`<osp:StepSizeHint value=".."/>`, as libcosim reads it): held values against the closed
+  form of a ramp; a step size that is not a multiple of the base step is refused.
+"""
+
+from __future__ import annotations
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from cosim_helpers import (ROOT, Result, assert_clean_error, build_third_party_fmus, check_ok, describe,
+                           run_cosim, stderr_lines)
+
+NS = ('xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
+      'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
+      'xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"')
+OSP_NS = "http://opensimulationplatform.com/SSP/OSPAnnotations"
+
+
+def fmu(name) -> pathlib.Path:
+    p = ROOT / "target" / "fmus" / f"{name}.fmu"
+    if not p.is_file():
+        pytest.fail(f"{p} missing: build it with `bash scripts/build.sh`", pytrace=False)
+    return p
+
+
+@pytest.fixture(scope="module")
+def bond_fmus(tmp_path_factory) -> dict:
+    return build_third_party_fmus(tmp_path_factory.mktemp("bond"), ("Mass", "Damper"))
+
+
+def component(name, source, connectors=(), params=None, step_size_hint=None) -> str:
+    """An ssd:Component: connectors (name, kind), inline Real parameters, the OSP step size."""
+    out = [f'<ssd:Component name="{name}" source="{source}">']
+    if connectors:
+        out.append("<ssd:Connectors>")
+        out += [f'<ssd:Connector name="{c}" kind="{k}"><ssc:Real/></ssd:Connector>' for c, k in connectors]
+        out.append("</ssd:Connectors>")
+    if params:
+        out.append('<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>'
+                   '<ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>')
+        out += [f'<ssv:Parameter name="{k}"><ssv:Real value="{v!r}"/></ssv:Parameter>' for k, v in params.items()]
+        out.append('</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding>'
+                   '</ssd:ParameterBindings>')
+    if step_size_hint is not None:
+        out.append(f'<ssd:Annotations><ssc:Annotation type="com.opensimulationplatform">'
+                   f'<osp:StepSizeHint xmlns:osp="{OSP_NS}" value="{step_size_hint!r}"/>'
+                   f'</ssc:Annotation></ssd:Annotations>')
+    out.append("</ssd:Component>")
+    return "\n".join(out)
+
+
+def system(directory: pathlib.Path, components, connections, fmus) -> pathlib.Path:
+    """A system directory: SystemStructure.ssd and resources/<fmu> for each of `fmus`."""
+    (directory / "resources").mkdir(parents=True, exist_ok=True)
+    for f in fmus:
+        (directory / "resources" / f.name).write_bytes(f.read_bytes())
+    conns = "\n".join(
+        f'<ssd:Connection startElement="{a.split(".")[0]}" startConnector="{a.split(".")[1]}" '
+        f'endElement="{b.split(".")[0]}" endConnector="{b.split(".")[1]}"/>' for a, b in connections)
+    (directory / "SystemStructure.ssd").write_text(
+        f'<?xml version="1.0" encoding="UTF-8"?>\n<ssd:SystemStructureDescription {NS} version="1.0" name="t">\n'
+        f'<ssd:System name="t"><ssd:Elements>\n' + "\n".join(components) +
+        f'\n</ssd:Elements><ssd:Connections>\n{conns}\n</ssd:Connections></ssd:System>\n'
+        f'</ssd:SystemStructureDescription>\n')
+    return directory
+
+
+def run(directory, *args):
+    out = directory / "out.csv"
+    proc = run_cosim(["run", directory, "--output", out, *args])
+    return proc, out
+
+
+def notices(proc) -> list[str]:
+    return [line for line in stderr_lines(proc) if line.startswith("algebraic loop")]
+
+
+# ------------------------------------------------------------------ a true algebraic loop
+
+ADD = [("u1", "input"), ("u2", "input"), ("y", "output")]
+
+
+def add_loop(tmp_path, k, ramp_into_a1=False, hint=None, a2_u2=1.0):
+    """a1.y -> a2.u1, a2.y -> a1.u1; y_i = k u1_i + u2_i with u2 = 1 (a2: `a2_u2`), or a
+    ramp y = t into a1.u2."""
+    comps = [component("a1", "resources/Add.fmu", ADD, {"k1": k, "u2": 0.0 if ramp_into_a1 else 1.0},
+                       step_size_hint=hint),
+             component("a2", "resources/Add.fmu", ADD, {"k1": k, "u2": a2_u2})]
+    conns = [("a1.y", "a2.u1"), ("a2.y", "a1.u1")]
+    fmus = [fmu("Add")]
+    if ramp_into_a1:
+        comps.append(component("r", "resources/Ramp.fmu", [("y", "output")],
+                               {"height": 1.0, "duration": 1.0}))
+        conns.append(("r.y", "a1.u2"))
+        fmus.append(fmu("Ramp"))
+    return system(tmp_path, comps, conns, fmus)
+
+
+@pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
+def test_a_true_algebraic_loop_converges_to_its_fixed_point_at_every_step(tmp_path, algorithm):
+    d = add_loop(tmp_path, 0.5)
+    proc, out = run(d, "--stop-time", "0.05", "--step-size", "0.01", "--algorithm", algorithm)
+    check_ok(proc)
+    res = Result(out)
+    assert len(res) == 6
+    for col in ("a1.y", "a2.y"):
+        # y = 0.5 y + 1: 2, from initialization on (row 0) to the end
+        np.testing.assert_allclose(res[col], 2.0, rtol=0, atol=1e-9, err_msg=col)
+    # the loop is named once
+    named = notices(proc)
+    assert len(named) == 1 and "a1.y -> a2.u1" in named[0] and "a2.y -> a1.u1" in named[0], describe(proc)
+
+
+def test_a_moving_fixed_point_is_followed_at_every_communication_point(tmp_path):
+    """y1 = 0.5 y2 + t, y2 = 0.5 y1 + 1: y1 = (t + 0.5) / 0.75 at every row (Gauss-Seidel
+    steps the ramp first and iterates the loop at each new time)."""
+    d = add_loop(tmp_path, 0.5, ramp_into_a1=True)
+    proc, out = run(d, "--stop-time", "0.5", "--step-size", "0.01")
+    check_ok(proc)
+    res = Result(out)
+    t = res.time
+    y1 = (t + 0.5) / 0.75
+    np.testing.assert_allclose(res["a1.y"], y1, rtol=1e-9, atol=1e-11)
+    np.testing.assert_allclose(res["a2.y"], 0.5 * y1 + 1.0, rtol=1e-9, atol=1e-11)
+
+
+def test_a_divergent_loop_fails_with_the_loop_time_and_residual(tmp_path):
+    """Gains of 2: the loop is solved at t = 0 (the ramp is 0: every value 0), then the
+    iteration cannot converge (it diverges by a factor of 2 per evaluation): one error line
+    naming the loop, the time and the residual; the row before it kept."""
+    d = add_loop(tmp_path, 2.0, ramp_into_a1=True, a2_u2=0.0)
+    proc, out = run(d, "--stop-time", "0.05", "--step-size", "0.01")
+    assert proc.returncode == 1, describe(proc)
+    errors = [line for line in stderr_lines(proc) if line.startswith("error:")]
+    assert len(errors) == 1, describe(proc)
+    assert len(stderr_lines(proc)) == 2 and len(notices(proc)) == 1, describe(proc)
+    e = errors[0]
+    for s in ("a1.y -> a2.u1", "a2.y -> a1.u1", "did not converge", "t = 0.01", "residual", "100 iterations",
+              str(out)):
+        assert s in e, e
+    res = Result(out)
+    assert list(res.time) == [0.0]
+    assert res["a1.y"][0] == 0.0 and res["a2.y"][0] == 0.0
+    # more iterations do not help; the limit is the user's
+    proc, _ = run(d, "--stop-time", "0.05", "--step-size", "0.01", "--loop-max-iterations", "7")
+    assert "after 7 iterations" in proc.stderr, describe(proc)
+
+
+def test_bad_loop_limits_are_one_error_line(tmp_path):
+    d = add_loop(tmp_path, 0.5)
+    for args, says in ((["--loop-tolerance", "0"], "loop tolerance"),
+                       (["--loop-tolerance", "nan"], "loop tolerance"),
+                       (["--loop-max-iterations", "0"], "at least 1")):
+        proc, out = run(d, *args)
+        assert_clean_error(proc, says)
+        assert not out.exists()
+
+
+# ------------------------------------------------------------------ a power bond without dependencies
+
+M, C, V0 = 2.0, 3.0, 1.0
+
+
+def bond(tmp_path, bond_fmus):
+    comps = [component("mass", "resources/Mass.fmu", [("F", "input"), ("v", "output"), ("x", "output")],
+                       {"m": M}),
+             component("damper", "resources/Damper.fmu", [("v", "input"), ("F", "output")], {"c": C})]
+    return system(tmp_path, comps, [("mass.v", "damper.v"), ("damper.F", "mass.F")],
+                  [bond_fmus["Mass"], bond_fmus["Damper"]])
+
+
+@pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
+def test_a_force_velocity_bond_of_fmus_without_dependencies_runs(tmp_path, bond_fmus, algorithm):
+    h, n = 0.01, 100
+    d = bond(tmp_path, bond_fmus)
+    proc, out = run(d, "--stop-time", str(n * h), "--step-size", str(h), "--algorithm", algorithm)
+    check_ok(proc)
+    named = notices(proc)
+    assert len(named) == 1 and "mass.v -> damper.v" in named[0] and "damper.F -> mass.F" in named[0], \
+        describe(proc)
+    res = Result(out)
+    assert len(res) == n + 1
+    a = C * h / M
+    v = np.empty(n + 1)
+    v[0] = V0
+    if algorithm == "gauss-seidel":
+        # the loop is solved at every communication point: the mass steps with F = -c v(t_k)
+        v = V0 * (1 - a) ** np.arange(n + 1)
+        force = -C * v
+    else:
+        # every input from the previous communication point: the damper's force (of its
+        # velocity input at t_k) reaches the mass one step late
+        v[1] = V0 * (1 - a)
+        for k in range(1, n):
+            v[k + 1] = v[k] - a * v[k - 1]
+        force = -C * np.concatenate([[V0], v[:-1]])
+    np.testing.assert_allclose(res["mass.v"], v, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(res["damper.F"], force, rtol=1e-12, atol=1e-14)
+    # and both near the continuous solution (first order in h)
+    exact = V0 * np.exp(-C * res.time / M)
+    assert np.max(np.abs(res["mass.v"] - exact)) < 2 * a * V0
+
+
+# ------------------------------------------------------------------ multi-rate
+
+def rates_system(tmp_path, slow_ramp=0.01, slow_gain=0.005):
+    """r_s (a ramp y = t at its own step) -> g_f (base step, k = 2); r_f (a ramp at the base
+    step) -> g_s (its own step, k = 3). Declared consumers first: the order is the master's."""
+    ramp = {"height": 1.0, "duration": 10.0}
+    comps = [component("g_f", "resources/Gain.fmu", [("u", "input"), ("y", "output")], {"k": 2.0}),
+             component("g_s", "resources/Gain.fmu", [("u", "input"), ("y", "output")], {"k": 3.0},
+                       step_size_hint=slow_gain),
+             component("r_s", "resources/Ramp.fmu", [("y", "output")], ramp, step_size_hint=slow_ramp),
+             component("r_f", "resources/Ramp.fmu", [("y", "output")], ramp)]
+    return system(tmp_path, comps, [("r_s.y", "g_f.u"), ("r_f.y", "g_s.u")], [fmu("Gain"), fmu("Ramp")])
+
+
+@pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
+def test_multi_rate_components_hold_their_values_between_their_steps(tmp_path, algorithm):
+    h, n = 0.001, 95  # the last window of r_s (10 base steps) is cut short at the stop time
+    d = rates_system(tmp_path)
+    proc, out = run(d, "--stop-time", repr(n * h), "--step-size", repr(h), "--algorithm", algorithm,
+                    "--output-interval", repr(h))
+    check_ok(proc)
+    res = Result(out)
+    assert len(res) == n + 1
+    t = h * np.arange(n + 1)
+    t[-1] = n * h
+    j = np.arange(n + 1)
+    ramp = t / 10.0
+    # r_s steps every 10 base steps: between its steps it holds the ramp at its last step
+    held = ramp[(j // 10) * 10]
+    held[-1] = ramp[-1]
+    np.testing.assert_allclose(res["r_s.y"], held, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(res["r_f.y"], ramp, rtol=1e-12, atol=1e-15)
+    jm = np.maximum(j - 1, 0)
+    if algorithm == "gauss-seidel":
+        # g_f sees r_s's newest (held) value; g_s takes its input when its window begins,
+        # from r_f stepped before it (the newest value, t_k + h), and holds it 5 base steps
+        g_f = 2.0 * held
+        g_s = 3.0 * ramp[np.where(j == 0, 0, (jm // 5) * 5 + 1)]
+    else:
+        # every input from the previous communication point
+        g_f = 2.0 * np.concatenate([[0.0], held[:-1]])
+        g_s = 3.0 * ramp[(jm // 5) * 5]
+    np.testing.assert_allclose(res["g_f.y"], g_f, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(res["g_s.y"], g_s, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("hint", [0.0015, 0.0005])
+def test_a_step_size_not_a_multiple_of_the_base_step_is_refused(tmp_path, hint):
+    d = rates_system(tmp_path, slow_gain=hint)
+    proc, out = run(d, "--stop-time", "0.01", "--step-size", "0.001")
+    line = assert_clean_error(proc, "non-integer rate", '"g_s"', repr(hint))
+    assert proc.returncode == 1, line
+    assert not out.exists()
+
+
+def test_a_loop_through_a_multi_rate_component_is_refused_by_gauss_seidel(tmp_path):
+    d = add_loop(tmp_path, 0.5, hint=0.002)
+    proc, out = run(d, "--stop-time", "0.01", "--step-size", "0.001")
+    lines = [line for line in stderr_lines(proc) if not line.startswith("algebraic loop")]
+    assert proc.returncode == 1 and len(lines) == 1 and lines[0].startswith("error:"), describe(proc)
+    assert '"a1"' in lines[0] and "jacobi" in lines[0], describe(proc)
+    # jacobi runs it: the loop's inputs come from the previous communication point anyway
+    proc, out = run(d, "--stop-time", "0.01", "--step-size", "0.001", "--algorithm", "jacobi")
+    check_ok(proc)
+    np.testing.assert_allclose(Result(out)["a2.y"], 2.0, atol=1e-9)
+
