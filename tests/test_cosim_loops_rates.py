@@ -62,8 +62,9 @@ def component(name, source, connectors=(), params=None, step_size_hint=None) -> 
     return "\n".join(out)
 
 
-def system(directory: pathlib.Path, components, connections, fmus) -> pathlib.Path:
-    """A system directory: SystemStructure.ssd and resources/<fmu> for each of `fmus`."""
+def system(directory: pathlib.Path, components, connections, fmus, experiment="") -> pathlib.Path:
+    """A system directory: SystemStructure.ssd and resources/<fmu> for each of `fmus`;
+    `experiment`: an ssd:DefaultExperiment element."""
     (directory / "resources").mkdir(parents=True, exist_ok=True)
     for f in fmus:
         (directory / "resources" / f.name).write_bytes(f.read_bytes())
@@ -74,7 +75,7 @@ def system(directory: pathlib.Path, components, connections, fmus) -> pathlib.Pa
         f'<?xml version="1.0" encoding="UTF-8"?>\n<ssd:SystemStructureDescription {NS} version="1.0" name="t">\n'
         f'<ssd:System name="t"><ssd:Elements>\n' + "\n".join(components) +
         f'\n</ssd:Elements><ssd:Connections>\n{conns}\n</ssd:Connections></ssd:System>\n'
-        f'</ssd:SystemStructureDescription>\n')
+        f'{experiment}</ssd:SystemStructureDescription>\n')
     return directory
 
 
@@ -216,7 +217,7 @@ def test_a_force_velocity_bond_of_fmus_without_dependencies_runs(tmp_path, bond_
 
 # ------------------------------------------------------------------ multi-rate
 
-def rates_system(tmp_path, slow_ramp=0.01, slow_gain=0.005):
+def rates_system(tmp_path, slow_ramp=0.01, slow_gain=0.005, experiment=""):
     """r_s (a ramp y = t at its own step) -> g_f (base step, k = 2); r_f (a ramp at the base
     step) -> g_s (its own step, k = 3). Declared consumers first: the order is the master's."""
     ramp = {"height": 1.0, "duration": 10.0}
@@ -225,7 +226,8 @@ def rates_system(tmp_path, slow_ramp=0.01, slow_gain=0.005):
                        step_size_hint=slow_gain),
              component("r_s", "resources/Ramp.fmu", [("y", "output")], ramp, step_size_hint=slow_ramp),
              component("r_f", "resources/Ramp.fmu", [("y", "output")], ramp)]
-    return system(tmp_path, comps, [("r_s.y", "g_f.u"), ("r_f.y", "g_s.u")], [fmu("Gain"), fmu("Ramp")])
+    return system(tmp_path, comps, [("r_s.y", "g_f.u"), ("r_f.y", "g_s.u")], [fmu("Gain"), fmu("Ramp")],
+                  experiment)
 
 
 @pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
@@ -246,18 +248,38 @@ def test_multi_rate_components_hold_their_values_between_their_steps(tmp_path, a
     held[-1] = ramp[-1]
     np.testing.assert_allclose(res["r_s.y"], held, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(res["r_f.y"], ramp, rtol=1e-12, atol=1e-15)
-    jm = np.maximum(j - 1, 0)
     if algorithm == "gauss-seidel":
-        # g_f sees r_s's newest (held) value; g_s takes its input when its window begins,
-        # from r_f stepped before it (the newest value, t_k + h), and holds it 5 base steps
+        # g_f sees r_s's newest (held) value
         g_f = 2.0 * held
-        g_s = 3.0 * ramp[np.where(j == 0, 0, (jm // 5) * 5 + 1)]
     else:
         # every input from the previous communication point
         g_f = 2.0 * np.concatenate([[0.0], held[:-1]])
-        g_s = 3.0 * ramp[(jm // 5) * 5]
+    # g_s takes its input at its own communication points (every 5 base steps, from r_f at
+    # that time) and holds it: its output changes only there
+    g_s = 3.0 * ramp[(j // 5) * 5]
     np.testing.assert_allclose(res["g_f.y"], g_f, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(res["g_s.y"], g_s, rtol=1e-12, atol=1e-15)
+
+
+def test_the_osp_base_step_annotation_gives_the_step_size(tmp_path):
+    """`osp:FixedStepAlgorithm baseStepSize` on the default experiment, as libcosim reads it:
+    the base step when the command line gives none; the components' own steps count in it."""
+    experiment = (f'<ssd:DefaultExperiment startTime="0" stopTime="0.1"><ssd:Annotations>'
+                  f'<ssc:Annotation type="com.opensimulationplatform"><osp:Algorithm xmlns:osp="{OSP_NS}">'
+                  f'<osp:FixedStepAlgorithm baseStepSize="0.002"/></osp:Algorithm></ssc:Annotation>'
+                  f'</ssd:Annotations></ssd:DefaultExperiment>\n')
+    d = rates_system(tmp_path, slow_ramp=0.01, slow_gain=0.004, experiment=experiment)
+    proc, out = run(d)
+    check_ok(proc)
+    res = Result(out)
+    np.testing.assert_allclose(res.time, 0.002 * np.arange(51), rtol=0, atol=1e-15)
+    j = np.arange(51)
+    ramp = res.time / 10.0
+    np.testing.assert_allclose(res["r_s.y"], ramp[(j // 5) * 5], rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(res["g_s.y"], 3.0 * ramp[(j // 2) * 2], rtol=1e-12, atol=1e-15)
+    # 0.01 s is not a multiple of 0.004 s
+    proc, out = run(d, "--step-size", "0.004")
+    assert_clean_error(proc, "non-integer rate", '"r_s"')
 
 
 @pytest.mark.parametrize("hint", [0.0015, 0.0005])
@@ -280,3 +302,41 @@ def test_a_loop_through_a_multi_rate_component_is_refused_by_gauss_seidel(tmp_pa
     check_ok(proc)
     np.testing.assert_allclose(Result(out)["a2.y"], 2.0, atol=1e-9)
 
+
+
+# ------------------------------------------------------------------ the lab case
+
+def test_the_lab_driver_at_100_hz_over_the_vehicle_at_1_khz(tmp_path):
+    """exp7 (Vehicle + Driver, 1 kHz) with the Driver given 10 ms by the OSP annotation, on a
+    short maneuver (10 m/s, then full braking): its pedals and steering change only at its own
+    communication points, and the vehicle drives as with a 1 kHz driver."""
+    import zipfile
+    with zipfile.ZipFile(ROOT / "systems" / "exp7_braking_oval.ssp") as z:
+        z.extractall(tmp_path / "sys")
+    ssd = tmp_path / "sys" / "SystemStructure.ssd"
+    text = ssd.read_text()
+    at = text.index('<ssd:Component name="driver"')
+    end = text.index("</ssd:Component>", at)
+    hint = (f'<ssd:Annotations><ssc:Annotation type="com.opensimulationplatform">'
+            f'<osp:StepSizeHint xmlns:osp="{OSP_NS}" value="0.01"/></ssc:Annotation></ssd:Annotations>\n')
+    args = ["--stop-time", "8", "--step-size", "0.001", "--output-interval", "0.001",
+            "--set", "driver.maneuver=v=10 until s>=30; brake=1 until v<=0.01; brake=1 for 1 s",
+            "--record", "driver.steer", "--record", "driver.throttle", "--record", "driver.brake",
+            "--record", "car.Car.v", "-q"]
+    check_ok(run_cosim(["run", tmp_path / "sys", "--output", tmp_path / "one.csv", *args]))
+    ssd.write_text(text[:end] + hint + text[end:])
+    check_ok(run_cosim(["run", tmp_path / "sys", "--output", tmp_path / "multi.csv", *args]))
+    one, multi = Result(tmp_path / "one.csv"), Result(tmp_path / "multi.csv")
+    # the maneuver ends the run (the Driver ends the simulation when it is done)
+    assert 6 < multi.time[-1] < 8 and 6 < one.time[-1] < 8
+    j = np.arange(len(multi))
+    for col in ("driver.steer", "driver.throttle", "driver.brake"):
+        v = multi[col]
+        np.testing.assert_array_equal(v, v[(j // 10) * 10], err_msg=f"{col} is not held over 10 ms")
+    for col in ("driver.throttle", "driver.brake"):
+        assert np.ptp(multi[col]) == 1.0, f"the driver should work {col}"
+    # a 100 Hz driver drives about as a 1 kHz one: its pedals act up to 10 ms late, at a
+    # deceleration of about 1 g (0.1 m/s per 10 ms)
+    k = min(len(one), len(multi))
+    assert np.max(np.abs(multi["car.Car.v"][:k] - one["car.Car.v"][:k])) < 0.3
+    assert 9.5 < np.max(one["car.Car.v"]) < 10.5

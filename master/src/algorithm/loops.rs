@@ -252,8 +252,8 @@ impl Loop {
                 let r = f - self.x[k];
                 self.r[k] = r;
                 let scale = rtol * self.x[k].abs().max(f.abs()) + atol;
-                // (a NaN fails the comparison: not converged)
-                if !(r.abs() <= scale) {
+                // (a NaN is not converged)
+                if r.abs() > scale || r.is_nan() {
                     converged = false;
                 }
                 residual = if r.is_nan() { r } else { residual.max(r.abs()) };

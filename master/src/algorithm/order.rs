@@ -248,3 +248,23 @@ pub fn step_order_with(sys: &System, loops: &[Vec<usize>]) -> Vec<usize> {
     }
     order
 }
+
+#[cfg(test)]
+mod tests {
+    use super::components;
+
+    #[test]
+    fn strongly_connected_components_of_the_link_graph() {
+        // 0 -> 1 -> 2 -> 0 a cycle, 2 -> 3 a chain out of it, 4 -> 4 a self-loop, 5 alone
+        let after = vec![vec![1], vec![2], vec![0, 3], vec![], vec![4], vec![]];
+        let mut sccs = components(&after);
+        sccs.sort();
+        assert_eq!(sccs, vec![vec![0, 1, 2], vec![3], vec![4], vec![5]]);
+        // a long chain: no recursion to overflow
+        let n = 100_000;
+        let chain: Vec<Vec<usize>> = (0..n)
+            .map(|i| if i + 1 < n { vec![i + 1] } else { vec![0] })
+            .collect();
+        assert_eq!(components(&chain).len(), 1);
+    }
+}

@@ -1,18 +1,21 @@
 //! Multi-rate components: an instance with a step size of its own (an integer multiple `d`
 //! of the base step) steps once per `d` base steps, its inputs and outputs held in between.
 //!
-//! Its window `[t_k, t_k+d]` begins at a base step `k` that is a multiple of `d`: its inputs
-//! are set then (from the newest outputs, like any instance's) and its outputs read again
-//! (a direct feedthrough shows the new inputs at once). It steps over the whole window at
-//! the window's last base step, so that between its steps it sits at `t_k`: the others
-//! and the recorded rows see its values at `t_k` until the window ends (a zero-order hold,
-//! libcosim's decimation). The last window ends at the stop time.
+//! Its window `[t_k, t_k+d]` begins at a base step `k` that is a multiple of `d`. It steps
+//! over the whole window at the window's last base step; right after, its inputs for the
+//! next window are set (from the newest outputs: Gauss-Seidel's, or the previous
+//! communication point's with Jacobi, which is then the window's beginning) and its outputs
+//! read again. So between its steps it sits at `t_k` with the inputs of `t_k`: the others and
+//! the result rows see its values change only at its own communication points (a zero-order
+//! hold, libcosim's decimation). The first window's inputs are those initialization set;
+//! the last window ends at the stop time.
 //!
 //! This general step (also used when algebraic loops are iterated) is kept off the hot path:
 //! a single-rate system without loops steps as before.
 
 use super::{Algorithm, Run};
 use crate::error::{Error, Result};
+use crate::fmi::StepResult;
 use crate::system::System;
 
 /// Each instance's step as a number of base steps `step`: 1 for those without a step size of
@@ -70,18 +73,19 @@ impl Run {
                         if self.ports[i].has_outputs {
                             self.read_outputs(i)?;
                         }
-                    } else {
-                        self.slow_begin(i, j, t)?;
-                        if (j + 1) % d == 0 || last {
-                            let ws = self.window_start[i];
-                            self.advance(i, ws, end - ws)?;
-                            if self.ports[i].has_outputs {
-                                self.read_outputs(i)?;
-                            }
-                        }
+                    } else if (j + 1).is_multiple_of(d) || last {
+                        let ws = self.window_start[i];
+                        let ended = self.advance_window(i, ws, end - ws)?;
+                        self.next_window(i, end, ended)?;
                     }
                     for q in 0..self.solve_after[p].len() {
                         let k = self.solve_after[p][q];
+                        // an instance that ended the simulation takes no more inputs
+                        if let Some((e, _)) = self.ended {
+                            if self.loops[k].instances.contains(&e) {
+                                continue;
+                            }
+                        }
                         self.loops[k].solve(
                             &mut self.instances,
                             &mut self.ports,
@@ -95,32 +99,33 @@ impl Run {
             Algorithm::Jacobi => {
                 let n = self.instances.len();
                 for i in 0..n {
-                    let d = self.factors[i];
-                    if d == 1 {
-                        if self.ports[i].has_inputs {
-                            self.write_inputs(i)?;
-                        }
-                    } else if j % d == 0 {
-                        self.window_start[i] = t;
-                        if self.ports[i].has_inputs {
-                            self.write_inputs(i)?;
-                        }
+                    if self.factors[i] == 1 && self.ports[i].has_inputs {
+                        self.write_inputs(i)?;
                     }
                 }
                 for i in 0..n {
                     let d = self.factors[i];
                     if d == 1 {
                         self.advance(i, t, h)?;
-                    } else if (j + 1) % d == 0 || last {
+                    } else if (j + 1).is_multiple_of(d) || last {
                         let ws = self.window_start[i];
-                        self.advance(i, ws, end - ws)?;
+                        if self.advance_window(i, ws, end - ws)? {
+                            // it ended the simulation: no next window
+                            self.window_start[i] = f64::NAN;
+                        }
                     }
                 }
+                let stepped = |d: usize| d == 1 || (j + 1).is_multiple_of(d) || last;
                 for i in 0..n {
-                    let d = self.factors[i];
-                    let due = d == 1 || j % d == 0 || (j + 1) % d == 0 || last;
-                    if due && self.ports[i].has_outputs {
+                    if stepped(self.factors[i]) && self.ports[i].has_outputs {
                         self.read_outputs(i)?;
+                    }
+                }
+                // then the multi-rate ones' next windows, from every output at `end`
+                for i in 0..n {
+                    if self.factors[i] > 1 && stepped(self.factors[i]) {
+                        let ended = self.window_start[i].is_nan();
+                        self.next_window(i, end, ended)?;
                     }
                 }
             }
@@ -128,18 +133,29 @@ impl Run {
         Ok(())
     }
 
-    /// A multi-rate instance at base step `j` (Gauss-Seidel): at a window's beginning its
-    /// inputs are set and its outputs read again.
-    fn slow_begin(&mut self, i: usize, j: usize, t: f64) -> Result<()> {
-        if j % self.factors[i] == 0 {
-            self.window_start[i] = t;
-            if self.ports[i].has_inputs {
-                self.write_inputs(i)?;
-                if self.ports[i].has_outputs {
-                    self.read_outputs(i)?;
-                }
-            }
+    /// A multi-rate instance `i` has stepped to `end`: its next window begins with the
+    /// newest inputs (also at the stop time, so that the last row shows it as every other
+    /// communication point of its own), and its outputs are read again.
+    /// (An instance that `ended` the simulation only has its outputs read.)
+    fn next_window(&mut self, i: usize, end: f64, ended: bool) -> Result<()> {
+        self.window_start[i] = end;
+        if !ended && self.ports[i].has_inputs {
+            self.write_inputs(i)?;
+        }
+        if self.ports[i].has_outputs {
+            self.read_outputs(i)?;
         }
         Ok(())
+    }
+
+    /// Step instance `i` over its window; true when it ended the simulation.
+    fn advance_window(&mut self, i: usize, t: f64, h: f64) -> Result<bool> {
+        match self.instances[i].do_step(t, h).map_err(|e| *e)? {
+            StepResult::Terminated(at) => {
+                self.ended.get_or_insert((i, at));
+                Ok(true)
+            }
+            StepResult::Completed => Ok(false),
+        }
     }
 }
