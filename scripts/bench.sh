@@ -2,7 +2,8 @@
 # Benchmarks (not tests: the machines are noisy; read the ratios, measured side by side):
 #  1. cosim's per-FMU-step overhead against a hand-written loop over the same FMUs;
 #  2. cosim run against fmpy on the lab quarter-car system, 10 s at 1e-4 s;
-#  3. the braking TestRun (Vehicle + Driver, 1 kHz): real-time factors.
+#  3. the braking TestRun (Vehicle + Driver, 1 kHz): real-time factors;
+#  4. the same with undeclared dependencies (an iterated loop) and with a 100 Hz Driver.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
@@ -12,3 +13,5 @@ PY="$(bash scripts/python-env.sh)"
 "$PY" scripts/bench.py
 echo
 "$PY" scripts/bench_testrun.py
+echo
+"$PY" scripts/bench_loops.py

@@ -163,15 +163,17 @@ def test_a_divergent_loop_fails_with_the_loop_time_and_residual(tmp_path):
 def test_jacobi_runs_a_loop_that_initialization_cannot_solve(tmp_path):
     """Jacobi runs any system, as libcosim does: gains of 2 (y = 2 u + 1 crosswise) do not
     converge at initialization: a warning, and the run goes on with every input from the
-    previous communication point (each step doubles the values: y_k+1 = 2 y_k + 1)."""
+    previous communication point (y1_k+1 = 2 y2_k + 1 and the other way round)."""
     d = add_loop(tmp_path, 2.0)
     proc, out = run(d, "--stop-time", "0.005", "--step-size", "0.001", "--algorithm", "jacobi",
                     "--loop-max-iterations", "3")
     check_ok(proc)
     warnings = [line for line in stderr_lines(proc) if line.startswith("warning:")]
     assert len(warnings) == 1 and "did not converge at t = 0.0 (initialization)" in warnings[0], describe(proc)
-    y = Result(out)["a1.y"]
-    np.testing.assert_allclose(y[1:], 2 * y[:-1] + 1, rtol=1e-12)
+    res = Result(out)
+    y1, y2 = res["a1.y"], res["a2.y"]
+    np.testing.assert_allclose(y1[1:], 2 * y2[:-1] + 1, rtol=1e-12)
+    np.testing.assert_allclose(y2[1:], 2 * y1[:-1] + 1, rtol=1e-12)
 
 
 def test_bad_loop_limits_are_one_error_line(tmp_path):

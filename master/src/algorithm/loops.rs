@@ -7,7 +7,9 @@
 //! positive, so that a loop whose fixed point repels the iteration (a loop gain above 1) is
 //! reported rather than extrapolated to. The first evaluation is plain substitution: when
 //! the outputs do not actually move with their inputs (an FMU that declares no
-//! `dependencies` and so looks like a loop), the iteration ends after one re-read.
+//! `dependencies` and so looks like a loop), the iteration ends after one re-read per
+//! instance. Each evaluation is a Gauss-Seidel sweep: an instance's re-read outputs reach
+//! the next instance's inputs in the same sweep.
 
 use super::ports::InstancePorts;
 use crate::error::{Error, Result};
@@ -60,6 +62,9 @@ impl LoopLimits {
 /// A Real connection of a loop.
 struct RealLink {
     from: usize,
+    /// The destination and the input's index in its port table.
+    to: usize,
+    input: usize,
     /// Index of the source in its instance's cached outputs.
     index: usize,
     factor: f64,
@@ -109,8 +114,14 @@ pub(super) struct Loop {
     pub instances: Vec<usize>,
 
     real: Vec<RealLink>,
-    /// Per destination instance: the value references set and their positions in `x`.
+    /// Per destination instance: the value references set and their positions in `x`;
+    /// those whose outputs moved when re-read last time first (a sweep then hands their new
+    /// outputs on to the rest, whose outputs may not move at all).
     dests: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    /// Whether a destination's re-read moved its outputs (by position in `dests`).
+    moved: Vec<bool>,
+    /// The Real connections out of each destination (by position in `dests`).
+    outs: Vec<Vec<usize>>,
     /// Instances whose outputs are re-read after the inputs are set.
     sources: Vec<usize>,
     /// Non-Real connections (by substitution: converged when they no longer change).
@@ -161,13 +172,17 @@ impl Loop {
                 .real_output_index(vr_from)
                 .expect("a connection's source is a cached output");
             let k = real.len();
+            let vr_to = sys.variable(l.to).value_reference;
             real.push(RealLink {
                 from: l.from.inst,
+                to: l.to.inst,
+                input: ports[l.to.inst]
+                    .real_input_index(vr_to)
+                    .expect("a connection's destination is a port input"),
                 index,
                 factor: l.factor,
                 offset: l.offset,
             });
-            let vr_to = sys.variable(l.to).value_reference;
             match dests.iter_mut().find(|d| d.0 == l.to.inst) {
                 Some(d) => {
                     d.1.push(vr_to);
@@ -186,7 +201,13 @@ impl Loop {
         }
         instances.sort_unstable();
         let n = real.len();
+        let outs = dests
+            .iter()
+            .map(|d| (0..n).filter(|&k| real[k].from == d.0).collect())
+            .collect();
         Loop {
+            moved: vec![false; dests.len()],
+            outs,
             name: loop_name(sys, links),
             instances,
             real,
@@ -215,6 +236,12 @@ impl Loop {
 
     /// Iterate until the loop's inputs agree with its outputs; the outputs cached in
     /// `ports` are then the loop's solution. An error names the loop, `t` and the residual.
+    ///
+    /// Each iteration is a Gauss-Seidel sweep over the instances taking loop inputs: their
+    /// inputs from the outputs as they are now (relaxed), set, and their outputs re-read, the
+    /// next instance seeing them at once. The first sweep substitutes every input; later
+    /// ones touch only the instances whose inputs are out of tolerance, and the loop is
+    /// solved when a sweep finds none.
     pub(super) fn solve(
         &mut self,
         instances: &mut [Box<dyn Instance>],
@@ -224,50 +251,92 @@ impl Loop {
         limits: &LoopLimits,
     ) -> Result<()> {
         let (rtol, atol) = (limits.tolerance, limits.tolerance * 1e-2);
-        for k in 0..self.x.len() {
-            self.x[k] = self.substitute(ports, k);
-        }
         let mut omega = 1.0;
         let mut residual = f64::NAN;
         for it in 1..=limits.max_iterations {
-            // set the inputs
-            for (inst, vrs, at) in &self.dests {
-                self.buf.clear();
-                self.buf.extend(at.iter().map(|&k| self.x[k]));
-                instances[*inst].set_real(vrs, &self.buf)?;
-            }
-            for (k, l) in self.discrete.iter().enumerate() {
-                let v = read_value(instances[l.from.0].as_mut(), l.from.1, l.ty)?;
-                v.apply(instances[l.to.0].as_mut(), l.to.1)?;
-                self.last_discrete[k] = Some(v);
-            }
-            // re-read the outputs
-            for &s in &self.sources {
-                ports[s].read_outputs(instances[s].as_mut())?;
-            }
+            let first = it == 1;
             let mut converged = true;
             residual = 0.0;
-            for k in 0..self.x.len() {
-                let f = self.substitute(ports, k);
-                let r = f - self.x[k];
-                self.r[k] = r;
-                let scale = rtol * self.x[k].abs().max(f.abs()) + atol;
-                // (a NaN is not converged)
-                if r.abs() > scale || r.is_nan() {
-                    converged = false;
+            for d in 0..self.dests.len() {
+                let (inst, ref vrs, ref at) = self.dests[d];
+                let mut within = true;
+                for &k in at {
+                    let f = self.substitute(ports, k);
+                    let r = f - self.x[k];
+                    self.r[k] = if first { 0.0 } else { r };
+                    let scale = rtol * self.x[k].abs().max(f.abs()) + atol;
+                    // the first sweep sets what changed since the inputs were last set (at
+                    // initialization, everything)
+                    let l = &self.real[k];
+                    let unchanged =
+                        !initializing && f.to_bits() == ports[l.to].real_input(l.input).to_bits();
+                    if first {
+                        self.x[k] = f;
+                        if !unchanged {
+                            within = false;
+                        }
+                    } else if r.abs() > scale || r.is_nan() {
+                        within = false;
+                    }
+                    residual = if r.is_nan() || residual.is_nan() {
+                        f64::NAN
+                    } else {
+                        residual.max(r.abs())
+                    };
                 }
-                residual = if r.is_nan() { r } else { residual.max(r.abs()) };
+                if within {
+                    continue;
+                }
+                converged = false;
+                self.buf.clear();
+                for &k in at {
+                    // the first sweep substitutes; later ones relax
+                    let v = if first {
+                        self.substitute(ports, k)
+                    } else {
+                        self.x[k] + omega * self.r[k]
+                    };
+                    self.x[k] = v;
+                    self.buf.push(v);
+                    let l = &self.real[k];
+                    ports[l.to].note_real_input(l.input, v);
+                }
+                instances[inst].set_real(vrs, &self.buf)?;
+                if self.sources.contains(&inst) {
+                    self.buf.clear();
+                    for &k in &self.outs[d] {
+                        self.buf.push(self.substitute(ports, k));
+                    }
+                    ports[inst].read_outputs(instances[inst].as_mut())?;
+                    let outs = &self.outs[d];
+                    self.moved[d] = (0..outs.len()).any(|q| {
+                        self.substitute(ports, outs[q]).to_bits() != self.buf[q].to_bits()
+                    });
+                }
             }
             for (k, l) in self.discrete.iter().enumerate() {
                 let v = read_value(instances[l.from.0].as_mut(), l.from.1, l.ty)?;
                 if self.last_discrete[k].as_ref() != Some(&v) {
                     converged = false;
+                    v.apply(instances[l.to.0].as_mut(), l.to.1)?;
+                    if self.sources.contains(&l.to.0) {
+                        ports[l.to.0].read_outputs(instances[l.to.0].as_mut())?;
+                    }
+                    self.last_discrete[k] = Some(v);
                 }
             }
             if converged {
+                if !self.moved.windows(2).all(|w| w[0] >= w[1]) {
+                    // the moving ones first, next time
+                    let mut order: Vec<usize> = (0..self.dests.len()).collect();
+                    order.sort_by_key(|&d| !self.moved[d]);
+                    self.dests = order.iter().map(|&d| self.dests[d].clone()).collect();
+                    self.outs = order.iter().map(|&d| self.outs[d].clone()).collect();
+                    self.moved = order.iter().map(|&d| self.moved[d]).collect();
+                }
                 return Ok(());
             }
-            if it > 1 {
+            if it > 2 {
                 // Aitken: omega <- -omega (r_prev . (r - r_prev)) / |r - r_prev|^2
                 let (mut num, mut den) = (0.0, 0.0);
                 for k in 0..self.r.len() {
@@ -282,10 +351,7 @@ impl Loop {
                     }
                 }
             }
-            for k in 0..self.x.len() {
-                self.r_prev[k] = self.r[k];
-                self.x[k] += omega * self.r[k];
-            }
+            self.r_prev.copy_from_slice(&self.r);
         }
         let mut b = ryu::Buffer::new();
         let at = crate::values::format_real(t, &mut b).to_string();

@@ -221,28 +221,46 @@ pub fn step_order_with(sys: &System, loops: &[Vec<usize>]) -> Vec<usize> {
             })
         });
     }
+    let members = {
+        let mut m: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (i, &g) in group.iter().enumerate() {
+            m[g].push(i);
+        }
+        m
+    };
+    // per group: the links into it from instances outside it not stepped yet (all, and those
+    // into an input with direct feedthrough); per instance: its links out of its group
+    let mut pending_all = vec![0usize; n];
+    let mut pending_strong = vec![0usize; n];
+    let mut leaving: Vec<Vec<(usize, bool)>> = vec![Vec::new(); n];
+    for l in &sys.links {
+        let (from, to) = (group[l.from.inst], group[l.to.inst]);
+        if from == to {
+            continue;
+        }
+        let strong = strong_input[&l.to];
+        pending_all[to] += 1;
+        if strong {
+            pending_strong[to] += 1;
+        }
+        leaving[l.from.inst].push((to, strong));
+    }
     let mut done = vec![false; n];
     let mut order = Vec::with_capacity(n);
     while order.len() < n {
-        // a group waits for a link from an instance outside it not stepped yet
-        let pending = |g: usize, only_strong: bool| {
-            sys.links.iter().any(|l| {
-                group[l.to.inst] == g
-                    && group[l.from.inst] != g
-                    && !done[l.from.inst]
-                    && (!only_strong || strong_input[&l.to])
-            })
-        };
         let next = (0..n)
-            .find(|&i| !done[i] && !pending(group[i], false))
-            .or_else(|| (0..n).find(|&i| !done[i] && !pending(group[i], true)))
+            .find(|&i| !done[i] && pending_all[group[i]] == 0)
+            .or_else(|| (0..n).find(|&i| !done[i] && pending_strong[group[i]] == 0))
             .or_else(|| (0..n).find(|&i| !done[i]))
             .expect("an instance left");
-        let g = group[next];
-        for (i, gi) in group.iter().enumerate() {
-            if *gi == g {
-                done[i] = true;
-                order.push(i);
+        for &i in &members[group[next]] {
+            done[i] = true;
+            order.push(i);
+            for &(g, strong) in &leaving[i] {
+                pending_all[g] -= 1;
+                if strong {
+                    pending_strong[g] -= 1;
+                }
             }
         }
     }

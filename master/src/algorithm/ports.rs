@@ -139,6 +139,23 @@ impl InstancePorts {
         self.real.out[index]
     }
 
+    /// The index of Real input `vr` among the inputs set from connections.
+    pub fn real_input_index(&self, vr: u32) -> Option<usize> {
+        self.real.in_vr.iter().position(|&v| v == vr)
+    }
+
+    /// The value Real input `index` was last set to through the port table.
+    #[inline]
+    pub fn real_input(&self, index: usize) -> f64 {
+        self.real.input[index]
+    }
+
+    /// Note that Real input `index` was set to `v` (by the loop solver).
+    #[inline]
+    pub fn note_real_input(&mut self, index: usize, v: f64) {
+        self.real.input[index] = v;
+    }
+
     /// Read instance `inst`'s cached outputs.
     #[inline]
     pub fn read_outputs(&mut self, inst: &mut dyn Instance) -> Result<()> {
