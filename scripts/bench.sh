@@ -4,7 +4,8 @@
 #  2. cosim run against fmpy on the lab quarter-car system, 10 s at 1e-4 s;
 #  3. the braking TestRun (Vehicle + Driver, 1 kHz): real-time factors;
 #  4. loading a system of 1000-4000 components, one element per line against all on one line;
-#  5. the Python package vdcosim against fmpy: one run, a 1,000-case loop, memory.
+#  5. the Python package vdcosim against fmpy: one run, a 1,000-case loop, memory;
+#  6. the braking TestRun with undeclared dependencies (an iterated loop) and with a 100 Hz Driver.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
@@ -18,3 +19,5 @@ echo
 "$PY" scripts/bench_load.py
 echo
 "$PY" scripts/bench_python.py
+echo
+"$PY" scripts/bench_loops.py

@@ -145,6 +145,7 @@ fn options(
         algorithm,
         tolerance,
         max_steps,
+        ..RunOptions::default()
     })
 }
 
@@ -333,7 +334,7 @@ impl Loaded {
         let record = record.unwrap_or_else(|| self.sys.results.record.clone());
         // what `cosim` checks before it writes a file
         let columns = algorithm::grid(&opts)
-            .and_then(|_| algorithm::initialization_order(&self.sys))
+            .and_then(|_| algorithm::check(&self.sys, &opts))
             .and_then(|_| cosim::observer::columns(&self.sys, &record, !self.single))
             .map_err(|e| fail(&e))?;
         let mut table = match input {
