@@ -250,6 +250,26 @@ def test_fmu_error_names_instance_call_time_and_keeps_the_rows(tmp_path):
     assert e.rows["time"][-1] < 0.25 + 1e-12
 
 
+def test_a_loop_that_does_not_converge_raises_the_cli_message_with_the_rows(tmp_path):
+    """Gains of 2 crosswise (tests/test_cosim_loops_rates.py): the CLI's one line, the time,
+    and the rows before it on the exception."""
+    from test_cosim_loops_rates import add_loop, run as run_cli
+    d = add_loop(tmp_path, 2.0, ramp_into_a1=True, a2_u2=0.0)
+    proc, out = run_cli(d, "--stop-time", "0.05", "--step-size", "0.01")
+    errors = [line for line in proc.stderr.splitlines() if line.startswith("error:")]
+    assert proc.returncode == 1 and len(errors) == 1, proc.stderr
+    with pytest.raises(vdcosim.SimulationError) as info:
+        vdcosim.run(d, stop_time=0.05, step_size=0.01)
+    e = info.value
+    assert "did not converge" in str(e) and "t = 0.01" in str(e)
+    assert errors[0].removeprefix("error: ") == f"{e}; results up to the failure are in {out}"
+    # the one row before the failure (t = 0, the loop solved at 0), as the CLI kept it
+    csv = Result(out)
+    assert list(e.rows.dtype.names) == csv.header and len(e.rows) == len(csv) == 1
+    for name in csv.header:
+        assert e.rows[name][0] == csv[name][0] == 0.0, name
+
+
 def test_unknown_algorithm():
     with pytest.raises(vdcosim.SimulationError, match='unknown algorithm "newton"'):
         vdcosim.run(lab_system("exp2_vibration"), algorithm="newton")
@@ -423,15 +443,15 @@ def rss_mb() -> float:
 
 
 def test_load_free_cycles_do_not_grow_memory():
-    """Load/run/free cycles (scripts/bench.sh makes 10,000): memory settles after warm-up."""
+    """10,000 load/run/free cycles (about 50 s): memory settles after warm-up."""
     fmu = str(fmu_path(MSD))
     for _ in range(50):
         vdcosim.System(fmu).run(stop_time=0.01)
     before = rss_mb()
-    for _ in range(400):
+    for _ in range(10_000):
         vdcosim.System(fmu).run(stop_time=0.01)
     grown = rss_mb() - before
-    assert grown < 4.0, f"400 load/free cycles grew the process by {grown:.1f} MB"
+    assert grown < 4.0, f"10,000 load/free cycles grew the process by {grown:.1f} MB"
 
 
 # ------------------------------------------------------------------ lab, plot
