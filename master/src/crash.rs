@@ -33,7 +33,8 @@ pub const SET_BOOLEAN: u8 = 13;
 pub const GET_STRING: u8 = 14;
 pub const SET_STRING: u8 = 15;
 pub const GET_STATUS: u8 = 16;
-const CALLS: [&str; 17] = [
+pub const RESET: u8 = 17;
+const CALLS: [&str; 18] = [
     "",
     "fmi2DoStep",
     "fmi2GetReal",
@@ -51,6 +52,7 @@ const CALLS: [&str; 17] = [
     "fmi2GetString",
     "fmi2SetString",
     "fmi2GetRealStatus/fmi2GetBooleanStatus",
+    "fmi2Reset",
 ];
 
 /// The number of tracked calls (the size of an instance's [`Sites`]).

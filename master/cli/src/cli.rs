@@ -1,4 +1,4 @@
-//! The command line: `cosim run`, `cosim simulate`, `cosim info`, `cosim plot`.
+//! The command line: `cosim run`, `cosim simulate`, `cosim sweep`, `cosim info`, `cosim plot`.
 
 use crate::info;
 use crate::progress::ProgressBar;
@@ -235,6 +235,9 @@ pub enum Command {
         #[arg(long, value_name = "FMU|SYSTEM")]
         units_from: Option<PathBuf>,
     },
+    /// Run a parameter study: a system over grids, lists and Monte Carlo samples (a TOML
+    /// spec), on every core or as shards of a cluster job; one summary row per case
+    Sweep(crate::sweep::SweepArgs),
     /// Describe an FMU or a system: variables, capabilities, instances, connections
     Info {
         /// An .fmu, or a system (.ssp, .ssd, directory)
@@ -533,6 +536,7 @@ pub fn run(cli: Cli) -> Result<String> {
             };
             crate::plot::plot(&csv, &png, &spec)
         }
+        Command::Sweep(args) => crate::sweep::sweep(args),
         Command::Info { path, limits } => {
             limits.apply();
             let is_fmu = path

@@ -6,6 +6,7 @@ mod guard;
 mod info;
 mod plot;
 mod progress;
+mod sweep;
 
 use clap::Parser;
 use std::io::Write;

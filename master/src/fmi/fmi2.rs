@@ -89,6 +89,8 @@ fmi2_api! {
 struct Optional {
     get_boolean_status: Option<ffi::fmi2GetBooleanStatusTYPE>,
     get_real_status: Option<ffi::fmi2GetRealStatusTYPE>,
+    /// fmi2Reset (required by the standard, but some exporters leave it out)
+    reset: Option<ffi::fmi2ResetTYPE>,
 }
 
 /// A loaded binary. Field order matters: the library is unloaded before the unpacked
@@ -268,6 +270,7 @@ impl Fmu {
             Optional {
                 get_boolean_status: lib.get(b"fmi2GetBooleanStatus\0").ok().map(|s| *s),
                 get_real_status: lib.get(b"fmi2GetRealStatus\0").ok().map(|s| *s),
+                reset: lib.get(b"fmi2Reset\0").ok().map(|s| *s),
             }
         };
         // SAFETY: an FMI 2.0 function without arguments.
@@ -611,6 +614,20 @@ impl Instance for Fmi2Instance {
         let s = unsafe { (self.api.f.terminate)(self.c) };
         crate::crash::leave();
         self.check("fmi2Terminate", s).map(drop)
+    }
+
+    fn reset(&mut self) -> Result<()> {
+        let Some(f) = self.api.opt.reset else {
+            return Err(Error::invalid(format!(
+                "{}: the FMU has no fmi2Reset",
+                self.name
+            )));
+        };
+        crate::crash::at(&self.sites[crate::crash::RESET as usize]);
+        // SAFETY: valid instance.
+        let s = unsafe { f(self.c) };
+        crate::crash::leave();
+        self.check("fmi2Reset", s).map(drop)
     }
 
     #[inline]

@@ -34,6 +34,11 @@ pub trait Instance: Send {
     fn enter_initialization_mode(&mut self) -> Result<()>;
     fn exit_initialization_mode(&mut self) -> Result<()>;
     fn terminate(&mut self) -> Result<()>;
+    /// Back to the state right after instantiation (FMI 2.0 fmi2Reset), so that a parameter
+    /// study reuses the instance. The default says it cannot: the caller instantiates anew.
+    fn reset(&mut self) -> Result<()> {
+        Err(Error::invalid(format!("{}: cannot be reset", self.name())))
+    }
 
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()>;
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()>;
