@@ -26,7 +26,7 @@ pub struct SweepArgs {
     /// Print each case's parameters and its equivalent `cosim run` line; run nothing
     #[arg(long)]
     pub list: bool,
-    /// Worker threads [default: every core]
+    /// Worker threads [default: every core]; with --emit, the CPUs of each shard [default: 1]
     #[arg(long, short, value_name = "N")]
     pub jobs: Option<usize>,
     /// Skip the cases already in the output directory's summary.csv
