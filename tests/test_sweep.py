@@ -354,3 +354,24 @@ def test_k8s_manifest_is_a_valid_job(tmp_path):
         capture_output=True, text=True, timeout=60,
     )
     assert r.returncode != 0
+
+
+def test_plot_a_summary(tmp_path):
+    spec = write_spec(tmp_path, SMALL)
+    out = tmp_path / "out"
+    sweep(system(), "--spec", spec, "--output-dir", out)
+    plot = lambda *a: subprocess.run([str(cosim_path()), "plot", str(out / "summary.csv"), *map(str, a)],
+                                     capture_output=True, text=True, timeout=60)
+    for args, says in [
+        (["--x", "under.c", "--y", "xmax", "--group", "under.m", "-o", tmp_path / "f.png"], "xmax against under.c, 30 cases"),
+        (["--x", "xmax", "--y", "omax", "--pareto", "-o", tmp_path / "p.svg"], "omax against xmax"),
+        (["--hist", "xmax", "--bins", "8", "-o", tmp_path / "h.png"], "a histogram of xmax"),
+    ]:
+        r = plot(*args)
+        assert r.returncode == 0 and says in r.stdout, r.stderr
+    assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (tmp_path / "h.png").stat().st_size > 5000
+    # the Pareto front of the scatter is drawn as a path in the SVG
+    assert "Pareto front" in (tmp_path / "p.svg").read_text()
+    r = plot("--x", "under.c", "--y", "nope", "-o", tmp_path / "x.png")
+    assert r.returncode == 1 and r.stderr.startswith("error: --y nope: no such column")

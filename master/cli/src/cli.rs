@@ -234,6 +234,18 @@ pub enum Command {
         /// Take the axis units from this FMU or system (the one that produced the CSV)
         #[arg(long, value_name = "FMU|SYSTEM")]
         units_from: Option<PathBuf>,
+        /// A study summary (`cosim sweep`): one series per value of this column
+        #[arg(long, value_name = "COLUMN")]
+        group: Option<String>,
+        /// A study summary: draw the Pareto front of --x and --y (both smaller is better)
+        #[arg(long)]
+        pareto: bool,
+        /// A study summary: a histogram of this column
+        #[arg(long, value_name = "COLUMN", conflicts_with_all = ["x", "y", "pareto", "group"])]
+        hist: Option<String>,
+        /// The histogram's number of bins
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=10000))]
+        bins: u32,
     },
     /// Run a parameter study: a system over grids, lists and Monte Carlo samples (a TOML
     /// spec), on every core or as shards of a cluster job; one summary row per case
@@ -521,12 +533,36 @@ pub fn run(cli: Cli) -> Result<String> {
             panel,
             title,
             units_from,
+            group,
+            pareto,
+            hist,
+            bins,
         } => {
             let units = match &units_from {
                 Some(p) => units_of(p)?,
                 None => Default::default(),
             };
             let png = output.unwrap_or_else(|| csv.with_extension("png"));
+            if crate::plot_summary::is_summary(&csv) {
+                let spec = crate::plot_summary::SummaryPlot {
+                    x,
+                    y,
+                    group,
+                    pareto,
+                    hist,
+                    bins: bins as usize,
+                    title,
+                    units,
+                };
+                return crate::plot_summary::plot(&csv, &png, &spec);
+            }
+            if group.is_some() || pareto || hist.is_some() {
+                return Err(Error::invalid(format!(
+                    "{}: --group, --pareto and --hist are for a study summary (cosim sweep's \
+                     summary.csv)",
+                    csv.display()
+                )));
+            }
             let spec = crate::plot::PlotSpec {
                 x,
                 y,

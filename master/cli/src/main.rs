@@ -5,6 +5,7 @@ mod cli;
 mod guard;
 mod info;
 mod plot;
+mod plot_summary;
 mod progress;
 mod sweep;
 

@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use std::collections::HashMap;
 use std::path::Path;
 
-const COLORS: [RGBColor; 8] = [
+pub(crate) const COLORS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -77,7 +77,10 @@ fn read(path: &Path) -> Result<Table> {
 
 /// The axis range of `what` (the finite values, padded); refused when it overflows (the
 /// span of +-1e308 is not a float, and the axis could not be divided).
-fn range(values: impl Iterator<Item = f64>, what: &str) -> std::result::Result<(f64, f64), String> {
+pub(crate) fn range(
+    values: impl Iterator<Item = f64>,
+    what: &str,
+) -> std::result::Result<(f64, f64), String> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -101,7 +104,7 @@ fn range(values: impl Iterator<Item = f64>, what: &str) -> std::result::Result<(
 }
 
 /// `name [unit]` when the unit is known.
-fn label(name: &str, units: &HashMap<String, String>) -> String {
+pub(crate) fn label(name: &str, units: &HashMap<String, String>) -> String {
     match units.get(name) {
         Some(u) if !u.is_empty() && u != "1" => format!("{name} [{u}]"),
         _ => name.to_string(),
