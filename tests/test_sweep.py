@@ -375,3 +375,28 @@ def test_plot_a_summary(tmp_path):
     assert "Pareto front" in (tmp_path / "p.svg").read_text()
     r = plot("--x", "under.c", "--y", "nope", "-o", tmp_path / "x.png")
     assert r.returncode == 1 and r.stderr.startswith("error: --y nope: no such column")
+
+
+STUDIES = ROOT / "systems" / "studies"
+
+
+@pytest.mark.parametrize(
+    "study, cases",
+    [("exp2_damping", 40), ("exp4_mass_surface", 36), ("exp5_iso_seeds", 200), ("exp10_lqr", 81), ("exp9_rollover", 11)],
+)
+def test_lab_studies_resolve(study, cases):
+    # every value of every case is checked against the system when the study is opened
+    p = sweep("--spec", STUDIES / f"{study}.toml", "--list")
+    assert len(listed(p.stdout)) == cases
+
+
+def test_exp2_settling_is_shortest_near_critical_damping(tmp_path):
+    """The 2 % settling time of a second-order system is shortest at a damping ratio of about
+    0.7-0.8 (a textbook property of the step response), and the peak falls as c rises."""
+    out = tmp_path / "exp2"
+    sweep("--spec", STUDIES / "exp2_damping.toml", "--output-dir", out)
+    s = pd.read_csv(out / "summary.csv")
+    c_crit = 2 * np.sqrt(26519 * 450)
+    best = s.loc[s["settling_time"].idxmin(), "under.c"]
+    assert 0.6 < best / c_crit < 1.0, best / c_crit
+    assert (np.diff(s["peak_x"]) < 0).all()

@@ -66,8 +66,8 @@ pub struct Study {
     /// then the metric columns not among them.
     columns: Vec<Column>,
     csv_columns: usize,
-    /// per metric, its column
-    metric_columns: Vec<usize>,
+    /// per metric, its column (and the other column it reads)
+    metric_columns: Vec<(usize, Option<usize>)>,
     /// The `--record` patterns of the equivalent `cosim run` (empty: the system's default).
     record: Vec<String>,
     pools: Vec<Arc<pool::Pooled>>,
@@ -88,6 +88,25 @@ pub struct CaseResult {
     pub metrics: Vec<f64>,
     /// seconds, set-up to last row
     pub wall: f64,
+}
+
+/// The index in `columns` of the column `of` (added when not there yet), for metric `metric`.
+fn column_index(sys: &System, columns: &mut Vec<Column>, metric: &str, of: &str) -> Result<usize> {
+    if let Some(k) = columns.iter().position(|c| c.name == of) {
+        return Ok(k);
+    }
+    let c = column_named(sys, of).ok_or_else(|| {
+        Error::invalid(format!(
+            "metrics.{metric}: there is no variable {of} in the system"
+        ))
+    })?;
+    if c.ty == crate::fmi::model_description::VarType::String {
+        return Err(Error::invalid(format!(
+            "metrics.{metric}: {of} is a String variable"
+        )));
+    }
+    columns.push(c);
+    Ok(columns.len() - 1)
 }
 
 /// The recorded column `name` (`instance.variable`), whatever its causality.
@@ -157,26 +176,12 @@ impl Study {
                 )));
             }
             names.push(&m.name);
-            let k = match columns.iter().position(|c| c.name == m.of) {
-                Some(k) => k,
-                None => {
-                    let c = column_named(&sys, &m.of).ok_or_else(|| {
-                        Error::invalid(format!(
-                            "metrics.{}: there is no variable {} in the system",
-                            m.name, m.of
-                        ))
-                    })?;
-                    if c.ty == crate::fmi::model_description::VarType::String {
-                        return Err(Error::invalid(format!(
-                            "metrics.{}: {} is a String variable",
-                            m.name, m.of
-                        )));
-                    }
-                    columns.push(c);
-                    columns.len() - 1
-                }
+            let k = column_index(&sys, &mut columns, &m.name, &m.of)?;
+            let w = match m.other_column() {
+                Some(w) => Some(column_index(&sys, &mut columns, &m.name, w)?),
+                None => None,
             };
-            metric_columns.push(k);
+            metric_columns.push((k, w));
         }
         let study = Study {
             spec,
@@ -306,7 +311,7 @@ impl Study {
 
     fn try_case(&self, i: usize, csv: Option<&Path>) -> Result<Vec<f64>> {
         let sys = self.system_for(i)?;
-        let mut keep = Keep::new(&self.metric_columns);
+        let mut keep = Keep::new(self.columns.len(), &self.metric_columns);
         let mut writer = match csv {
             Some(p) => Some(CsvWriter::create(p, &self.columns[..self.csv_columns])?),
             None => None,
@@ -324,8 +329,11 @@ impl Study {
             .spec
             .metrics
             .iter()
-            .zip(&keep.values)
-            .map(|(m, y)| m.compute(&keep.time, y))
+            .zip(&self.metric_columns)
+            .map(|(m, &(k, w))| {
+                let w = w.map(|w| keep.values[w].as_slice());
+                m.compute(&keep.time, &keep.values[k], w)
+            })
             .collect())
     }
 
@@ -350,28 +358,34 @@ pub fn shell_quote(s: &str) -> String {
     }
 }
 
-/// Keeps the time and the metric columns of a case's rows.
-struct Keep<'a> {
-    cols: &'a [usize],
+/// Keeps the time and the columns the metrics read (the others stay empty).
+struct Keep {
+    cols: Vec<usize>,
     time: Vec<f64>,
     values: Vec<Vec<f64>>,
 }
 
-impl<'a> Keep<'a> {
-    fn new(cols: &'a [usize]) -> Keep<'a> {
+impl Keep {
+    fn new(columns: usize, metrics: &[(usize, Option<usize>)]) -> Keep {
+        let mut cols: Vec<usize> = metrics
+            .iter()
+            .flat_map(|&(k, w)| std::iter::once(k).chain(w))
+            .collect();
+        cols.sort_unstable();
+        cols.dedup();
         Keep {
             cols,
             time: Vec::new(),
-            values: vec![Vec::new(); cols.len()],
+            values: vec![Vec::new(); columns],
         }
     }
 }
 
-impl Observer for Keep<'_> {
+impl Observer for Keep {
     fn observe(&mut self, row: &Row<'_>) -> Result<()> {
         self.time.push(row.time);
-        for (v, &c) in self.values.iter_mut().zip(self.cols) {
-            v.push(row.numbers[c]);
+        for &c in &self.cols {
+            self.values[c].push(row.numbers[c]);
         }
         Ok(())
     }

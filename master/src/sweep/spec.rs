@@ -429,6 +429,19 @@ fn table<'a>(v: &'a Value, key: &str) -> Result<&'a Table> {
         .ok_or_else(|| Error::invalid(format!("{key}: must be a table")))
 }
 
+fn direction(t: &Table, key: &str) -> Result<Direction> {
+    Ok(match t.get("direction").and_then(|d| d.as_str()) {
+        None | Some("either") => Direction::Either,
+        Some("rising") => Direction::Rising,
+        Some("falling") => Direction::Falling,
+        Some(d) => {
+            return Err(Error::invalid(format!(
+                "{key}.direction: \"{d}\" is not rising, falling or either"
+            )))
+        }
+    })
+}
+
 fn metric(name: &str, v: &Value) -> Result<Metric> {
     let key = format!("metrics.{name}");
     let t = table(v, &key)?;
@@ -443,6 +456,7 @@ fn metric(name: &str, v: &Value) -> Result<Metric> {
             "band",
             "tol",
             "target",
+            "when",
         ]
         .contains(&k.as_str())
         {
@@ -469,16 +483,21 @@ fn metric(name: &str, v: &Value) -> Result<Metric> {
         "crossing" => Stat::Crossing {
             level: opt("level")?
                 .ok_or_else(|| Error::invalid(format!("{key}: crossing needs a level")))?,
-            direction: match t.get("direction").and_then(|d| d.as_str()) {
-                None | Some("either") => Direction::Either,
-                Some("rising") => Direction::Rising,
-                Some("falling") => Direction::Falling,
-                Some(d) => {
-                    return Err(Error::invalid(format!(
-                        "{key}.direction: \"{d}\" is not rising, falling or either"
-                    )))
-                }
-            },
+            direction: direction(t, &key)?,
+        },
+        "at_crossing" => Stat::AtCrossing {
+            when: t
+                .get("when")
+                .and_then(|w| w.as_str())
+                .ok_or_else(|| {
+                    Error::invalid(format!(
+                        "{key}: at_crossing needs when = \"instance.variable\" (the column that crosses)"
+                    ))
+                })?
+                .to_string(),
+            level: opt("level")?
+                .ok_or_else(|| Error::invalid(format!("{key}: at_crossing needs a level")))?,
+            direction: direction(t, &key)?,
         },
         "settling" => {
             let band = opt("band")?.unwrap_or(0.02);
@@ -494,7 +513,7 @@ fn metric(name: &str, v: &Value) -> Result<Metric> {
         s => {
             return Err(Error::invalid(format!(
                 "{key}.stat: \"{s}\" is not one of min, max, peak, mean, rms, final, crossing, \
-                 settling, integral"
+                 at_crossing, settling, integral"
             )))
         }
     };
