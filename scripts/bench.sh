@@ -2,7 +2,9 @@
 # Benchmarks (not tests: the machines are noisy; read the ratios, measured side by side):
 #  1. cosim's per-FMU-step overhead against a hand-written loop over the same FMUs;
 #  2. cosim run against fmpy on the lab quarter-car system, 10 s at 1e-4 s;
-#  3. the braking TestRun (Vehicle + Driver, 1 kHz): real-time factors.
+#  3. the braking TestRun (Vehicle + Driver, 1 kHz): real-time factors;
+#  4. cosim sweep: a 1000-case quarter-car study on 1 and 2 workers against a shell loop of
+#     cosim run --set and an fmpy loop.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
@@ -12,3 +14,6 @@ PY="$(bash scripts/python-env.sh)"
 "$PY" scripts/bench.py
 echo
 "$PY" scripts/bench_testrun.py
+
+echo
+"$PY" scripts/bench_sweep.py
