@@ -381,7 +381,7 @@ fn dist(v: &Value, key: &str) -> Result<Dist> {
     let d = match kind {
         "uniform" => {
             let (low, high) = (get("low")?, get("high")?);
-            if !(low < high) {
+            if low >= high {
                 return Err(Error::invalid(format!(
                     "{key}: uniform needs low < high (got {low}, {high})"
                 )));
@@ -390,14 +390,14 @@ fn dist(v: &Value, key: &str) -> Result<Dist> {
         }
         "normal" => {
             let (mean, std) = (get("mean")?, get("std")?);
-            if !(std >= 0.0) {
+            if std < 0.0 {
                 return Err(Error::invalid(format!("{key}: std {std} is negative")));
             }
             Dist::Normal { mean, std }
         }
         "lognormal" => {
             let (mu, sigma) = (get("mu")?, get("sigma")?);
-            if !(sigma >= 0.0) {
+            if sigma < 0.0 {
                 return Err(Error::invalid(format!("{key}: sigma {sigma} is negative")));
             }
             Dist::LogNormal { mu, sigma }
@@ -501,7 +501,7 @@ fn metric(name: &str, v: &Value) -> Result<Metric> {
         },
         "settling" => {
             let band = opt("band")?.unwrap_or(0.02);
-            if !(band > 0.0) {
+            if band <= 0.0 {
                 return Err(Error::invalid(format!("{key}.band: must be > 0")));
             }
             Stat::Settling {
