@@ -16,6 +16,7 @@ pub mod fmi;
 pub mod manipulator;
 pub mod observer;
 pub mod ssp;
+#[cfg(feature = "sweep")]
 pub mod sweep;
 pub mod system;
 pub mod values;

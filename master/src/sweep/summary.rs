@@ -257,9 +257,8 @@ impl LiveCsv {
             file.write_all(&line(header))
                 .map_err(|e| Error::io(path, e))?;
         } else {
-            // a line cut short by a crash: end it, so the next row starts a line of its own
-            // (reading leaves the cut line out: it does not parse as a whole row... it is
-            // dropped because it has the wrong number of fields or is rewritten at the end)
+            // a line cut short by a crash (never read back as a row): cut it off, so the
+            // next row starts a line of its own
             let text = std::fs::read(path).map_err(|e| Error::io(path, e))?;
             if text.last().is_some_and(|&b| b != b'\n') {
                 let keep = text.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
