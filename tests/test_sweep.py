@@ -400,3 +400,35 @@ def test_exp2_settling_is_shortest_near_critical_damping(tmp_path):
     best = s.loc[s["settling_time"].idxmin(), "under.c"]
     assert 0.6 < best / c_crit < 1.0, best / c_crit
     assert (np.diff(s["peak_x"]) < 0).all()
+
+
+def test_interrupted_study_keeps_whole_rows_and_resumes(tmp_path):
+    import signal
+    import time
+
+    ssp = ROOT / "systems" / "exp5_road_iso8608.ssp"
+    spec = write_spec(tmp_path, '[seeds]\n"road.seed" = 40\n[metrics]\nrms = { of = "car.acc_s", stat = "rms" }\n')
+    out = tmp_path / "out"
+    p = subprocess.Popen([str(cosim_path()), "sweep", str(ssp), "--spec", str(spec), "--output-dir", str(out),
+                          "--jobs", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # stop it once some cases are written, before all are
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        f = out / "summary.csv"
+        if f.exists() and f.read_text().count("\n") >= 4:
+            break
+        time.sleep(0.02)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert err.startswith("error: interrupted by SIGINT") and "--resume" in err, err
+    rows = pd.read_csv(out / "summary.csv")
+    assert 3 <= len(rows) < 40 and (rows["status"] == "ok").all()
+    done = len(rows)
+    again = sweep(ssp, "--spec", spec, "--output-dir", out, "--resume")
+    assert f"{done} already done" in again.stdout and f"ran {40 - done} " in again.stdout, again.stdout
+    full = pd.read_csv(out / "summary.csv")
+    assert list(full["index"]) == list(range(40))
+    # the rows written before the interruption are the ones kept
+    kept = full.set_index("index").loc[rows["index"]]
+    assert list(kept["rms"]) == list(rows["rms"])
