@@ -6,6 +6,8 @@
 #  4. loading a system of 1000-4000 components, one element per line against all on one line;
 #  5. the Python package vdcosim against fmpy: one run, a 1,000-case loop, memory;
 #  6. the braking TestRun with undeclared dependencies (an iterated loop) and with a 100 Hz Driver.
+#  7. cosim sweep: a 1000-case quarter-car study on 1 and 2 workers against a shell loop of
+#     cosim run --set and an fmpy loop.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
@@ -21,3 +23,5 @@ echo
 "$PY" scripts/bench_python.py
 echo
 "$PY" scripts/bench_loops.py
+echo
+"$PY" scripts/bench_sweep.py

@@ -5,7 +5,9 @@ mod cli;
 mod guard;
 mod info;
 mod plot;
+mod plot_summary;
 mod progress;
+mod sweep;
 
 use clap::Parser;
 use std::io::Write;
