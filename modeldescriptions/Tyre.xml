@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Tyre"
-  guid="{4035bc60-6e4b-bcb9-ee29-8c2c7eef19fb}"
+  guid="{e675a865-e55c-5edc-3629-0dd0f850085f}"
   description="Magic Formula tyre (lab experiment 4): Fx, Fy = Fz D sin(C atan(B s - E (B s - atan(B s)))) in kappa and alpha, combined slip, aligning torque; dry/wet tarmac, snow, ice"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
@@ -24,14 +24,14 @@
     <Unit name="1">
       <BaseUnit/>
     </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
-    </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -45,6 +45,7 @@
         <Item name="Snow" value="3" description="snow: B 5, C 2, D 0.3, E 1"/>
         <Item name="Ice" value="4" description="ice: B 4, C 2, D 0.1, E 1"/>
         <Item name="Custom" value="5" description="the parameters B, C, D, E"/>
+        <Item name="DataSet" value="6" description="a tyre data set: Bx, Cx, Dx, Ex (longitudinal), By, Cy, Dy, Ey (lateral), load dependence Fz0, dDx, dDy, dKx, dKy (the Vehicle&apos;s tyre_f.* / tyre_r.*)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -77,60 +78,112 @@
       <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="combined_slip" valueReference="6" description="Combined slip by the normalized-slip friction ellipse (false: Fx from kappa alone, Fy from alpha alone)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="Bx" valueReference="6" description="Longitudinal stiffness factor Bx (&gt; 0) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="t0" valueReference="7" description="Pneumatic trail at zero slip (brush model: a third of the half contact length), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.03"/>
+    <ScalarVariable name="Cx" valueReference="7" description="Longitudinal shape factor Cx (&gt; 1: the curve must have a peak) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="kappa" valueReference="8" description="Longitudinal slip (positive: driving, -1: locked wheel)" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="Dx" valueReference="8" description="Longitudinal peak factor Dx at the nominal load Fz0 (&gt; 0) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="alpha" valueReference="9" description="Slip angle (positive gives positive Fy)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="Ex" valueReference="9" description="Longitudinal curvature factor Ex (&lt;= 1) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="Fz" valueReference="10" description="Vertical wheel load (&lt;= 0: wheel lifted, no forces); start = the manual&apos;s 2000 kg * 9.81 / 4" causality="input" variability="continuous">
-      <Real unit="N" start="4905"/>
+    <ScalarVariable name="By" valueReference="10" description="Lateral stiffness factor By (&gt; 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="Fx" valueReference="11" description="Longitudinal tyre force" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Cy" valueReference="11" description="Lateral shape factor Cy (&gt; 1: the curve must have a peak) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="Fy" valueReference="12" description="Lateral tyre force" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Dy" valueReference="12" description="Lateral peak factor Dy at the nominal load Fz0 (&gt; 0) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="Mz" valueReference="13" description="Self-aligning torque -t Fy" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="Ey" valueReference="13" description="Lateral curvature factor Ey (&lt;= 1) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="mu_x" valueReference="14" description="Longitudinal friction coefficient Fx/Fz (0 when Fz &lt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Fz0" valueReference="14" description="Nominal load Fz0 of the load dependence (&gt; 0) [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="4000"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="mu_y" valueReference="15" description="Lateral friction coefficient Fy/Fz (0 when Fz &lt;= 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dDx" valueReference="15" description="Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="dDy" valueReference="16" description="Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="dKx" valueReference="17" description="Load sensitivity of the slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="dKy" valueReference="18" description="Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="combined_slip" valueReference="19" description="Combined slip by the normalized-slip friction ellipse (false: Fx from kappa alone, Fy from alpha alone)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="t0" valueReference="20" description="Pneumatic trail at zero slip (brush model: a third of the half contact length), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="kappa" valueReference="21" description="Longitudinal slip (positive: driving, -1: locked wheel)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="alpha" valueReference="22" description="Slip angle (positive gives positive Fy)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="Fz" valueReference="23" description="Vertical wheel load (&lt;= 0: wheel lifted, no forces); start = the manual&apos;s 2000 kg * 9.81 / 4" causality="input" variability="continuous">
+      <Real unit="N" start="4905"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="Fx" valueReference="24" description="Longitudinal tyre force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="Fy" valueReference="25" description="Lateral tyre force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="Mz" valueReference="26" description="Self-aligning torque -t Fy" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="mu_x" valueReference="27" description="Longitudinal friction coefficient Fx/Fz (0 when Fz &lt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="mu_y" valueReference="28" description="Lateral friction coefficient Fy/Fz (0 when Fz &lt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="11" dependencies="8 9 10"/>
-      <Unknown index="12" dependencies="8 9 10"/>
-      <Unknown index="13" dependencies="8 9 10"/>
-      <Unknown index="14" dependencies="8 9 10"/>
-      <Unknown index="15" dependencies="8 9 10"/>
+      <Unknown index="24" dependencies="21 22 23"/>
+      <Unknown index="25" dependencies="21 22 23"/>
+      <Unknown index="26" dependencies="21 22 23"/>
+      <Unknown index="27" dependencies="21 22 23"/>
+      <Unknown index="28" dependencies="21 22 23"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

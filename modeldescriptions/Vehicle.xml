@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Vehicle"
-  guid="{215589af-ac9a-2c4a-20e1-b83d9681e60f}"
+  guid="{14205f76-2e33-3871-71cd-ba12e69caeec}"
   description="CarMaker-style virtual vehicle (lab experiments 6-9): four-wheel handling model with roll, pitch, wheel spin, Magic Formula tyres, load transfer; Audi_R8 / BMW_5 / Custom data sets"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
@@ -51,6 +51,9 @@
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
     </Unit>
@@ -62,9 +65,6 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
-    </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -82,12 +82,13 @@
         <Item name="AWD" value="3" description="all-wheel drive, drive_front_share of the torque on the front axle"/>
       </Enumeration>
     </SimpleType>
-    <SimpleType name="Surface" description="Road surface: the lab manual&apos;s Magic Formula coefficients B, C, D, E (both directions, all four tyres)">
+    <SimpleType name="Surface" description="Road surface: the lab manual&apos;s Magic Formula coefficients B, C, D, E (both directions, all four tyres), or Custom for a tyre data set per axle">
       <Enumeration>
         <Item name="DryTarmac" value="1" description="dry tarmac: B 10, C 1.9, D 1, E 0.97"/>
         <Item name="WetTarmac" value="2" description="wet tarmac: B 12, C 2.3, D 0.82, E 1"/>
         <Item name="Snow" value="3" description="snow: B 5, C 2, D 0.3, E 1"/>
         <Item name="Ice" value="4" description="ice: B 4, C 2, D 0.1, E 1"/>
+        <Item name="Custom" value="5" description="the tyre data set of each axle: tyre_f.* on the front wheels, tyre_r.* on the rear wheels"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -224,327 +225,411 @@
       <Real unit="1" start="0.05"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="surface" valueReference="32" description="Road surface of all four tyres (used with every preset)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="surface" valueReference="32" description="Road surface of all four tyres (used with every preset); Custom: the tyre data sets tyre_f.* and tyre_r.*" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Surface" start="1"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="rho_air" valueReference="33" description="Air density (used with every preset), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1.2"/>
+    <ScalarVariable name="tyre_f.Bx" valueReference="33" description="Tyre data set, front axle: Longitudinal stiffness factor Bx (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="x0" valueReference="34" description="Initial x position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="tyre_f.Cx" valueReference="34" description="Tyre data set, front axle: Longitudinal shape factor Cx (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="y0" valueReference="35" description="Initial y position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="tyre_f.Dx" valueReference="35" description="Tyre data set, front axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="yaw0" valueReference="36" description="Initial heading (yaw angle, counter-clockwise from the global x axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="tyre_f.Ex" valueReference="36" description="Tyre data set, front axle: Longitudinal curvature factor Ex (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="v0" valueReference="37" description="Initial forward speed; the wheels start spinning at v0 / r_wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="tyre_f.By" valueReference="37" description="Tyre data set, front axle: Lateral stiffness factor By (&gt; 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="steer" valueReference="38" description="Front road-wheel steer angle, positive = left turn (clipped to +-steer_max)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="tyre_f.Cy" valueReference="38" description="Tyre data set, front axle: Lateral shape factor Cy (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="throttle" valueReference="39" description="Accelerator pedal 0..1 (clipped)" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="tyre_f.Dy" valueReference="39" description="Tyre data set, front axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="brake" valueReference="40" description="Brake pedal 0..1 (clipped): brake torque = brake * T_brake_max, split by brake_front_share" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="tyre_f.Ey" valueReference="40" description="Tyre data set, front axle: Lateral curvature factor Ey (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="Car.x" valueReference="41" description="Global x position of the CoG" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre_f.Fz0" valueReference="41" description="Tyre data set, front axle: Nominal load Fz0 of the load dependence (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="4000"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="Car.y" valueReference="42" description="Global y position of the CoG" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre_f.dDx" valueReference="42" description="Tyre data set, front axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="Car.Yaw" valueReference="43" description="Yaw angle (heading), counter-clockwise from the global x axis; continuous (not wrapped to +-pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre_f.dDy" valueReference="43" description="Tyre data set, front axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="Car.v" valueReference="44" description="Speed magnitude sqrt(vx^2 + vy^2)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tyre_f.dKx" valueReference="44" description="Tyre data set, front axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="Car.vx" valueReference="45" description="Longitudinal velocity of the CoG, body frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tyre_f.dKy" valueReference="45" description="Tyre data set, front axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="Car.vy" valueReference="46" description="Lateral velocity of the CoG, body frame (positive to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tyre_f.t0" valueReference="46" description="Tyre data set, front axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="Car.ax" valueReference="47" description="Longitudinal acceleration of the CoG, body frame: vx&apos; - vy r" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="tyre_r.Bx" valueReference="47" description="Tyre data set, rear axle: Longitudinal stiffness factor Bx (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="Car.ay" valueReference="48" description="Lateral acceleration of the CoG, body frame, incl. centripetal: vy&apos; + vx r" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="tyre_r.Cx" valueReference="48" description="Tyre data set, rear axle: Longitudinal shape factor Cx (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="Car.YawRate" valueReference="49" description="Yaw rate r (positive to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tyre_r.Dx" valueReference="49" description="Tyre data set, rear axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="Car.SideSlip" valueReference="50" description="Body side slip angle atan2(vy, vx)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre_r.Ex" valueReference="50" description="Tyre data set, rear axle: Longitudinal curvature factor Ex (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="Car.roll" valueReference="51" description="Roll angle of the body (positive: right side down, i.e. positive in a left turn)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre_r.By" valueReference="51" description="Tyre data set, rear axle: Lateral stiffness factor By (&gt; 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="Car.rollvel" valueReference="52" description="Roll rate of the body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tyre_r.Cy" valueReference="52" description="Tyre data set, rear axle: Lateral shape factor Cy (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="Car.pitch" valueReference="53" description="Pitch angle of the body (positive: nose down, i.e. positive when braking)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre_r.Dy" valueReference="53" description="Tyre data set, rear axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="Car.pitchvel" valueReference="54" description="Pitch rate of the body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tyre_r.Ey" valueReference="54" description="Tyre data set, rear axle: Lateral curvature factor Ey (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="Car.Distance" valueReference="55" description="Distance travelled (integral of Car.v)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre_r.Fz0" valueReference="55" description="Tyre data set, rear axle: Nominal load Fz0 of the load dependence (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="4000"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="Car.Fxfl" valueReference="56" description="Longitudinal tyre force, front left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tyre_r.dDx" valueReference="56" description="Tyre data set, rear axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="Car.Fxfr" valueReference="57" description="Longitudinal tyre force, front right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tyre_r.dDy" valueReference="57" description="Tyre data set, rear axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="Car.Fxrl" valueReference="58" description="Longitudinal tyre force, rear left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tyre_r.dKx" valueReference="58" description="Tyre data set, rear axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="Car.Fxrr" valueReference="59" description="Longitudinal tyre force, rear right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tyre_r.dKy" valueReference="59" description="Tyre data set, rear axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="Car.Fyfl" valueReference="60" description="Lateral tyre force, front left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tyre_r.t0" valueReference="60" description="Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="Car.Fyfr" valueReference="61" description="Lateral tyre force, front right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="rho_air" valueReference="61" description="Air density (used with every preset), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1.2"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="Car.Fyrl" valueReference="62" description="Lateral tyre force, rear left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="x0" valueReference="62" description="Initial x position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="Car.Fyrr" valueReference="63" description="Lateral tyre force, rear right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="y0" valueReference="63" description="Initial y position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="Car.Fzfl" valueReference="64" description="Vertical tyre load, front left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="yaw0" valueReference="64" description="Initial heading (yaw angle, counter-clockwise from the global x axis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="Car.Fzfr" valueReference="65" description="Vertical tyre load, front right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="v0" valueReference="65" description="Initial forward speed; the wheels start spinning at v0 / r_wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="Car.Fzrl" valueReference="66" description="Vertical tyre load, rear left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="steer" valueReference="66" description="Front road-wheel steer angle, positive = left turn (clipped to +-steer_max)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="Car.Fzrr" valueReference="67" description="Vertical tyre load, rear right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="throttle" valueReference="67" description="Accelerator pedal 0..1 (clipped)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="Car.WheelSpd_FL" valueReference="68" description="Wheel spin speed, front left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="brake" valueReference="68" description="Brake pedal 0..1 (clipped): brake torque = brake * T_brake_max, split by brake_front_share" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="Car.WheelSpd_FR" valueReference="69" description="Wheel spin speed, front right" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.x" valueReference="69" description="Global x position of the CoG" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="Car.WheelSpd_RL" valueReference="70" description="Wheel spin speed, rear left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.y" valueReference="70" description="Global y position of the CoG" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="Car.WheelSpd_RR" valueReference="71" description="Wheel spin speed, rear right" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.Yaw" valueReference="71" description="Yaw angle (heading), counter-clockwise from the global x axis; continuous (not wrapped to +-pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="Car.LongSlipFL" valueReference="72" description="Longitudinal slip kappa = (omega r - v_x)/V, front left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.v" valueReference="72" description="Speed magnitude sqrt(vx^2 + vy^2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="Car.LongSlipFR" valueReference="73" description="Longitudinal slip kappa = (omega r - v_x)/V, front right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.vx" valueReference="73" description="Longitudinal velocity of the CoG, body frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="Car.LongSlipRL" valueReference="74" description="Longitudinal slip kappa = (omega r - v_x)/V, rear left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.vy" valueReference="74" description="Lateral velocity of the CoG, body frame (positive to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="Car.LongSlipRR" valueReference="75" description="Longitudinal slip kappa = (omega r - v_x)/V, rear right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.ax" valueReference="75" description="Longitudinal acceleration of the CoG, body frame: vx&apos; - vy r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="Car.SlipAngleFL" valueReference="76" description="Slip angle alpha = atan(-v_y/V), front left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.ay" valueReference="76" description="Lateral acceleration of the CoG, body frame, incl. centripetal: vy&apos; + vx r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="Car.SlipAngleFR" valueReference="77" description="Slip angle alpha = atan(-v_y/V), front right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.YawRate" valueReference="77" description="Yaw rate r (positive to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="Car.SlipAngleRL" valueReference="78" description="Slip angle alpha = atan(-v_y/V), rear left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Car.SideSlip" valueReference="78" description="Body side slip angle atan2(vy, vx)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="Car.SlipAngleRR" valueReference="79" description="Slip angle alpha = atan(-v_y/V), rear right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Car.roll" valueReference="79" description="Roll angle of the body (positive: right side down, i.e. positive in a left turn)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="Brake.Trq_FL_Tot" valueReference="80" description="Brake (caliper) torque, front left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="Car.rollvel" valueReference="80" description="Roll rate of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="Brake.Trq_FR_Tot" valueReference="81" description="Brake (caliper) torque, front right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="Car.pitch" valueReference="81" description="Pitch angle of the body (positive: nose down, i.e. positive when braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="Brake.Trq_RL_Tot" valueReference="82" description="Brake (caliper) torque, rear left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="Car.pitchvel" valueReference="82" description="Pitch rate of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="Brake.Trq_RR_Tot" valueReference="83" description="Brake (caliper) torque, rear right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- 84 -->
-    <ScalarVariable name="Car.WheelLift" valueReference="84" description="Number of wheels lifted off the ground (Fz = 0) now" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- 85 -->
-    <ScalarVariable name="Car.WheelLiftMax" valueReference="85" description="Largest Car.WheelLift seen at any communication point since initialization" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- 86 -->
-    <ScalarVariable name="wheelbase" valueReference="86" description="Wheelbase lf + lr of the data set in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Car.Distance" valueReference="83" description="Distance travelled (integral of Car.v)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="Car.Fxfl" valueReference="84" description="Longitudinal tyre force, front left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="Car.Fxfr" valueReference="85" description="Longitudinal tyre force, front right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="Car.Fxrl" valueReference="86" description="Longitudinal tyre force, rear left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="Fz_static_f" valueReference="87" description="Static load of one front wheel, m g lr / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Car.Fxrr" valueReference="87" description="Longitudinal tyre force, rear right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="Fz_static_r" valueReference="88" description="Static load of one rear wheel, m g lf / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Car.Fyfl" valueReference="88" description="Lateral tyre force, front left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="SSF" valueReference="89" description="Static stability factor (track_f + track_r) / (4 h_cg): rigid-vehicle rollover threshold in g" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.Fyfr" valueReference="89" description="Lateral tyre force, front right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="ay_lift" valueReference="90" description="Quasi-steady lateral acceleration at which the first inner wheel lifts (roll and roll centres included)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="Car.Fyrl" valueReference="90" description="Lateral tyre force, rear left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="roll_per_g" valueReference="91" description="Steady-state roll angle at ay = 1 g: m g h&apos; / (k_roll_f + k_roll_r - m g h&apos;)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.Fyrr" valueReference="91" description="Lateral tyre force, rear right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="understeer_per_g" valueReference="92" description="Understeer gradient of the linear single-track model at 1 g: steer - L/R at ay = 1 g (tyres with trail, roll steer)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Car.Fzfl" valueReference="92" description="Vertical tyre load, front left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="Car.Fzfr" valueReference="93" description="Vertical tyre load, front right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="Car.Fzrl" valueReference="94" description="Vertical tyre load, rear left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="Car.Fzrr" valueReference="95" description="Vertical tyre load, rear right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="Car.WheelSpd_FL" valueReference="96" description="Wheel spin speed, front left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="Car.WheelSpd_FR" valueReference="97" description="Wheel spin speed, front right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="Car.WheelSpd_RL" valueReference="98" description="Wheel spin speed, rear left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="Car.WheelSpd_RR" valueReference="99" description="Wheel spin speed, rear right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="Car.LongSlipFL" valueReference="100" description="Longitudinal slip kappa = (omega r - v_x)/V, front left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="Car.LongSlipFR" valueReference="101" description="Longitudinal slip kappa = (omega r - v_x)/V, front right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="Car.LongSlipRL" valueReference="102" description="Longitudinal slip kappa = (omega r - v_x)/V, rear left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="Car.LongSlipRR" valueReference="103" description="Longitudinal slip kappa = (omega r - v_x)/V, rear right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="Car.SlipAngleFL" valueReference="104" description="Slip angle alpha = atan(-v_y/V), front left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="Car.SlipAngleFR" valueReference="105" description="Slip angle alpha = atan(-v_y/V), front right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="Car.SlipAngleRL" valueReference="106" description="Slip angle alpha = atan(-v_y/V), rear left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="Car.SlipAngleRR" valueReference="107" description="Slip angle alpha = atan(-v_y/V), rear right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="Brake.Trq_FL_Tot" valueReference="108" description="Brake (caliper) torque, front left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="Brake.Trq_FR_Tot" valueReference="109" description="Brake (caliper) torque, front right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="Brake.Trq_RL_Tot" valueReference="110" description="Brake (caliper) torque, rear left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="Brake.Trq_RR_Tot" valueReference="111" description="Brake (caliper) torque, rear right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="Car.WheelLift" valueReference="112" description="Number of wheels lifted off the ground (Fz = 0) now" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="Car.WheelLiftMax" valueReference="113" description="Largest Car.WheelLift seen at any communication point since initialization" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="wheelbase" valueReference="114" description="Wheelbase lf + lr of the data set in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="Fz_static_f" valueReference="115" description="Static load of one front wheel, m g lr / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="Fz_static_r" valueReference="116" description="Static load of one rear wheel, m g lf / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="SSF" valueReference="117" description="Static stability factor (track_f + track_r) / (4 h_cg): rigid-vehicle rollover threshold in g" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="ay_lift" valueReference="118" description="Quasi-steady lateral acceleration at which the first inner wheel lifts (roll and roll centres included)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="roll_per_g" valueReference="119" description="Steady-state roll angle at ay = 1 g: m g h&apos; / (k_roll_f + k_roll_r - m g h&apos;)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="understeer_per_g" valueReference="120" description="Understeer gradient of the linear single-track model at 1 g: steer - L/R at ay = 1 g (tyres with trail, roll steer)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies="38"/>
-      <Unknown index="48" dependencies="38"/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies="38"/>
-      <Unknown index="57" dependencies="38"/>
-      <Unknown index="58" dependencies="38"/>
-      <Unknown index="59" dependencies="38"/>
-      <Unknown index="60" dependencies="38"/>
-      <Unknown index="61" dependencies="38"/>
-      <Unknown index="62" dependencies="38"/>
-      <Unknown index="63" dependencies="38"/>
-      <Unknown index="64" dependencies="38"/>
-      <Unknown index="65" dependencies="38"/>
-      <Unknown index="66" dependencies="38"/>
-      <Unknown index="67" dependencies="38"/>
-      <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies="38"/>
-      <Unknown index="73" dependencies="38"/>
-      <Unknown index="74" dependencies="38"/>
-      <Unknown index="75" dependencies="38"/>
-      <Unknown index="76" dependencies="38"/>
-      <Unknown index="77" dependencies="38"/>
-      <Unknown index="78" dependencies="38"/>
-      <Unknown index="79" dependencies="38"/>
-      <Unknown index="80" dependencies="40"/>
-      <Unknown index="81" dependencies="40"/>
-      <Unknown index="82" dependencies="40"/>
-      <Unknown index="83" dependencies="40"/>
-      <Unknown index="84" dependencies="38"/>
-      <Unknown index="85" dependencies="38"/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies="66"/>
+      <Unknown index="76" dependencies="66"/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies="66"/>
+      <Unknown index="85" dependencies="66"/>
+      <Unknown index="86" dependencies="66"/>
+      <Unknown index="87" dependencies="66"/>
+      <Unknown index="88" dependencies="66"/>
+      <Unknown index="89" dependencies="66"/>
+      <Unknown index="90" dependencies="66"/>
+      <Unknown index="91" dependencies="66"/>
+      <Unknown index="92" dependencies="66"/>
+      <Unknown index="93" dependencies="66"/>
+      <Unknown index="94" dependencies="66"/>
+      <Unknown index="95" dependencies="66"/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies="66"/>
+      <Unknown index="101" dependencies="66"/>
+      <Unknown index="102" dependencies="66"/>
+      <Unknown index="103" dependencies="66"/>
+      <Unknown index="104" dependencies="66"/>
+      <Unknown index="105" dependencies="66"/>
+      <Unknown index="106" dependencies="66"/>
+      <Unknown index="107" dependencies="66"/>
+      <Unknown index="108" dependencies="68"/>
+      <Unknown index="109" dependencies="68"/>
+      <Unknown index="110" dependencies="68"/>
+      <Unknown index="111" dependencies="68"/>
+      <Unknown index="112" dependencies="66"/>
+      <Unknown index="113" dependencies="66"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
@@ -569,6 +654,34 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

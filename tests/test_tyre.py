@@ -26,6 +26,7 @@ TABLE = {
     "Ice": (4.0, 2.0, 0.1, 1.0),
 }
 ITEM = {name: i + 1 for i, name in enumerate(TABLE)}
+ITEM["DataSet"] = 6
 INSTANCE = {"DryTarmac": "dry", "WetTarmac": "wet", "Snow": "snow", "Ice": "ice"}
 MV, G = 2000.0, 9.81  # the manual's vehicle mass and gravity
 FZ_LAB = MV * G / 4.0  # 4905 N
@@ -148,7 +149,8 @@ def test_fmpy_validation_and_interface(tyre_fmu, tyre_md):
     assert (v["Fx"].unit, v["Mz"].unit) == ("N", "N.m")
     assert v["surface"].type == "Enumeration" and v["surface"].start == "1"
     items = [(i.name, int(i.value)) for i in v["surface"].declaredType.items]
-    assert items == [("DryTarmac", 1), ("WetTarmac", 2), ("Snow", 3), ("Ice", 4), ("Custom", 5)]
+    assert items == [("DryTarmac", 1), ("WetTarmac", 2), ("Snow", 3), ("Ice", 4), ("Custom", 5),
+                     ("DataSet", 6)]
     assert [float(v[n].start) for n in "BCDE"] == list(TABLE["DryTarmac"])
     # every output depends directly on exactly the three inputs
     inputs = sorted([v["kappa"], v["alpha"], v["Fz"]], key=lambda x: x.valueReference)
@@ -327,3 +329,34 @@ def test_exp4_slip_angle_sweep(cosim, tmp_path):
         pos = (alpha > 0) & (alpha < 3 / (coef[0] * coef[1]))
         assert np.all(fy[alpha > 0] > 0) and np.all(res[f"{inst}.Mz"][pos] < 0)
         assert np.max(fy) == pytest.approx(coef[2] * FZ_LAB, rel=1e-4)
+
+
+def test_data_set_load_dependence_follows_the_documented_formula(slave):
+    """surface = DataSet: separate curves and the degressive load dependence, written out:
+    dfz = (Fz - Fz0)/Fz0, lam(d) = 1 + d dfz below the vertex Fz0 (d - 1)/(2 d), the force
+    held at its maximum above; D(Fz) = D lam(dD), B(Fz) = B lam(dK)/lam(dD)."""
+    fz0, ddx, ddy, dkx, dky = 3500.0, -0.15, -0.25, -0.1, -0.6
+    lon, lat = (11.0, 1.7, 1.1, 0.5), (8.0, 1.4, 0.95, -0.3)
+    reals = {"Fz0": fz0, "dDx": ddx, "dDy": ddy, "dKx": dkx, "dKy": dky}
+    for axis, coef in (("x", lon), ("y", lat)):
+        reals.update({f"{n}{axis}": v for n, v in zip("BCDE", coef)})
+    s = slave("DataSet", reals=reals, booleans={"combined_slip": False})
+
+    def lam(d, fz):
+        vertex = fz0 * (d - 1) / (2 * d)
+        f = min(fz, vertex)
+        return (1 + d * (f - fz0) / fz0) * f / fz
+
+    for fz in (500.0, fz0, 6000.0, 12000.0):
+        for kappa, alpha in ((0.03, 0.0), (0.2, 0.0), (0.0, 0.02), (0.0, 0.3), (-0.5, -0.1)):
+            out = s.eval(kappa, alpha, fz)
+            for i, (coef, dd, dk, slip) in enumerate(((lon, ddx, dkx, kappa), (lat, ddy, dky, alpha))):
+                b, c, d, e = coef
+                scaled = (b * lam(dk, fz) / lam(dd, fz), c, d * lam(dd, fz), e)
+                assert_close(out[i], magic(scaled, slip, fz), TOL, f"F{'xy'[i]} at {fz} N")
+    # the cornering stiffness at Fz: By Cy Dy Fz lam(dKy) (above the vertex: held)
+    for fz in (2000.0, 5000.0):
+        h = 1e-7
+        k = (s.eval(0.0, h, fz)[1] - s.eval(0.0, -h, fz)[1]) / (2 * h)
+        b, c, d, _ = lat
+        assert abs(k - b * c * d * fz * lam(dky, fz)) < 1e-6 * k

@@ -4,7 +4,7 @@
 
 use fmi2_export::{export_fmu, DefaultExperiment, Model, ModelVariables};
 use serde::{Deserialize, Serialize};
-use tyre::{CombinedSlip, MagicFormula, PneumaticTrail, Tyre as Physics};
+use tyre::{CombinedSlip, LoadDependence, MagicFormula, PneumaticTrail, Tyre as Physics};
 
 fmi2_export::enumeration! {
     pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions)" {
@@ -13,6 +13,7 @@ fmi2_export::enumeration! {
         Snow = 3: "snow: B 5, C 2, D 0.3, E 1",
         Ice = 4: "ice: B 4, C 2, D 0.1, E 1",
         Custom = 5: "the parameters B, C, D, E",
+        DataSet = 6: "a tyre data set: Bx, Cx, Dx, Ex (longitudinal), By, Cy, Dy, Ey (lateral), load dependence Fz0, dDx, dDy, dKx, dKy (the Vehicle's tyre_f.* / tyre_r.*)",
     }
 }
 
@@ -35,6 +36,45 @@ pub struct Tyre {
     /// Curvature factor E (used when surface = Custom), <= 1
     #[fmi(parameter, fixed, name = "E", unit = "1", start = DRY.e)]
     pub e: f64,
+    /// Longitudinal stiffness factor Bx (> 0) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Bx", unit = "1", start = DRY.b)]
+    pub b_x: f64,
+    /// Longitudinal shape factor Cx (> 1: the curve must have a peak) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Cx", unit = "1", start = DRY.c)]
+    pub c_x: f64,
+    /// Longitudinal peak factor Dx at the nominal load Fz0 (> 0) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Dx", unit = "1", start = DRY.d)]
+    pub d_x: f64,
+    /// Longitudinal curvature factor Ex (<= 1) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Ex", unit = "1", start = DRY.e)]
+    pub e_x: f64,
+    /// Lateral stiffness factor By (> 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "By", unit = "1", start = DRY.b)]
+    pub b_y: f64,
+    /// Lateral shape factor Cy (> 1: the curve must have a peak) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Cy", unit = "1", start = DRY.c)]
+    pub c_y: f64,
+    /// Lateral peak factor Dy at the nominal load Fz0 (> 0) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Dy", unit = "1", start = DRY.d)]
+    pub d_y: f64,
+    /// Lateral curvature factor Ey (<= 1) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Ey", unit = "1", start = DRY.e)]
+    pub e_y: f64,
+    /// Nominal load Fz0 of the load dependence (> 0) [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
+    pub fz0: f64,
+    /// Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "dDx", unit = "1", start = 0.0)]
+    pub d_dx: f64,
+    /// Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "dDy", unit = "1", start = 0.0)]
+    pub d_dy: f64,
+    /// Load sensitivity of the slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "dKx", unit = "1", start = 0.0)]
+    pub d_kx: f64,
+    /// Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]
+    #[fmi(parameter, fixed, name = "dKy", unit = "1", start = 0.0)]
+    pub d_ky: f64,
     /// Combined slip by the normalized-slip friction ellipse (false: Fx from kappa alone, Fy from alpha alone)
     #[fmi(parameter, fixed, start = true)]
     pub combined_slip: bool,
@@ -75,9 +115,35 @@ impl Tyre {
             Surface::WetTarmac => tyre::Surface::WetTarmac,
             Surface::Snow => tyre::Surface::Snow,
             Surface::Ice => tyre::Surface::Ice,
-            Surface::Custom => return self.custom(),
+            Surface::Custom | Surface::DataSet => return self.custom(),
         };
         lab.curve()
+    }
+
+    /// The tyre data set of the parameters Bx..dKy and t0 (surface = DataSet).
+    pub fn data_set(&self) -> Physics {
+        let mf = |b, c, d, e| MagicFormula { b, c, d, e };
+        Physics {
+            longitudinal: mf(self.b_x, self.c_x, self.d_x, self.e_x),
+            lateral: mf(self.b_y, self.c_y, self.d_y, self.e_y),
+            combined_slip: self.combined_slip(),
+            pneumatic_trail: PneumaticTrail { t0: self.t0 },
+            load: LoadDependence {
+                fz0: self.fz0,
+                d_dx: self.d_dx,
+                d_dy: self.d_dy,
+                d_kx: self.d_kx,
+                d_ky: self.d_ky,
+            },
+        }
+    }
+
+    fn combined_slip(&self) -> CombinedSlip {
+        if self.combined_slip {
+            CombinedSlip::FrictionEllipse
+        } else {
+            CombinedSlip::Independent
+        }
     }
 
     fn custom(&self) -> MagicFormula {
@@ -90,16 +156,16 @@ impl Tyre {
     }
 
     pub fn physics(&self) -> Physics {
+        if self.surface == Surface::DataSet {
+            return self.data_set();
+        }
         let curve = self.curve();
         Physics {
             longitudinal: curve,
             lateral: curve,
-            combined_slip: if self.combined_slip {
-                CombinedSlip::FrictionEllipse
-            } else {
-                CombinedSlip::Independent
-            },
+            combined_slip: self.combined_slip(),
             pneumatic_trail: PneumaticTrail { t0: self.t0 },
+            load: LoadDependence::NONE,
         }
     }
 }
@@ -114,7 +180,8 @@ impl Model for Tyre {
     fn validate(&self) -> Result<(), String> {
         // B..E are checked whatever the surface: a bad value is a mistake even while unused.
         self.custom().validate()?;
-        PneumaticTrail { t0: self.t0 }.validate("t0")
+        // the data set likewise (its curves must have a peak)
+        self.data_set().validate_data_set("")
     }
 
     fn update_outputs(&mut self, _time: f64) {

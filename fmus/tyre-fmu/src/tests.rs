@@ -68,8 +68,8 @@ fn enumeration_switches_the_coefficients() {
         }
     }
     let f = Harness::<Tyre>::new("tyre");
-    assert_eq!(set_integer(&f, "surface", 6), Status::Error);
-    assert!(f.last_error().contains("\"surface\" = 6 is out of range"));
+    assert_eq!(set_integer(&f, "surface", 7), Status::Error);
+    assert!(f.last_error().contains("\"surface\" = 7 is out of range"));
 }
 
 #[test]
@@ -231,4 +231,94 @@ fn model_structure_declares_the_feedthrough() {
     }
     assert!(xml.contains("<Item name=\"DryTarmac\" value=\"1\""));
     assert!(xml.contains("<Item name=\"Custom\" value=\"5\""));
+}
+
+/// Outputs over a grid of slips and loads, bit for bit.
+fn sweep(f: &Harness<Tyre>) -> Vec<u64> {
+    let mut out = Vec::new();
+    for fz in [800.0, 4905.0, 9000.0] {
+        f.set_real("Fz", fz);
+        for k in -10..=10 {
+            for a in -6..=6 {
+                f.set_real("kappa", k as f64 * 0.07);
+                f.set_real("alpha", a as f64 * 0.05);
+                for n in ["Fx", "Fy", "Mz", "mu_x", "mu_y"] {
+                    out.push(f.real(n).to_bits());
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn a_data_set_equal_to_a_surface_gives_its_forces_bit_for_bit() {
+    for (surface, (b, c, d, e)) in TABLE {
+        let f = Harness::<Tyre>::new("surface");
+        set_integer(&f, "surface", surface);
+        f.init();
+        let g = Harness::<Tyre>::new("set");
+        set_integer(&g, "surface", Surface::DataSet as i32);
+        for axis in ["x", "y"] {
+            for (n, v) in [("B", b), ("C", c), ("D", d), ("E", e)] {
+                assert_eq!(g.set_real(&format!("{n}{axis}"), v), Status::Ok);
+            }
+        }
+        g.set_real("Fz0", 6000.0); // unused without sensitivities
+        g.init();
+        assert_eq!(sweep(&f), sweep(&g), "surface {surface}");
+    }
+}
+
+#[test]
+fn a_data_set_has_separate_curves_and_a_degressive_load_dependence() {
+    let f = Harness::<Tyre>::new("set");
+    set_integer(&f, "surface", Surface::DataSet as i32);
+    // longitudinal: dry tarmac (start values); lateral: snow, with load dependence
+    for (n, v) in [("By", 5.0), ("Cy", 2.0), ("Dy", 0.3), ("Ey", 1.0)] {
+        f.set_real(n, v);
+    }
+    f.set_real("Fz0", 4000.0);
+    f.set_real("dDy", -0.2);
+    f.set_real("dKy", -0.1);
+    f.init();
+    f.set_real("Fz", 6000.0);
+    f.set_real("kappa", 0.05);
+    close(
+        f.real("Fx"),
+        manual(TABLE[0].1, 0.05, 6000.0),
+        "Fx, longitudinal curve",
+    );
+    // pure side slip: Dy(Fz) = 0.3 (1 - 0.2 * 0.5) = 0.27, By(Fz) = 5 (1 - 0.05)/(1 - 0.1)
+    f.set_real("kappa", 0.0);
+    f.set_real("alpha", 0.1);
+    let by = 5.0 * 0.95 / 0.9;
+    close(
+        f.real("Fy"),
+        manual((by, 2.0, 0.27, 1.0), 0.1, 6000.0),
+        "Fy at 6000 N",
+    );
+}
+
+#[test]
+fn bad_data_sets_are_refused_by_name() {
+    for (name, value) in [
+        ("Cy", 1.0),
+        ("Cx", 0.9),
+        ("dDx", 0.5),
+        ("dKy", -2.0),
+        ("Fz0", -1.0),
+    ] {
+        // checked whatever the surface
+        for surface in [1, Surface::DataSet as i32] {
+            let f = Harness::<Tyre>::new("bad");
+            set_integer(&f, "surface", surface);
+            assert_eq!(f.set_real(name, value), Status::Ok);
+            f.setup(None, 0.0);
+            f.enter();
+            assert_eq!(f.exit(), Status::Error, "{name} = {value}");
+            let e = f.last_error();
+            assert!(e.contains(&format!("{name} = {value}")), "{e}");
+        }
+    }
 }

@@ -51,13 +51,22 @@
 //! makes the patch slide earlier too (like MF-Tyre's equivalent slip angle for the trail).
 //! Default t0 = 0.03 m (a = 0.09 m, a passenger-car contact patch of 18 cm).
 //!
+//! # Tyre data sets: separate curves and load dependence
+//!
+//! A [`Tyre`] has its own longitudinal and lateral curve and, optionally, a
+//! [`LoadDependence`] (degressive peak friction and slip stiffness, see [`load`]): the
+//! curves are then those at the wheel's load, and the forces are no longer in proportion
+//! to it. The lab's surfaces are named data sets ([`Tyre::on`]).
+//!
 //! Fz <= 0 (wheel lifted) gives zero forces and torque. Everything is `Copy` and free of
 //! allocation.
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_2;
 
+pub mod load;
 pub mod table;
+pub use load::LoadDependence;
 pub use table::OddTable;
 
 /// |B x| beyond this is clamped: the curve is at its asymptote long before, and it keeps
@@ -394,6 +403,10 @@ pub struct Tyre {
     pub lateral: MagicFormula,
     pub combined_slip: CombinedSlip,
     pub pneumatic_trail: PneumaticTrail,
+    /// load dependence of the peak factors and slip stiffnesses ([`LoadDependence::NONE`]:
+    /// the forces are in proportion to the load)
+    #[serde(default)]
+    pub load: LoadDependence,
 }
 
 impl Tyre {
@@ -405,7 +418,38 @@ impl Tyre {
             lateral: surface,
             combined_slip: CombinedSlip::FrictionEllipse,
             pneumatic_trail: PneumaticTrail::DEFAULT,
+            load: LoadDependence::NONE,
         }
+    }
+
+    /// The load-independent tyre equal to this one at load `fz` (> 0): its curves are those
+    /// of [`LoadDependence::curves_at`]. Without load dependence, the tyre itself.
+    #[inline]
+    pub fn at_load(&self, fz: f64) -> Tyre {
+        if self.load.is_none() {
+            return *self;
+        }
+        let (longitudinal, lateral) = self.load.curves_at(&self.longitudinal, &self.lateral, fz);
+        Tyre {
+            longitudinal,
+            lateral,
+            load: LoadDependence::NONE,
+            ..*self
+        }
+    }
+
+    /// Cornering stiffness dFy/dα at α = 0, κ = 0 and load `fz`, N/rad:
+    /// By Cy Dy Fz λ(dKy, Fz).
+    pub fn cornering_stiffness(&self, fz: f64) -> f64 {
+        let lat = self.lateral;
+        lat.b * lat.c * lat.d * fz * self.load.factor(self.load.d_ky, fz)
+    }
+
+    /// Longitudinal slip stiffness dFx/dκ at κ = 0, α = 0 and load `fz`, N:
+    /// Bx Cx Dx Fz λ(dKx, Fz).
+    pub fn slip_stiffness(&self, fz: f64) -> f64 {
+        let lon = self.longitudinal;
+        lon.b * lon.c * lon.d * fz * self.load.factor(self.load.d_kx, fz)
     }
 
     /// Friction coefficients (Fx/Fz, Fy/Fz) and the sliding measure ψ of the trail at
@@ -446,6 +490,9 @@ impl Tyre {
         if fz.is_nan() || fz <= 0.0 {
             return Forces::ZERO;
         }
+        if !self.load.is_none() {
+            return self.at_load(fz).forces(kappa, alpha, fz);
+        }
         let (mu_x, mu_y, psi) = self.friction(kappa, alpha);
         let fy = fz * mu_y;
         Forces {
@@ -458,8 +505,8 @@ impl Tyre {
         }
     }
 
-    /// Checks both curves and the trail; the message names `longitudinal.B`, ...,
-    /// `lateral.E`, `pneumatic_trail.t0`.
+    /// Checks both curves, the trail and the load dependence; the message names `longitudinal.B`, ...,
+    /// `lateral.E`, `pneumatic_trail.t0`, `Fz0`, `dDx`, ...
     pub fn validate(&self) -> Result<(), String> {
         self.longitudinal.validate_named([
             "longitudinal.B",
@@ -469,7 +516,32 @@ impl Tyre {
         ])?;
         self.lateral
             .validate_named(["lateral.B", "lateral.C", "lateral.D", "lateral.E"])?;
-        self.pneumatic_trail.validate("pneumatic_trail.t0")
+        self.pneumatic_trail.validate("pneumatic_trail.t0")?;
+        self.load.validate("")
+    }
+
+    /// Checks a tyre data set as the FMUs name its variables: `{prefix}Bx`, `{prefix}Cx`,
+    /// `{prefix}Dx`, `{prefix}Ex`, `{prefix}By`, ..., `{prefix}t0`, `{prefix}Fz0`,
+    /// `{prefix}dDx`, ... Besides the coefficients' own ranges, each curve must have a peak
+    /// ([`MagicFormula::peak_slip`]): a data set describes a tyre that saturates and slides.
+    pub fn validate_data_set(&self, prefix: &str) -> Result<(), String> {
+        for (mf, axis, what) in [
+            (&self.longitudinal, "x", "longitudinal"),
+            (&self.lateral, "y", "lateral"),
+        ] {
+            let names = ["B", "C", "D", "E"].map(|n| format!("{prefix}{n}{axis}"));
+            mf.validate_named([&names[0], &names[1], &names[2], &names[3]])?;
+            if mf.peak_slip().is_none() {
+                return Err(format!(
+                    "{} = {} is invalid: the {what} curve (B {}, C {}, D {}, E {}) has no peak \
+                     (the force never saturates: the curve needs C > 1, and C > 1.5647 when \
+                     E = 1)",
+                    names[1], mf.c, mf.b, mf.c, mf.d, mf.e
+                ));
+            }
+        }
+        self.pneumatic_trail.validate(&format!("{prefix}t0"))?;
+        self.load.validate(prefix)
     }
 }
 

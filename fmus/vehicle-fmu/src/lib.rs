@@ -10,8 +10,10 @@
 
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
 use serde::{Deserialize, Serialize};
-use tyre::Tyre;
+use tyre::{CombinedSlip, LoadDependence, MagicFormula, PneumaticTrail, Tyre};
 use vehicle::{Environment, Inputs, Simulation, VehicleData};
+
+const DRY: MagicFormula = MagicFormula::DRY_TARMAC;
 
 fmi2_export::enumeration! {
     #[allow(non_camel_case_types)]
@@ -23,11 +25,12 @@ fmi2_export::enumeration! {
 }
 
 fmi2_export::enumeration! {
-    pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions, all four tyres)" {
+    pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions, all four tyres), or Custom for a tyre data set per axle" {
         DryTarmac = 1: "dry tarmac: B 10, C 1.9, D 1, E 0.97",
         WetTarmac = 2: "wet tarmac: B 12, C 2.3, D 0.82, E 1",
         Snow = 3: "snow: B 5, C 2, D 0.3, E 1",
         Ice = 4: "ice: B 4, C 2, D 0.1, E 1",
+        Custom = 5: "the tyre data set of each axle: tyre_f.* on the front wheels, tyre_r.* on the rear wheels",
     }
 }
 
@@ -135,9 +138,93 @@ pub struct Vehicle {
     /// Rear roll steer: the rear wheels steer by +roll_steer_r * roll (> 0: roll understeer), |.| <= 1 [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "roll_steer_r", unit = "1", start = VehicleData::BMW_5.roll_steer_r)]
     pub roll_steer_r: f64,
-    /// Road surface of all four tyres (used with every preset)
+    /// Road surface of all four tyres (used with every preset); Custom: the tyre data sets tyre_f.* and tyre_r.*
     #[fmi(parameter, fixed, start = Surface::DryTarmac)]
     pub surface: Surface,
+    /// Tyre data set, front axle: Longitudinal stiffness factor Bx (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Bx", unit = "1", start = DRY.b)]
+    pub tyre_f_b_x: f64,
+    /// Tyre data set, front axle: Longitudinal shape factor Cx (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Cx", unit = "1", start = DRY.c)]
+    pub tyre_f_c_x: f64,
+    /// Tyre data set, front axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Dx", unit = "1", start = DRY.d)]
+    pub tyre_f_d_x: f64,
+    /// Tyre data set, front axle: Longitudinal curvature factor Ex (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Ex", unit = "1", start = DRY.e)]
+    pub tyre_f_e_x: f64,
+    /// Tyre data set, front axle: Lateral stiffness factor By (> 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.By", unit = "1", start = DRY.b)]
+    pub tyre_f_b_y: f64,
+    /// Tyre data set, front axle: Lateral shape factor Cy (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Cy", unit = "1", start = DRY.c)]
+    pub tyre_f_c_y: f64,
+    /// Tyre data set, front axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Dy", unit = "1", start = DRY.d)]
+    pub tyre_f_d_y: f64,
+    /// Tyre data set, front axle: Lateral curvature factor Ey (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Ey", unit = "1", start = DRY.e)]
+    pub tyre_f_e_y: f64,
+    /// Tyre data set, front axle: Nominal load Fz0 of the load dependence (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
+    pub tyre_f_fz0: f64,
+    /// Tyre data set, front axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dDx", unit = "1", start = 0.0)]
+    pub tyre_f_d_dx: f64,
+    /// Tyre data set, front axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dDy", unit = "1", start = 0.0)]
+    pub tyre_f_d_dy: f64,
+    /// Tyre data set, front axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dKx", unit = "1", start = 0.0)]
+    pub tyre_f_d_kx: f64,
+    /// Tyre data set, front axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dKy", unit = "1", start = 0.0)]
+    pub tyre_f_d_ky: f64,
+    /// Tyre data set, front axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), >= 0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.t0", unit = "m", start = PneumaticTrail::DEFAULT.t0)]
+    pub tyre_f_t0: f64,
+    /// Tyre data set, rear axle: Longitudinal stiffness factor Bx (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Bx", unit = "1", start = DRY.b)]
+    pub tyre_r_b_x: f64,
+    /// Tyre data set, rear axle: Longitudinal shape factor Cx (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Cx", unit = "1", start = DRY.c)]
+    pub tyre_r_c_x: f64,
+    /// Tyre data set, rear axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Dx", unit = "1", start = DRY.d)]
+    pub tyre_r_d_x: f64,
+    /// Tyre data set, rear axle: Longitudinal curvature factor Ex (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Ex", unit = "1", start = DRY.e)]
+    pub tyre_r_e_x: f64,
+    /// Tyre data set, rear axle: Lateral stiffness factor By (> 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.By", unit = "1", start = DRY.b)]
+    pub tyre_r_b_y: f64,
+    /// Tyre data set, rear axle: Lateral shape factor Cy (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Cy", unit = "1", start = DRY.c)]
+    pub tyre_r_c_y: f64,
+    /// Tyre data set, rear axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Dy", unit = "1", start = DRY.d)]
+    pub tyre_r_d_y: f64,
+    /// Tyre data set, rear axle: Lateral curvature factor Ey (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Ey", unit = "1", start = DRY.e)]
+    pub tyre_r_e_y: f64,
+    /// Tyre data set, rear axle: Nominal load Fz0 of the load dependence (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
+    pub tyre_r_fz0: f64,
+    /// Tyre data set, rear axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dDx", unit = "1", start = 0.0)]
+    pub tyre_r_d_dx: f64,
+    /// Tyre data set, rear axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dDy", unit = "1", start = 0.0)]
+    pub tyre_r_d_dy: f64,
+    /// Tyre data set, rear axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dKx", unit = "1", start = 0.0)]
+    pub tyre_r_d_kx: f64,
+    /// Tyre data set, rear axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dKy", unit = "1", start = 0.0)]
+    pub tyre_r_d_ky: f64,
+    /// Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), >= 0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.t0", unit = "m", start = PneumaticTrail::DEFAULT.t0)]
+    pub tyre_r_t0: f64,
     /// Air density (used with every preset), >= 0
     #[fmi(parameter, fixed, unit = "kg/m3", start = 1.2)]
     pub rho_air: f64,
@@ -422,16 +509,81 @@ impl Vehicle {
         }
     }
 
+    /// The tyre data set of one axle from the tyre_f.* (`front`) or tyre_r.* parameters.
+    pub fn tyre_data_set(&self, front: bool) -> Tyre {
+        let v = if front {
+            [
+                self.tyre_f_b_x,
+                self.tyre_f_c_x,
+                self.tyre_f_d_x,
+                self.tyre_f_e_x,
+                self.tyre_f_b_y,
+                self.tyre_f_c_y,
+                self.tyre_f_d_y,
+                self.tyre_f_e_y,
+                self.tyre_f_fz0,
+                self.tyre_f_d_dx,
+                self.tyre_f_d_dy,
+                self.tyre_f_d_kx,
+                self.tyre_f_d_ky,
+                self.tyre_f_t0,
+            ]
+        } else {
+            [
+                self.tyre_r_b_x,
+                self.tyre_r_c_x,
+                self.tyre_r_d_x,
+                self.tyre_r_e_x,
+                self.tyre_r_b_y,
+                self.tyre_r_c_y,
+                self.tyre_r_d_y,
+                self.tyre_r_e_y,
+                self.tyre_r_fz0,
+                self.tyre_r_d_dx,
+                self.tyre_r_d_dy,
+                self.tyre_r_d_kx,
+                self.tyre_r_d_ky,
+                self.tyre_r_t0,
+            ]
+        };
+        let mf = |i: usize| MagicFormula {
+            b: v[i],
+            c: v[i + 1],
+            d: v[i + 2],
+            e: v[i + 3],
+        };
+        Tyre {
+            longitudinal: mf(0),
+            lateral: mf(4),
+            combined_slip: CombinedSlip::FrictionEllipse,
+            pneumatic_trail: PneumaticTrail { t0: v[13] },
+            load: LoadDependence {
+                fz0: v[8],
+                d_dx: v[9],
+                d_dy: v[10],
+                d_kx: v[11],
+                d_ky: v[12],
+            },
+        }
+    }
+
     pub fn environment(&self) -> Environment {
         let surface = match self.surface {
             Surface::DryTarmac => tyre::Surface::DryTarmac,
             Surface::WetTarmac => tyre::Surface::WetTarmac,
             Surface::Snow => tyre::Surface::Snow,
             Surface::Ice => tyre::Surface::Ice,
+            Surface::Custom => {
+                return Environment {
+                    tyre: self.tyre_data_set(true),
+                    tyre_rear: self.tyre_data_set(false),
+                    rho_air: self.rho_air,
+                }
+            }
         };
         Environment {
-            tyre: Tyre::on(surface.curve()),
             rho_air: self.rho_air,
+            ..Environment::on(Tyre::on(surface.curve()))
         }
     }
 
@@ -474,14 +626,20 @@ impl Vehicle {
 }
 
 /// Understeer gradient of the linear single-track model, rad per m/s² (see the documentation).
+/// Axle cornering stiffness from each axle's tyre at its static wheel load (with its load
+/// dependence), force points shifted back by each tyre's pneumatic trail.
 pub fn understeer_gradient(d: &VehicleData, env: &Environment) -> f64 {
     let l = d.wheelbase();
     let m = d.mass;
-    let t0 = env.tyre.pneumatic_trail.t0;
-    let lat = env.tyre.lateral;
-    let c_f = lat.slope() * lat.d * m * vehicle::G * d.lr / l;
-    let c_r = lat.slope() * lat.d * m * vehicle::G * d.lf / l;
-    m / l * ((d.lr + t0) / c_f - (d.lf - t0) / c_r)
+    let (front, rear) = (&env.tyre, &env.tyre_rear);
+    let (t0_f, t0_r) = (front.pneumatic_trail.t0, rear.pneumatic_trail.t0);
+    let axle = |t: &Tyre, share: f64, fz_wheel: f64| {
+        let lat = t.lateral;
+        lat.slope() * lat.d * m * vehicle::G * share / l * t.load.factor(t.load.d_ky, fz_wheel)
+    };
+    let c_f = axle(front, d.lr, d.fz_static_front());
+    let c_r = axle(rear, d.lf, d.fz_static_rear());
+    m / l * ((d.lr + t0_f) / c_f - (d.lf - t0_r) / c_r)
         + (d.roll_steer_f + d.roll_steer_r) * d.roll_gradient()
 }
 
@@ -495,6 +653,9 @@ impl Model for Vehicle {
     fn validate(&self) -> Result<(), String> {
         // the Custom data are checked whatever the preset: a bad value is a mistake even while unused
         self.custom().validate()?;
+        // the tyre data sets likewise, by their variables' names
+        self.tyre_data_set(true).validate_data_set("tyre_f.")?;
+        self.tyre_data_set(false).validate_data_set("tyre_r.")?;
         self.environment().validate()?;
         for (name, v, unit) in [
             ("x0", self.x0, "m"),

@@ -418,3 +418,192 @@ fn reading_outputs_does_not_change_a_braking_run() {
     assert_eq!(every, never);
     assert_eq!(f64::from_bits(never[3]), 0.0, "stopped and held");
 }
+
+/// A cornering-and-braking run; every output that depends on the tyres, bit for bit.
+fn corner_and_brake(setup: impl Fn(&Harness<Vehicle>)) -> Vec<u64> {
+    let f = Harness::<Vehicle>::new("car");
+    f.set_real("v0", 20.0);
+    setup(&f);
+    f.init();
+    let mut t = 0.0;
+    let mut out = Vec::new();
+    for k in 0..3000 {
+        f.set_real("steer", 0.04 * (k as f64 * 0.004).sin());
+        f.set_real("brake", if k < 1500 { 0.0 } else { 0.7 });
+        assert_eq!(f.step(t, 1e-3), Status::Ok, "{:?}", f.messages());
+        t += 1e-3;
+        if k % 100 == 0 {
+            for n in [
+                "Car.x", "Car.y", "Car.ay", "Car.Fyfl", "Car.Fxrr", "Car.Fzfr",
+            ] {
+                out.push(f.real(n).to_bits());
+            }
+        }
+    }
+    out
+}
+
+/// Set a per-axle data set equal to a surface's coefficients (both directions).
+fn set_data_set(f: &Harness<Vehicle>, axle: &str, mf: tyre::MagicFormula, t0: f64) {
+    for (dir, _) in [("x", ()), ("y", ())] {
+        for (n, v) in [("B", mf.b), ("C", mf.c), ("D", mf.d), ("E", mf.e)] {
+            assert_eq!(f.set_real(&format!("tyre_{axle}.{n}{dir}"), v), Status::Ok);
+        }
+    }
+    assert_eq!(f.set_real(&format!("tyre_{axle}.t0"), t0), Status::Ok);
+}
+
+#[test]
+fn a_custom_data_set_equal_to_a_surface_gives_its_results_bit_for_bit() {
+    for (surface, mf) in [
+        (Surface::DryTarmac, tyre::MagicFormula::DRY_TARMAC),
+        (Surface::WetTarmac, tyre::MagicFormula::WET_TARMAC),
+        (Surface::Snow, tyre::MagicFormula::SNOW),
+    ] {
+        let preset = corner_and_brake(|f| {
+            set_integer(f, "surface", surface as i32);
+        });
+        let custom = corner_and_brake(|f| {
+            set_integer(f, "surface", Surface::Custom as i32);
+            set_data_set(f, "f", mf, 0.03);
+            set_data_set(f, "r", mf, 0.03);
+            // a load dependence's nominal load changes nothing while the sensitivities are 0
+            f.set_real("tyre_r.Fz0", 5500.0);
+        });
+        assert_eq!(preset, custom, "{surface:?}");
+    }
+    // the start values are dry tarmac
+    let dry = corner_and_brake(|_| {});
+    let custom = corner_and_brake(|f| {
+        set_integer(f, "surface", Surface::Custom as i32);
+    });
+    assert_eq!(dry, custom);
+    // and a different rear tyre changes the result
+    let wet_rear = corner_and_brake(|f| {
+        set_integer(f, "surface", Surface::Custom as i32);
+        set_data_set(f, "r", tyre::MagicFormula::WET_TARMAC, 0.03);
+    });
+    assert_ne!(dry, wet_rear);
+}
+
+/// CommonRoad's BMW 320i tyre (Fy = mu C_S Fz alpha, C_S = 20.89 /rad, mu = 1.048) as a data
+/// set: the calculated understeer gradient is the linear single-track model's with that
+/// cornering stiffness, and the steady-state yaw rate follows it.
+#[test]
+fn a_commonroad_like_data_set_gives_the_asked_cornering_stiffness() {
+    let (c_s, mu, cy) = (20.89, 1.048, 1.3);
+    let f = Harness::<Vehicle>::new("car");
+    set_integer(&f, "surface", Surface::Custom as i32);
+    for axle in ["f", "r"] {
+        for (n, v) in [("By", c_s / cy), ("Cy", cy), ("Dy", mu), ("Ey", -0.5)] {
+            assert_eq!(f.set_real(&format!("tyre_{axle}.{n}"), v), Status::Ok);
+        }
+    }
+    f.set_real("v0", 15.0);
+    f.init();
+    let d = VehicleData::BMW_5;
+    let (l, m) = (d.lf + d.lr, d.mass);
+    let c_f = mu * c_s * m * G * d.lr / l;
+    let c_r = mu * c_s * m * G * d.lf / l;
+    let mh = m * (d.h_cg - (d.h_rc_f * d.lr + d.h_rc_r * d.lf) / l);
+    let roll_gradient = mh / (d.k_roll_f + d.k_roll_r - mh * G);
+    let k = m / l * ((d.lr + 0.03) / c_f - (d.lf - 0.03) / c_r)
+        + (d.roll_steer_f + d.roll_steer_r) * roll_gradient;
+    let got = f.real("understeer_per_g");
+    assert!(
+        (got - k * G).abs() < 1e-12 * (k * G).abs(),
+        "{got} vs {}",
+        k * G
+    );
+    // steady state at a small steer, speed held by the throttle: r = steer v / (L + K v²)
+    let steer = 0.02;
+    f.set_real("steer", steer);
+    let mut t = 0.0;
+    for _ in 0..15_000 {
+        let e = 15.0 - f.real("Car.v");
+        f.set_real("throttle", (0.3 * e).clamp(0.0, 1.0));
+        assert_eq!(f.step(t, 1e-3), Status::Ok);
+        t += 1e-3;
+    }
+    let (v, r) = (f.real("Car.v"), f.real("Car.YawRate"));
+    let r_lin = steer * v / (l + k * v * v);
+    assert!((r - r_lin).abs() < 0.03 * r_lin, "{r} vs {r_lin}");
+}
+
+#[test]
+fn bad_tyre_data_sets_are_refused_by_name() {
+    for (name, value, needle) in [
+        ("tyre_f.Cy", 1.0, "has no peak"),
+        ("tyre_r.Cx", 1.5, "has no peak"), // with E = 0.97 < 1 a peak exists only for C > 1
+        ("tyre_r.dDx", 0.2, "must be in [-1, 0]"),
+        ("tyre_f.dKy", -1.5, "must be in [-1, 0]"),
+        ("tyre_f.Fz0", 0.0, "must be > 0"),
+        ("tyre_r.Dy", -1.0, "must be finite and > 0"),
+        ("tyre_f.t0", -0.01, "must be finite and >= 0"),
+    ] {
+        // checked whatever the surface
+        for surface in [Surface::DryTarmac, Surface::Custom] {
+            let f = Harness::<Vehicle>::new("bad");
+            set_integer(&f, "surface", surface as i32);
+            if name == "tyre_r.Cx" {
+                f.set_real("tyre_r.Ex", 1.0);
+            }
+            assert_eq!(f.set_real(name, value), Status::Ok);
+            f.setup(None, 0.0);
+            f.enter();
+            assert_eq!(f.exit(), Status::Error, "{name} = {value}");
+            let e = f.last_error();
+            assert!(e.contains(&format!("{name} = {value}")), "{e}");
+            assert!(e.contains(needle), "{e}");
+        }
+    }
+}
+
+/// A load-dependent data set: the loads still sum to the weight, and each wheel's forces are
+/// the tyre library's at that wheel's slips and load (the load dependence applied at the
+/// load the vehicle reports).
+#[test]
+fn a_load_dependent_data_set_keeps_the_weight_and_uses_the_wheel_loads() {
+    let f = Harness::<Vehicle>::new("car");
+    set_integer(&f, "surface", Surface::Custom as i32);
+    let (d_dy, d_ky, d_dx) = (-0.3, -0.2, -0.1);
+    for axle in ["f", "r"] {
+        f.set_real(&format!("tyre_{axle}.dDy"), d_dy);
+        f.set_real(&format!("tyre_{axle}.dKy"), d_ky);
+        f.set_real(&format!("tyre_{axle}.dDx"), d_dx);
+    }
+    f.set_real("tyre_r.Fz0", 3000.0);
+    f.set_real("v0", 20.0);
+    f.init();
+    f.set_real("steer", 0.06);
+    f.set_real("brake", 0.2);
+    run(&f, 0.0, 1.5, 1e-3);
+    let mut tyre = tyre::Tyre::on(tyre::MagicFormula::DRY_TARMAC);
+    tyre.load.d_dy = d_dy;
+    tyre.load.d_ky = d_ky;
+    tyre.load.d_dx = d_dx;
+    let mut sum = 0.0;
+    for (w, fz0) in [
+        ("fl", 4000.0),
+        ("fr", 4000.0),
+        ("rl", 3000.0),
+        ("rr", 3000.0),
+    ] {
+        let fz = f.real(&format!("Car.Fz{w}"));
+        sum += fz;
+        let up = w.to_uppercase();
+        let kappa = f.real(&format!("Car.LongSlip{up}"));
+        let alpha = f.real(&format!("Car.SlipAngle{up}"));
+        tyre.load.fz0 = fz0;
+        let lib = tyre.forces(kappa, alpha, fz);
+        let (fx, fy) = (f.real(&format!("Car.Fx{w}")), f.real(&format!("Car.Fy{w}")));
+        assert!(
+            (fx - lib.fx).abs() <= 1e-9 * fz && (fy - lib.fy).abs() <= 1e-9 * fz,
+            "{w}"
+        );
+        // and it differs from the load-independent tyre at that load
+        let plain = tyre::Tyre::on(tyre::MagicFormula::DRY_TARMAC).forces(kappa, alpha, fz);
+        assert!((plain.fy - fy).abs() > 1.0, "{w}: {fy} {}", plain.fy);
+    }
+    assert!((sum - VehicleData::BMW_5.mass * G).abs() < 1e-6, "{sum}");
+}

@@ -281,20 +281,28 @@ impl VehicleData {
     }
 }
 
-/// The environment: tyre/road and air.
+/// The environment: tyres on the road surface and air.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Environment {
-    /// the tyre on this road surface (same tyre on all four wheels)
+    /// the front wheels' tyre on this road surface
     pub tyre: Tyre,
+    /// the rear wheels' tyre on this road surface
+    pub tyre_rear: Tyre,
     /// air density, kg/m³
     pub rho_air: f64,
 }
 
 impl Environment {
-    pub const DRY: Environment = Environment {
-        tyre: Tyre::on(tyre::MagicFormula::DRY_TARMAC),
-        rho_air: 1.2,
-    };
+    pub const DRY: Environment = Environment::on(Tyre::on(tyre::MagicFormula::DRY_TARMAC));
+
+    /// The same tyre on all four wheels, air density 1.2 kg/m³.
+    pub const fn on(tyre: Tyre) -> Environment {
+        Environment {
+            tyre,
+            tyre_rear: tyre,
+            rho_air: 1.2,
+        }
+    }
 
     pub fn validate(&self) -> Result<(), String> {
         if !(self.rho_air.is_finite() && self.rho_air >= 0.0) {
@@ -303,6 +311,7 @@ impl Environment {
                 self.rho_air
             ));
         }
-        self.tyre.validate()
+        self.tyre.validate()?;
+        self.tyre_rear.validate()
     }
 }

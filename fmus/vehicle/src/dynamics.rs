@@ -87,6 +87,9 @@ pub(crate) fn sin_cos_small(x: f64) -> (f64, f64) {
     }
 }
 
+/// Fixed-point passes between loads and friction for load-dependent tyres ([`Vehicle::eval_into`]).
+pub const LOAD_PASSES: usize = 2;
+
 /// Speed below which a car whose brakes hold against the drive torque is taken to stand
 /// still (static friction: the hold mode of [`Simulation`]), m/s.
 pub const V_HOLD: f64 = 1e-3;
@@ -239,7 +242,7 @@ impl Vehicle {
         Ok(Vehicle {
             data,
             env,
-            tyres: TyreModel::new(env.tyre),
+            tyres: TyreModel::axles(env.tyre, env.tyre_rear),
             pos: [[a, tf], [a, -tf], [-b, tr], [-b, -tr]],
             pos_x: [a, a, -b, -b],
             pos_y: [tf, -tf, tr, -tr],
@@ -371,7 +374,6 @@ impl Vehicle {
     #[inline]
     pub fn eval_into(&self, y: &[f64; N], p: &Prepared, out: &mut Eval) {
         let d = &self.data;
-        let tyre = &self.env.tyre;
         let (vx, vy, r) = (y[S_VX], y[S_VY], y[S_R]);
         let (phi, phid, theta, thetad) = (y[S_ROLL], y[S_ROLLVEL], y[S_PITCH], y[S_PITCHVEL]);
 
@@ -412,7 +414,7 @@ impl Vehicle {
             let (mx, my, psi) = self.tyres.friction4(&kappa, &alpha);
             for i in 0..4 {
                 mu[i] = [mx[i], my[i]];
-                trail[i] = tyre.pneumatic_trail.trail(psi[i]);
+                trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
             }
         }
 
@@ -423,29 +425,37 @@ impl Vehicle {
         let wr = mg - wf;
         // lateral transfer per axle: ΔF = q (g_l (W/2 - ΔF) + g_r (W/2 + ΔF)) + elastic,
         // g the body-frame lateral friction coefficient of a wheel, q = h_rc / track
-        let g_lat = |i: usize| mu[i][0] * sc[i].0 + mu[i][1] * sc[i].1;
-        let axle = |w: f64, gl: f64, gr: f64, q: f64, elastic: f64| {
-            let half = 0.5 * w;
-            let den = (1.0 - q * (gr - gl)).max(0.1);
-            // `half` comes from the state: `clip`, not `clamp`, which panics on NaN
-            let df = clip((q * (gl + gr) * half + elastic) / den, -half, half);
-            (half - df, half + df)
+        let elastic_f = (d.k_roll_f * phi + d.c_roll_f * phid) * self.inv_tf;
+        let elastic_r = (d.k_roll_r * phi + d.c_roll_r * phid) * self.inv_tr;
+        let loads = |mu: &[[f64; 2]; 4]| {
+            let g_lat = |i: usize| mu[i][0] * sc[i].0 + mu[i][1] * sc[i].1;
+            let axle = |w: f64, gl: f64, gr: f64, q: f64, elastic: f64| {
+                let half = 0.5 * w;
+                let den = (1.0 - q * (gr - gl)).max(0.1);
+                // `half` comes from the state: `clip`, not `clamp`, which panics on NaN
+                let df = clip((q * (gl + gr) * half + elastic) / den, -half, half);
+                (half - df, half + df)
+            };
+            let (fz_fl, fz_fr) = axle(wf, g_lat(FL), g_lat(FR), self.q_f, elastic_f);
+            let (fz_rl, fz_rr) = axle(wr, g_lat(RL), g_lat(RR), self.q_r, elastic_r);
+            [fz_fl, fz_fr, fz_rl, fz_rr]
         };
-        let (fz_fl, fz_fr) = axle(
-            wf,
-            g_lat(FL),
-            g_lat(FR),
-            self.q_f,
-            (d.k_roll_f * phi + d.c_roll_f * phid) * self.inv_tf,
-        );
-        let (fz_rl, fz_rr) = axle(
-            wr,
-            g_lat(RL),
-            g_lat(RR),
-            self.q_r,
-            (d.k_roll_r * phi + d.c_roll_r * phid) * self.inv_tr,
-        );
-        let fz = [fz_fl, fz_fr, fz_rl, fz_rr];
+        let mut fz = loads(&mu);
+        if !p.held && self.tyres.load_dependent() {
+            // the friction coefficients depend on the loads, which depend on them through the
+            // geometric transfer (a contraction by about q dμ/dFz Fz, a few %): fixed-point
+            // passes, then the forces from the friction at the last loads
+            for pass in 0..=LOAD_PASSES {
+                let (mx, my, psi) = self.tyres.friction4_at(&kappa, &alpha, &fz);
+                for i in 0..4 {
+                    mu[i] = [mx[i], my[i]];
+                    trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
+                }
+                if pass < LOAD_PASSES {
+                    fz = loads(&mu);
+                }
+            }
+        }
 
         let share = &self.drive_share;
         let drive_torque = self.drive_torques(y, p);

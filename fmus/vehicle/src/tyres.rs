@@ -4,7 +4,7 @@ use std::sync::Arc;
 use tyre::{OddTable, ShapeTable, Tyre};
 use wide::f64x4;
 
-/// The tyre of the four wheels, with what makes their evaluation fast.
+/// The tyres of the four wheels (one data set per axle), with what makes their evaluation fast.
 ///
 /// For the usual tyre (one curve in both directions, friction-ellipse combined slip) both
 /// forces come from one evaluation of the curve at the resultant normalized slip
@@ -13,11 +13,15 @@ use wide::f64x4;
 /// because S is odd; the unit tests check the two agree), the four wheels at once in SIMD lanes, and the curve from a
 /// [`ShapeTable`] (within 1e-13 of the formula): libm's atan, atan and sin were most of
 /// the vehicle's cost. A lane with zero or non-finite slip, and any other tyre, takes the
-/// library's path. The slip angles' atan comes from a table too ([`OddTable`], within
+/// library's path, as do different front and rear tyres and load-dependent ones
+/// ([`TyreModel::friction4_at`]). The slip angles' atan comes from a table too ([`OddTable`], within
 /// [`ATAN_TOLERANCE`] of libm's, which it falls back on beyond |tan α| = 6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TyreModel {
+    /// the front axle's tyre
     pub tyre: Tyre,
+    /// the rear axle's tyre
+    pub rear: Tyre,
     /// the curve's table when the fast path applies
     table: Option<Arc<ShapeTable>>,
     atan: Arc<OddTable>,
@@ -27,11 +31,29 @@ pub struct TyreModel {
 pub const ATAN_TOLERANCE: f64 = 4e-15;
 
 impl TyreModel {
+    /// The same tyre on all four wheels.
     pub fn new(tyre: Tyre) -> TyreModel {
+        TyreModel::axles(tyre, tyre)
+    }
+
+    /// `front` on the front wheels, `rear` on the rear wheels.
+    pub fn axles(front: Tyre, rear: Tyre) -> TyreModel {
+        let tyre = front;
+        // (without load dependence, its nominal load does not matter)
+        let same = |a: &Tyre, b: &Tyre| {
+            a.longitudinal == b.longitudinal
+                && a.lateral == b.lateral
+                && a.combined_slip == b.combined_slip
+                && a.pneumatic_trail == b.pneumatic_trail
+                && a.load.is_none()
+                && b.load.is_none()
+        };
         let uniform = tyre.combined_slip == tyre::CombinedSlip::FrictionEllipse
-            && tyre.longitudinal == tyre.lateral;
+            && tyre.longitudinal == tyre.lateral
+            && same(&front, &rear);
         TyreModel {
             tyre,
+            rear,
             table: uniform.then(|| Arc::new(ShapeTable::new(&tyre.lateral))),
             atan: Arc::new(OddTable::new(f64::atan, 1.0, ATAN_TOLERANCE)),
         }
@@ -49,14 +71,45 @@ impl TyreModel {
         v
     }
 
-    /// [`Tyre::friction`] of the four wheels: (μx, μy, ψ) per wheel.
+    /// The tyre of wheel i (FL, FR: front; RL, RR: rear).
+    #[inline(always)]
+    pub fn of(&self, i: usize) -> &Tyre {
+        if i < 2 {
+            &self.tyre
+        } else {
+            &self.rear
+        }
+    }
+
+    /// Whether a tyre's friction depends on its load (then [`TyreModel::friction4_at`]).
+    pub fn load_dependent(&self) -> bool {
+        !(self.tyre.load.is_none() && self.rear.load.is_none())
+    }
+
+    /// [`Tyre::friction`] of the four wheels at their loads `fz` (the curves of
+    /// [`Tyre::at_load`]): (μx, μy, ψ) per wheel.
+    pub fn friction4_at(
+        &self,
+        kappa: &[f64; 4],
+        alpha: &[f64; 4],
+        fz: &[f64; 4],
+    ) -> ([f64; 4], [f64; 4], [f64; 4]) {
+        let mut out = ([0.0; 4], [0.0; 4], [0.0; 4]);
+        for i in 0..4 {
+            (out.0[i], out.1[i], out.2[i]) = self.of(i).at_load(fz[i]).friction(kappa[i], alpha[i]);
+        }
+        out
+    }
+
+    /// [`Tyre::friction`] of the four wheels: (μx, μy, ψ) per wheel (for a load-dependent
+    /// tyre: at its nominal load).
     #[inline]
     pub fn friction4(&self, kappa: &[f64; 4], alpha: &[f64; 4]) -> ([f64; 4], [f64; 4], [f64; 4]) {
         let tyre = &self.tyre;
         let mut out = ([0.0; 4], [0.0; 4], [0.0; 4]);
         let Some(table) = &self.table else {
             for i in 0..4 {
-                (out.0[i], out.1[i], out.2[i]) = tyre.friction(kappa[i], alpha[i]);
+                (out.0[i], out.1[i], out.2[i]) = self.of(i).friction(kappa[i], alpha[i]);
             }
             return out;
         };
