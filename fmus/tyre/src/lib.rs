@@ -438,6 +438,26 @@ impl Tyre {
         }
     }
 
+    /// The tyre on a road of friction scale `s` (> 0; MF-Tyre's λμ): both peak factors D
+    /// multiplied by s and both B divided by it, so the peak forces scale and the slip
+    /// stiffnesses B C D Fz stay. s = 1: the tyre itself.
+    #[inline]
+    pub fn with_friction_scale(&self, s: f64) -> Tyre {
+        if s == 1.0 {
+            return *self;
+        }
+        let scale = |mf: &MagicFormula| MagicFormula {
+            b: mf.b / s,
+            d: mf.d * s,
+            ..*mf
+        };
+        Tyre {
+            longitudinal: scale(&self.longitudinal),
+            lateral: scale(&self.lateral),
+            ..*self
+        }
+    }
+
     /// Cornering stiffness dFy/dα at α = 0, κ = 0 and load `fz`, N/rad:
     /// By Cy Dy Fz λ(dKy, Fz).
     pub fn cornering_stiffness(&self, fz: f64) -> f64 {

@@ -15,6 +15,7 @@ fn main() {
             steer: 0.02,
             throttle: 0.1,
             brake: 0.0,
+            ..Inputs::default()
         });
         let n = 5_000_000;
         let t = Instant::now();
@@ -52,6 +53,7 @@ fn main() {
                         steer,
                         throttle: 0.0,
                         brake,
+                        ..Inputs::default()
                     },
                     1e-3,
                 )

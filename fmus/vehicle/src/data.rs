@@ -79,6 +79,23 @@ pub struct VehicleData {
     pub roll_steer_f: f64,
     /// rear roll steer: rear wheels steer by +roll_steer_r φ (> 0: roll understeer)
     pub roll_steer_r: f64,
+    /// suspension wheel rate of a front corner (spring at the wheel), N/m
+    #[serde(default = "default_k_susp")]
+    pub k_susp_f: f64,
+    /// suspension wheel rate of a rear corner, N/m
+    #[serde(default = "default_k_susp")]
+    pub k_susp_r: f64,
+    /// vertical stiffness of one tyre, N/m
+    #[serde(default = "default_k_tyre")]
+    pub k_tyre: f64,
+}
+
+fn default_k_susp() -> f64 {
+    VehicleData::BMW_5.k_susp_f
+}
+
+fn default_k_tyre() -> f64 {
+    VehicleData::BMW_5.k_tyre
 }
 
 impl VehicleData {
@@ -114,6 +131,9 @@ impl VehicleData {
         steer_max: 0.48,
         roll_steer_f: 0.05,
         roll_steer_r: 0.03,
+        k_susp_f: 36_000.0,
+        k_susp_r: 46_000.0,
+        k_tyre: 300_000.0,
     };
 
     /// BMW 5 Series 530i (G30, 2017). See the FMU documentation for the sources.
@@ -148,6 +168,9 @@ impl VehicleData {
         steer_max: 0.52,
         roll_steer_f: 0.08,
         roll_steer_r: 0.05,
+        k_susp_f: 24_000.0,
+        k_susp_r: 30_000.0,
+        k_tyre: 250_000.0,
     };
 
     /// Wheelbase lf + lr, m.
@@ -169,6 +192,14 @@ impl VehicleData {
     pub fn roll_gradient(&self) -> f64 {
         let mh = self.mass * self.roll_arm();
         mh / (self.k_roll_f + self.k_roll_r - mh * G)
+    }
+
+    /// Vertical rate of a corner, the suspension's wheel rate in series with the tyre,
+    /// k_s k_t/(k_s + k_t), N/m: front (`front`) or rear. The wheel load rises by it times the
+    /// road height under the wheel ([`crate::RoadContact`]).
+    pub fn corner_rate(&self, front: bool) -> f64 {
+        let ks = if front { self.k_susp_f } else { self.k_susp_r };
+        ks * self.k_tyre / (ks + self.k_tyre)
     }
 
     /// Static load of one front wheel, N.
@@ -215,6 +246,9 @@ impl VehicleData {
             ("r_wheel", self.r_wheel, "m"),
             ("J_wheel", self.j_wheel, "kg.m2"),
             ("steer_max", self.steer_max, "rad"),
+            ("k_susp_f", self.k_susp_f, "N/m"),
+            ("k_susp_r", self.k_susp_r, "N/m"),
+            ("k_tyre", self.k_tyre, "N/m"),
         ];
         for (name, v, unit) in must_be_positive {
             positive(name, v, unit)?;

@@ -6,13 +6,82 @@ use core::cell::Cell;
 use serde::{Deserialize, Serialize};
 use wide::{f64x4, CmpGe};
 
-/// Driver inputs (clipped when used: throttle and brake to [0, 1], steer to ±steer_max).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+/// Driver inputs (clipped when used: throttle and brake to [0, 1], steer to ±steer_max) and
+/// the road under the wheels.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     /// front road-wheel angle, rad, positive to the left
     pub steer: f64,
     pub throttle: f64,
     pub brake: f64,
+    /// the road under the wheels ([`RoadContact::FLAT`]: flat, the tyres' own friction)
+    #[serde(default)]
+    pub road: RoadContact,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Inputs {
+            steer: 0.0,
+            throttle: 0.0,
+            brake: 0.0,
+            road: RoadContact::FLAT,
+        }
+    }
+}
+
+/// The road under each wheel (FL, FR, RL, RR) and under the car.
+///
+/// - `mu`: friction scale of the road under the wheel (MF-Tyre's λμ): the peak factors Dx, Dy
+///   of the wheel's tyre are multiplied by it and B divided by it, so the peak force scales and
+///   the slip stiffnesses stay (a wet or icy road makes the tyre slide earlier, not softer).
+///   0 gives no force; >= 0.
+/// - `zr`: road height under the wheel, m (positive: a bump). It compresses the corner's
+///   vertical compliance (the suspension's wheel rate in series with the tyre,
+///   [`VehicleData::corner_rate`]) with the body held where it is, so the wheel load rises by
+///   k_c zr (down to 0: a dip can lift the wheel). The body has no heave state and the extra
+///   loads make no roll or pitch moment: the model of an obstacle passed faster than the body
+///   can follow (its heave period, about 1 s) but slower than the wheel hops (about 0.1 s).
+/// - `grade`, `bank`: the road's slope under the car along the body's x axis (positive: nose
+///   up) and y axis (positive: left side up), rad; gravity then pulls with -m g sin(grade)
+///   along x and -m g sin(bank) along y (the loads keep m g: small angles). Roll and pitch
+///   follow the tyre forces (the accelerations without gravity).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RoadContact {
+    pub mu: [f64; 4],
+    pub zr: [f64; 4],
+    pub grade: f64,
+    pub bank: f64,
+}
+
+impl Default for RoadContact {
+    fn default() -> Self {
+        RoadContact::FLAT
+    }
+}
+
+impl RoadContact {
+    /// Flat, level road with the tyres' own friction.
+    pub const FLAT: RoadContact = RoadContact {
+        mu: [1.0; 4],
+        zr: [0.0; 4],
+        grade: 0.0,
+        bank: 0.0,
+    };
+
+    /// Checks the values, naming them as the Vehicle FMU's inputs (`mu_fl`, ..., `zr_rr`,
+    /// `grade`, `bank`).
+    pub fn validate(&self) -> Result<(), String> {
+        const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
+        for (i, w) in WHEELS.iter().enumerate() {
+            checks::non_negative(&format!("mu_{w}"), self.mu[i], "1")?;
+            checks::finite(&format!("zr_{w}"), self.zr[i], "m")?;
+        }
+        for (name, v) in [("grade", self.grade), ("bank", self.bank)] {
+            checks::check(name, v, "rad", v.abs() < 1.0, "must be in (-1, 1) rad")?;
+        }
+        Ok(())
+    }
 }
 
 /// Everything computed from a state and the inputs (derivatives and the outputs).
@@ -116,6 +185,12 @@ pub struct Prepared {
     pub held: bool,
     /// wheels held at ω = 0 by the static friction of their brakes
     pub locked: [bool; 4],
+    /// the road under the wheels
+    pub road: RoadContact,
+    /// `road.mu` is 1 everywhere (the tyres' own friction)
+    unit_friction: bool,
+    /// `road` is flat and level (no heights, grade or bank)
+    level: bool,
 }
 
 impl PartialEq for Prepared {
@@ -128,6 +203,7 @@ impl PartialEq for Prepared {
             && self.brake_torque == o.brake_torque
             && self.held == o.held
             && self.locked == o.locked
+            && self.road == o.road
     }
 }
 
@@ -197,6 +273,8 @@ pub struct Vehicle {
     m_h: f64,
     k_roll: f64,
     c_roll: f64,
+    /// vertical rate of each wheel's corner (VehicleData::corner_rate), N/m
+    corner_rate: [f64; 4],
     /// ½ ρ CdA, f_roll R
     half_rho_cda: f64,
     roll_torque: f64,
@@ -264,6 +342,12 @@ impl Vehicle {
             m_h: data.mass * data.h_cg,
             k_roll: data.k_roll_f + data.k_roll_r,
             c_roll: data.c_roll_f + data.c_roll_r,
+            corner_rate: [
+                data.corner_rate(true),
+                data.corner_rate(true),
+                data.corner_rate(false),
+                data.corner_rate(false),
+            ],
             half_rho_cda: 0.5 * env.rho_air * data.cda,
             roll_torque: data.f_roll * data.r_wheel,
         })
@@ -312,6 +396,9 @@ impl Vehicle {
             brake_torque: self.brake_torques(u),
             held: false,
             locked: [false; 4],
+            road: u.road,
+            unit_friction: u.road.mu == [1.0; 4],
+            level: u.road.zr == [0.0; 4] && u.road.grade == 0.0 && u.road.bank == 0.0,
         }
     }
 
@@ -386,7 +473,10 @@ impl Vehicle {
         let (sr, cr) = sin_cos_small(d.roll_steer_r * phi);
         let sc = [(sf, cf), (sf, cf), (sr, cr), (sr, cr)];
 
-        // slips and load-independent friction coefficients
+        // slips and load-independent friction coefficients (the general path: friction that
+        // depends on the load or on the road's friction scale, below)
+        let load_dependent = self.tyres.load_dependent();
+        let general = !p.held && (load_dependent || !p.unit_friction);
         let rw = d.r_wheel;
         let mut kappa = [0.0; 4];
         let mut alpha = [0.0; 4];
@@ -411,10 +501,12 @@ impl Vehicle {
             let omega = f64x4::from([y[S_OMEGA], y[S_OMEGA + 1], y[S_OMEGA + 2], y[S_OMEGA + 3]]);
             kappa = ((omega * rw - vxw) * inv).to_array();
             alpha = self.tyres.atan4((-vyw * inv).to_array());
-            let (mx, my, psi) = self.tyres.friction4(&kappa, &alpha);
-            for i in 0..4 {
-                mu[i] = [mx[i], my[i]];
-                trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
+            if !general {
+                let (mx, my, psi) = self.tyres.friction4(&kappa, &alpha);
+                for i in 0..4 {
+                    mu[i] = [mx[i], my[i]];
+                    trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
+                }
             }
         }
 
@@ -438,22 +530,36 @@ impl Vehicle {
             };
             let (fz_fl, fz_fr) = axle(wf, g_lat(FL), g_lat(FR), self.q_f, elastic_f);
             let (fz_rl, fz_rr) = axle(wr, g_lat(RL), g_lat(RR), self.q_r, elastic_r);
-            [fz_fl, fz_fr, fz_rl, fz_rr]
+            let mut fz = [fz_fl, fz_fr, fz_rl, fz_rr];
+            if !p.level {
+                // the road height compresses the corner's compliance (RoadContact)
+                for i in 0..4 {
+                    let v = fz[i] + self.corner_rate[i] * p.road.zr[i];
+                    fz[i] = if v < 0.0 { 0.0 } else { v };
+                }
+            }
+            fz
         };
         let mut fz = loads(&mu);
-        if !p.held && self.tyres.load_dependent() {
-            // the friction coefficients depend on the loads, which depend on them through the
-            // geometric transfer (a contraction by about q dμ/dFz Fz, a few %): fixed-point
-            // passes, then the forces from the friction at the last loads
-            for pass in 0..=LOAD_PASSES {
-                let (mx, my, psi) = self.tyres.friction4_at(&kappa, &alpha, &fz);
+        if general {
+            // the friction depends on the loads (load-dependent tyres), which depend on it
+            // through the geometric transfer (a contraction by about q dμ/dFz Fz, a few %):
+            // from the loads without geometric transfer (μ = 0), fixed-point passes, then the
+            // forces from the friction at the last loads. Load-independent friction (only a
+            // road friction scale): one evaluation, then the loads from it exactly.
+            let passes = if load_dependent { LOAD_PASSES } else { 0 };
+            for pass in 0..=passes {
+                let (mx, my, psi) = self.tyres.friction4_road(&kappa, &alpha, &fz, &p.road.mu);
                 for i in 0..4 {
                     mu[i] = [mx[i], my[i]];
                     trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
                 }
-                if pass < LOAD_PASSES {
+                if pass < passes {
                     fz = loads(&mu);
                 }
+            }
+            if !load_dependent {
+                fz = loads(&mu);
             }
         }
 
@@ -492,12 +598,21 @@ impl Vehicle {
                     * self.inv_j
             };
         }
+        // the accelerations from the tyre forces and drag alone (the body's roll and pitch)
+        let (mut spec_x, mut spec_y) = (0.0, 0.0);
         let (ax, ay) = if p.held {
             (0.0, 0.0)
         } else {
             let drag = self.half_rho_cda * vx * vx.abs();
-            let ax = (sum_x - drag) * self.inv_m;
-            let ay = sum_y * self.inv_m;
+            let mut ax = (sum_x - drag) * self.inv_m;
+            let mut ay = sum_y * self.inv_m;
+            (spec_x, spec_y) = (ax, ay);
+            if !p.level {
+                // gravity on a sloped road: in the kinematic accelerations, not in the
+                // forces on the sprung body (roll and pitch follow the tyre forces)
+                ax -= G * p.road.grade.sin();
+                ay -= G * p.road.bank.sin();
+            }
             let (sy, cy) = p.yaw_sin_cos(y[S_YAW]);
             dy[S_X] = vx * cy - vy * sy;
             dy[S_Y] = vx * sy + vy * cy;
@@ -509,10 +624,10 @@ impl Vehicle {
             (ax, ay)
         };
         dy[S_ROLL] = phid;
-        dy[S_ROLLVEL] =
-            (self.m_hp * (ay + G * phi) - self.k_roll * phi - self.c_roll * phid) * self.inv_ixx;
+        dy[S_ROLLVEL] = (self.m_hp * (spec_y + G * phi) - self.k_roll * phi - self.c_roll * phid)
+            * self.inv_ixx;
         dy[S_PITCH] = thetad;
-        dy[S_PITCHVEL] = (self.m_h * (G * theta - ax) - pitch_moment) * self.inv_iyy;
+        dy[S_PITCHVEL] = (self.m_h * (G * theta - spec_x) - pitch_moment) * self.inv_iyy;
 
         *out = Eval {
             dy,

@@ -36,6 +36,7 @@ impl SpeedController {
             steer,
             throttle: u.max(0.0),
             brake: (-u).max(0.0),
+            ..Inputs::default()
         }
     }
 }
@@ -180,6 +181,7 @@ fn steady_cornering_matches_the_linear_single_track_model() {
             steer,
             throttle: 0.0,
             brake: 0.0,
+            ..Inputs::default()
         };
         let e = sim.eval(&u);
         let speed = sim.speed();
@@ -227,6 +229,7 @@ fn brake_to_stop(data: VehicleData, v0: f64) {
         steer: 0.0,
         throttle: 0.0,
         brake: 1.0,
+        ..Inputs::default()
     };
     let h = 1e-3;
     let mut t_stop = None;
@@ -292,6 +295,7 @@ fn braking_pitches_the_nose_down_and_loads_the_front() {
         steer: 0.0,
         throttle: 0.0,
         brake: 0.6,
+        ..Inputs::default()
     };
     for _ in 0..1500 {
         sim.step(u, 1e-3).unwrap();
@@ -319,6 +323,7 @@ fn lateral_load_transfer_follows_the_roll_model() {
             steer,
             throttle: 0.0,
             brake: 0.0,
+            ..Inputs::default()
         };
         let e = sim.eval(&u);
         let phi = sim.state[S_ROLL];
@@ -392,7 +397,7 @@ fn inner_wheels_lift_at_the_roll_corrected_static_stability_factor() {
     let h = 1e-3;
     // (ay at the first lift, ay when both inner wheels are off)
     let mut lift_ay: (Option<f64>, Option<f64>) = (None, None);
-    for k in 0..40_000 {
+    for k in 0..150_000 {
         let steer = 0.0025 * k as f64 * h;
         let u = ctl.inputs(&sim, steer, h);
         sim.step(u, h).unwrap();
@@ -440,6 +445,7 @@ fn starts_from_standstill_and_reaches_a_plausible_speed() {
             steer: 0.0,
             throttle: 0.5,
             brake: 0.0,
+            ..Inputs::default()
         };
         for _ in 0..5000 {
             sim.step(u, 1e-3).unwrap();
@@ -465,6 +471,7 @@ fn hold_releases_when_the_drive_torque_exceeds_the_brake() {
         steer: 0.1,
         throttle: 0.3,
         brake: 0.5,
+        ..Inputs::default()
     };
     // rear: 0.5 × 7900 × 0.3 / 2 = 592 N m of brake against 0.3 × 4400 / 2 = 660 N m drive
     sim.step(u, 1e-3).unwrap();
@@ -555,6 +562,192 @@ fn a_nan_state_gives_nan_not_a_panic() {
             steer: f64::NAN,
             throttle: f64::NAN,
             brake: f64::NAN,
+            ..Inputs::default()
         },
     );
+}
+
+// ---- the road under the wheels ------------------------------------------------------------
+
+/// Brake with `pedal` from 15 m/s on a straight with the road friction `mu` under the wheels,
+/// steer held at 0, to a stop: (stopping distance, yaw rate after 0.3 s, yaw rate at its
+/// largest magnitude).
+fn brake_on(mu: [f64; 4], pedal: f64) -> (f64, f64, f64) {
+    let car = vehicle(VehicleData::BMW_5);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, 15.0), RTOL);
+    let u = Inputs {
+        brake: pedal,
+        road: RoadContact {
+            mu,
+            ..RoadContact::FLAT
+        },
+        ..Inputs::default()
+    };
+    let (mut r_early, mut r_max) = (0.0, 0.0f64);
+    for k in 0..150_000 {
+        sim.step(u, 1e-3).unwrap();
+        if k == 299 {
+            r_early = sim.state[S_R];
+        }
+        if sim.state[S_R].abs() > r_max.abs() {
+            r_max = sim.state[S_R];
+        }
+        if sim.speed() < 1e-3 {
+            break;
+        }
+    }
+    assert!(
+        sim.speed() < 1e-3,
+        "stopped: {mu:?} v {} r {} t {}",
+        sim.speed(),
+        sim.state[S_R],
+        sim.time
+    );
+    (sim.state[S_DIST], r_early, r_max)
+}
+
+#[test]
+fn split_mu_braking_stops_between_dry_and_ice_and_yaws_towards_the_grip() {
+    let pedal = 0.5;
+    let (dry, r_dry, _) = brake_on([1.0; 4], pedal);
+    let (ice, _, _) = brake_on([0.1; 4], pedal);
+    // left wheels on ice (mu 0.1 of the dry tarmac's), right wheels on dry tarmac
+    let (split, r_split, r_peak) = brake_on([0.1, 1.0, 0.1, 1.0], pedal);
+    eprintln!("stopping: dry {dry:.2} m, split {split:.2} m, ice {ice:.2} m; yaw rate {r_split:.4} rad/s at 0.3 s, peak {r_peak:.4}");
+    assert!(
+        dry < split && split < ice,
+        "dry {dry} split {split} ice {ice}"
+    );
+    // the dry (right) wheels brake harder: the moment -y Fx of the right wheels (y < 0,
+    // Fx < 0) is negative, so the car yaws clockwise (to the right, towards the grip)
+    assert!(r_split < -1e-3 && r_peak < 0.0, "{r_split} {r_peak}");
+    assert_eq!(r_dry, 0.0, "symmetric braking does not yaw");
+    // on ice (the dry curve's peak scaled to 0.1) the deceleration is below 0.1 g: the
+    // wheels lock and slide on the curve's tail
+    assert!(ice > 15.0 * 15.0 / (2.0 * 0.1 * G), "{ice}");
+}
+
+#[test]
+fn road_friction_scale_scales_the_peak_and_keeps_the_slip_stiffness() {
+    let t = Tyre::on(DRY);
+    let ice = t.with_friction_scale(0.1);
+    // peak factor 0.1 D, initial slope B C D unchanged
+    assert!((ice.longitudinal.d - 0.1).abs() < 1e-15);
+    assert!((ice.lateral.slope() * ice.lateral.d - DRY.slope() * DRY.d).abs() < 1e-12);
+    assert_eq!(t.with_friction_scale(1.0), t);
+}
+
+#[test]
+fn a_bump_raises_the_wheel_load_by_the_corner_rate_times_its_height() {
+    let data = VehicleData::BMW_5;
+    let car = vehicle(data);
+    let mut sim = Simulation::new(car.clone(), car.initial_state(0.0, 0.0, 0.0, 20.0), RTOL);
+    let flat = Inputs {
+        steer: 0.02,
+        ..Inputs::default()
+    };
+    for _ in 0..500 {
+        sim.step(flat, 1e-3).unwrap();
+    }
+    // the corner's series rate, written out: k_s k_t / (k_s + k_t)
+    let k_front = 24_000.0 * 250_000.0 / (24_000.0 + 250_000.0);
+    let k_rear = 30_000.0 * 250_000.0 / (30_000.0 + 250_000.0);
+    let base = car.eval(&sim.state, &flat);
+    for (wheel, h, k) in [
+        (FL, 0.03, k_front),
+        (RR, 0.05, k_rear),
+        (FR, -0.01, k_front),
+    ] {
+        let mut zr = [0.0; 4];
+        zr[wheel] = h;
+        let bump = Inputs {
+            road: RoadContact {
+                zr,
+                ..RoadContact::FLAT
+            },
+            ..flat
+        };
+        let e = car.eval(&sim.state, &bump);
+        let rise = e.fz[wheel] - base.fz[wheel];
+        assert!(
+            (rise - k * h).abs() < 1e-9 * k * h.abs(),
+            "wheel {wheel}: {rise} vs {}",
+            k * h
+        );
+        for other in (0..4).filter(|&i| i != wheel) {
+            assert_eq!(e.fz[other], base.fz[other]);
+        }
+        // and the tyre forces of that wheel follow its load (the lab tyre: in proportion)
+        assert!((e.fy[wheel] / e.fz[wheel] - base.fy[wheel] / base.fz[wheel]).abs() < 1e-12);
+    }
+    // a dip deeper than the load lifts the wheel
+    let mut zr = [0.0; 4];
+    zr[FL] = -1.0;
+    let dip = Inputs {
+        road: RoadContact {
+            zr,
+            ..RoadContact::FLAT
+        },
+        ..flat
+    };
+    assert_eq!(car.eval(&sim.state, &dip).fz[FL], 0.0);
+}
+
+#[test]
+fn grade_and_bank_add_gravity_to_the_accelerations() {
+    let car = vehicle(VehicleData::BMW_5);
+    let y = car.initial_state(0.0, 0.0, 0.0, 15.0);
+    let level = car.eval(&y, &Inputs::default());
+    let sloped = Inputs {
+        road: RoadContact {
+            grade: 0.05,
+            bank: -0.03,
+            ..RoadContact::FLAT
+        },
+        ..Inputs::default()
+    };
+    let e = car.eval(&y, &sloped);
+    assert!((e.ax - (level.ax - G * 0.05f64.sin())).abs() < 1e-12);
+    assert!((e.ay - (level.ay + G * 0.03f64.sin())).abs() < 1e-12);
+    // roll and pitch follow the tyre forces, which the slope does not change here
+    assert_eq!(e.dy[S_ROLLVEL], level.dy[S_ROLLVEL]);
+    assert_eq!(e.dy[S_PITCHVEL], level.dy[S_PITCHVEL]);
+}
+
+#[test]
+fn bad_road_values_are_named() {
+    for (road, needle) in [
+        (
+            RoadContact {
+                mu: [1.0, -0.1, 1.0, 1.0],
+                ..RoadContact::FLAT
+            },
+            "mu_fr = -0.1",
+        ),
+        (
+            RoadContact {
+                mu: [1.0, 1.0, f64::NAN, 1.0],
+                ..RoadContact::FLAT
+            },
+            "mu_rl = NaN",
+        ),
+        (
+            RoadContact {
+                zr: [0.0, 0.0, 0.0, f64::INFINITY],
+                ..RoadContact::FLAT
+            },
+            "zr_rr = inf",
+        ),
+        (
+            RoadContact {
+                bank: 1.2,
+                ..RoadContact::FLAT
+            },
+            "bank = 1.2",
+        ),
+    ] {
+        let e = road.validate().unwrap_err();
+        assert!(e.starts_with(needle), "{e}");
+    }
+    assert!(RoadContact::FLAT.validate().is_ok());
 }

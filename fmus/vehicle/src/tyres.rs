@@ -14,7 +14,7 @@ use wide::f64x4;
 /// [`ShapeTable`] (within 1e-13 of the formula): libm's atan, atan and sin were most of
 /// the vehicle's cost. A lane with zero or non-finite slip, and any other tyre, takes the
 /// library's path, as do different front and rear tyres and load-dependent ones
-/// ([`TyreModel::friction4_at`]). The slip angles' atan comes from a table too ([`OddTable`], within
+/// ([`TyreModel::friction4_road`]). The slip angles' atan comes from a table too ([`OddTable`], within
 /// [`ATAN_TOLERANCE`] of libm's, which it falls back on beyond |tan α| = 6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TyreModel {
@@ -81,22 +81,27 @@ impl TyreModel {
         }
     }
 
-    /// Whether a tyre's friction depends on its load (then [`TyreModel::friction4_at`]).
+    /// Whether a tyre's friction depends on its load (then [`TyreModel::friction4_road`]).
     pub fn load_dependent(&self) -> bool {
         !(self.tyre.load.is_none() && self.rear.load.is_none())
     }
 
-    /// [`Tyre::friction`] of the four wheels at their loads `fz` (the curves of
-    /// [`Tyre::at_load`]): (μx, μy, ψ) per wheel.
-    pub fn friction4_at(
+    /// [`Tyre::friction`] of the four wheels at their loads `fz` on a road of friction scale
+    /// `scale` (the tyre of [`Tyre::at_load`], then [`Tyre::with_friction_scale`]; scale 0:
+    /// no friction): (μx, μy, ψ) per wheel.
+    pub fn friction4_road(
         &self,
         kappa: &[f64; 4],
         alpha: &[f64; 4],
         fz: &[f64; 4],
+        scale: &[f64; 4],
     ) -> ([f64; 4], [f64; 4], [f64; 4]) {
         let mut out = ([0.0; 4], [0.0; 4], [0.0; 4]);
         for i in 0..4 {
-            (out.0[i], out.1[i], out.2[i]) = self.of(i).at_load(fz[i]).friction(kappa[i], alpha[i]);
+            if scale[i] > 0.0 {
+                let t = self.of(i).at_load(fz[i]).with_friction_scale(scale[i]);
+                (out.0[i], out.1[i], out.2[i]) = t.friction(kappa[i], alpha[i]);
+            }
         }
         out
     }
