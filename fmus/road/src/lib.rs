@@ -20,6 +20,7 @@
 mod iso8608;
 mod profiles;
 pub mod rng;
+pub mod surface;
 
 pub use iso8608::{Iso8608, IsoClass, Line, COMPONENTS, N0, N_MAX, N_MIN};
 pub use profiles::{Harmonics, Pulse, RoadType, Sine, Square};

@@ -11,7 +11,7 @@
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
 use serde::{Deserialize, Serialize};
 use tyre::{CombinedSlip, LoadDependence, MagicFormula, PneumaticTrail, Tyre};
-use vehicle::{Environment, Inputs, Simulation, VehicleData};
+use vehicle::{Environment, Inputs, RoadContact, Simulation, VehicleData};
 
 const DRY: MagicFormula = MagicFormula::DRY_TARMAC;
 
@@ -129,6 +129,15 @@ pub struct Vehicle {
     /// Rolling resistance coefficient (>= 0) [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "f_roll", unit = "1", start = VehicleData::BMW_5.f_roll)]
     pub f_roll: f64,
+    /// Suspension wheel rate of a front corner (spring rate at the wheel), > 0; with k_tyre it sets how a road height under the wheel loads it [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "k_susp_f", unit = "N/m", start = VehicleData::BMW_5.k_susp_f)]
+    pub k_susp_f: f64,
+    /// Suspension wheel rate of a rear corner, > 0 [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "k_susp_r", unit = "N/m", start = VehicleData::BMW_5.k_susp_r)]
+    pub k_susp_r: f64,
+    /// Vertical stiffness of one tyre, > 0: a corner's rate is k_susp k_tyre / (k_susp + k_tyre) [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "k_tyre", unit = "N/m", start = VehicleData::BMW_5.k_tyre)]
+    pub k_tyre: f64,
     /// Road-wheel steer angle limit: steer is clipped to +-steer_max (0 < steer_max < 1.5) [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "steer_max", unit = "rad", start = VehicleData::BMW_5.steer_max)]
     pub steer_max: f64,
@@ -250,6 +259,36 @@ pub struct Vehicle {
     /// Brake pedal 0..1 (clipped): brake torque = brake * T_brake_max, split by brake_front_share
     #[fmi(input, unit = "1", start = 0.0)]
     pub brake: f64,
+    /// Road friction scale under the front left wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0)]
+    pub mu_fl: f64,
+    /// Road friction scale under the front right wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0)]
+    pub mu_fr: f64,
+    /// Road friction scale under the rear left wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0)]
+    pub mu_rl: f64,
+    /// Road friction scale under the rear right wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0)]
+    pub mu_rr: f64,
+    /// Road height under the front left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_fl: f64,
+    /// Road height under the front right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_fr: f64,
+    /// Road height under the rear left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_rl: f64,
+    /// Road height under the rear right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_rr: f64,
+    /// Road slope under the car along the body x axis (positive: nose up), |.| < 1: gravity adds -g sin(grade) to Car.ax
+    #[fmi(input, unit = "rad", start = 0.0)]
+    pub grade: f64,
+    /// Road slope under the car along the body y axis (positive: left side up, a crossfall), |.| < 1: gravity adds -g sin(bank) to Car.ay
+    #[fmi(input, unit = "rad", start = 0.0)]
+    pub bank: f64,
 
     /// Global x position of the CoG
     #[fmi(output, name = "Car.x", unit = "m", depends_on = "")]
@@ -270,10 +309,20 @@ pub struct Vehicle {
     #[fmi(output, name = "Car.vy", unit = "m/s", depends_on = "")]
     pub car_vy: f64,
     /// Longitudinal acceleration of the CoG, body frame: vx' - vy r
-    #[fmi(output, name = "Car.ax", unit = "m/s2", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.ax",
+        unit = "m/s2",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr grade"
+    )]
     pub car_ax: f64,
     /// Lateral acceleration of the CoG, body frame, incl. centripetal: vy' + vx r
-    #[fmi(output, name = "Car.ay", unit = "m/s2", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.ay",
+        unit = "m/s2",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr bank"
+    )]
     pub car_ay: f64,
     /// Yaw rate r (positive to the left)
     #[fmi(output, name = "Car.YawRate", unit = "rad/s", depends_on = "")]
@@ -297,40 +346,100 @@ pub struct Vehicle {
     #[fmi(output, name = "Car.Distance", unit = "m", depends_on = "")]
     pub car_distance: f64,
     /// Longitudinal tyre force, front left, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxfl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxfl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_fl: f64,
     /// Longitudinal tyre force, front right, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxfr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxfr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_fr: f64,
     /// Longitudinal tyre force, rear left, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxrl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxrl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_rl: f64,
     /// Longitudinal tyre force, rear right, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxrr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxrr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_rr: f64,
     /// Lateral tyre force, front left, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyfl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyfl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_fl: f64,
     /// Lateral tyre force, front right, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyfr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyfr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_fr: f64,
     /// Lateral tyre force, rear left, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyrl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyrl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_rl: f64,
     /// Lateral tyre force, rear right, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyrr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyrr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_rr: f64,
     /// Vertical tyre load, front left (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzfl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzfl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_fl: f64,
     /// Vertical tyre load, front right (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzfr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzfr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_fr: f64,
     /// Vertical tyre load, rear left (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzrl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzrl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_rl: f64,
     /// Vertical tyre load, rear right (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzrr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzrr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_rr: f64,
     /// Wheel spin speed, front left
     #[fmi(output, name = "Car.WheelSpd_FL", unit = "rad/s", depends_on = "")]
@@ -345,28 +454,68 @@ pub struct Vehicle {
     #[fmi(output, name = "Car.WheelSpd_RR", unit = "rad/s", depends_on = "")]
     pub wheel_spd_rr: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, front left (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipFL", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipFL",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_fl: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, front right (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipFR", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipFR",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_fr: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, rear left (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipRL", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipRL",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_rl: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, rear right (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipRR", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipRR",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_rr: f64,
     /// Slip angle alpha = atan(-v_y/V), front left (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleFL", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleFL",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_fl: f64,
     /// Slip angle alpha = atan(-v_y/V), front right (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleFR", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleFR",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_fr: f64,
     /// Slip angle alpha = atan(-v_y/V), rear left (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleRL", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleRL",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_rl: f64,
     /// Slip angle alpha = atan(-v_y/V), rear right (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleRR", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleRR",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_rr: f64,
     /// Brake (caliper) torque, front left: brake * T_brake_max * axle share / 2 (>= 0)
     #[fmi(output, name = "Brake.Trq_FL_Tot", unit = "N.m", depends_on = "brake")]
@@ -381,10 +530,18 @@ pub struct Vehicle {
     #[fmi(output, name = "Brake.Trq_RR_Tot", unit = "N.m", depends_on = "brake")]
     pub brake_trq_rr: f64,
     /// Number of wheels lifted off the ground (Fz = 0) now
-    #[fmi(output, name = "Car.WheelLift", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.WheelLift",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub wheel_lift: i32,
     /// Largest Car.WheelLift seen at any communication point since initialization
-    #[fmi(output, name = "Car.WheelLiftMax", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.WheelLiftMax",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub wheel_lift_max: i32,
 
     /// Wheelbase lf + lr of the data set in use
@@ -497,6 +654,9 @@ impl Vehicle {
             steer_max: self.steer_max,
             roll_steer_f: self.roll_steer_f,
             roll_steer_r: self.roll_steer_r,
+            k_susp_f: self.k_susp_f,
+            k_susp_r: self.k_susp_r,
+            k_tyre: self.k_tyre,
         }
     }
 
@@ -621,6 +781,12 @@ impl Vehicle {
             steer: self.steer,
             throttle: self.throttle,
             brake: self.brake,
+            road: RoadContact {
+                mu: [self.mu_fl, self.mu_fr, self.mu_rl, self.mu_rr],
+                zr: [self.zr_fl, self.zr_fr, self.zr_rl, self.zr_rr],
+                grade: self.grade,
+                bank: self.bank,
+            },
         }
     }
 }
@@ -756,6 +922,8 @@ impl Model for Vehicle {
             .sim
             .as_mut()
             .ok_or_else(|| "the model is not initialized".to_string())?;
+        // the road inputs (the core refuses non-finite values already)
+        inputs.road.validate()?;
         sim.time = time;
         sim.step(inputs, step).map_err(|e| e.to_string())?;
         self.update_outputs(time + step);
