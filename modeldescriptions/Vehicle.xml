@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Vehicle"
-  guid="{cf527178-9e22-0254-ca54-74773bf4aed8}"
+  guid="{74cc1873-5d5e-082c-443f-dc864e06486c}"
   description="CarMaker-style virtual vehicle (lab experiments 6-9): four-wheel handling model with roll, pitch, wheel spin, Magic Formula tyres, load transfer; Audi_R8 / BMW_5 / Custom data sets"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
@@ -51,6 +51,12 @@
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
     </Unit>
+    <Unit name="m2/rad">
+      <BaseUnit m="2" rad="-1"/>
+    </Unit>
+    <Unit name="m3/rad">
+      <BaseUnit m="3" rad="-1"/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
@@ -59,6 +65,12 @@
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
@@ -228,471 +240,496 @@
       <Real unit="N/m" start="250000"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="steer_max" valueReference="32" description="Road-wheel steer angle limit: steer is clipped to +-steer_max (0 &lt; steer_max &lt; 1.5) [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.52"/>
+    <ScalarVariable name="CyA" valueReference="32" description="Aerodynamic side force: slope of its coefficient in the air&apos;s side-slip angle times frontal area, &gt;= 0: side force -0.5 rho CyA V v_r (about -q CyA beta) [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/rad" start="3.5"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="roll_steer_f" valueReference="33" description="Front roll steer: the front wheels steer by -roll_steer_f * roll (&gt; 0: roll understeer), |.| &lt;= 1 [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.08"/>
+    <ScalarVariable name="CnAL" valueReference="33" description="Aerodynamic yaw moment: slope of its coefficient times frontal area and wheelbase (&gt; 0: centre of pressure ahead of the CoG, the nose turns away from the wind): yaw moment -0.5 rho CnAL V v_r [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/rad" start="2.6"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="roll_steer_r" valueReference="34" description="Rear roll steer: the rear wheels steer by +roll_steer_r * roll (&gt; 0: roll understeer), |.| &lt;= 1 [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.05"/>
+    <ScalarVariable name="steer_max" valueReference="34" description="Road-wheel steer angle limit: steer is clipped to +-steer_max (0 &lt; steer_max &lt; 1.5) [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.52"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="surface" valueReference="35" description="Road surface of all four tyres (used with every preset); Custom: the tyre data sets tyre_f.* and tyre_r.*" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Surface" start="1"/>
+    <ScalarVariable name="roll_steer_f" valueReference="35" description="Front roll steer: the front wheels steer by -roll_steer_f * roll (&gt; 0: roll understeer), |.| &lt;= 1 [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.08"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="tyre_f.Bx" valueReference="36" description="Tyre data set, front axle: Longitudinal stiffness factor Bx (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="10"/>
+    <ScalarVariable name="roll_steer_r" valueReference="36" description="Rear roll steer: the rear wheels steer by +roll_steer_r * roll (&gt; 0: roll understeer), |.| &lt;= 1 [Custom data set; start = BMW_5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.05"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="tyre_f.Cx" valueReference="37" description="Tyre data set, front axle: Longitudinal shape factor Cx (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.9"/>
+    <ScalarVariable name="surface" valueReference="37" description="Road surface of all four tyres (used with every preset); Custom: the tyre data sets tyre_f.* and tyre_r.*" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Surface" start="1"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="tyre_f.Dx" valueReference="38" description="Tyre data set, front axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- 39 -->
-    <ScalarVariable name="tyre_f.Ex" valueReference="39" description="Tyre data set, front axle: Longitudinal curvature factor Ex (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.97"/>
-    </ScalarVariable>
-    <!-- 40 -->
-    <ScalarVariable name="tyre_f.By" valueReference="40" description="Tyre data set, front axle: Lateral stiffness factor By (&gt; 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_f.Bx" valueReference="38" description="Tyre data set, front axle: Longitudinal stiffness factor Bx (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="10"/>
     </ScalarVariable>
-    <!-- 41 -->
-    <ScalarVariable name="tyre_f.Cy" valueReference="41" description="Tyre data set, front axle: Lateral shape factor Cy (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 39 -->
+    <ScalarVariable name="tyre_f.Cx" valueReference="39" description="Tyre data set, front axle: Longitudinal shape factor Cx (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.9"/>
     </ScalarVariable>
-    <!-- 42 -->
-    <ScalarVariable name="tyre_f.Dy" valueReference="42" description="Tyre data set, front axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 40 -->
+    <ScalarVariable name="tyre_f.Dx" valueReference="40" description="Tyre data set, front axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <!-- 43 -->
-    <ScalarVariable name="tyre_f.Ey" valueReference="43" description="Tyre data set, front axle: Lateral curvature factor Ey (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 41 -->
+    <ScalarVariable name="tyre_f.Ex" valueReference="41" description="Tyre data set, front axle: Longitudinal curvature factor Ex (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.97"/>
     </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="tyre_f.By" valueReference="42" description="Tyre data set, front axle: Lateral stiffness factor By (&gt; 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="tyre_f.Cy" valueReference="43" description="Tyre data set, front axle: Lateral shape factor Cy (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
+    </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="tyre_f.Fz0" valueReference="44" description="Tyre data set, front axle: Nominal load Fz0 of the load dependence (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="4000"/>
+    <ScalarVariable name="tyre_f.Dy" valueReference="44" description="Tyre data set, front axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="tyre_f.dDx" valueReference="45" description="Tyre data set, front axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="tyre_f.Ey" valueReference="45" description="Tyre data set, front axle: Lateral curvature factor Ey (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="tyre_f.dDy" valueReference="46" description="Tyre data set, front axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="tyre_f.Fz0" valueReference="46" description="Tyre data set, front axle: Nominal load Fz0 of the load dependence (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="4000"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="tyre_f.dKx" valueReference="47" description="Tyre data set, front axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_f.dDx" valueReference="47" description="Tyre data set, front axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="tyre_f.dKy" valueReference="48" description="Tyre data set, front axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_f.dDy" valueReference="48" description="Tyre data set, front axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="tyre_f.t0" valueReference="49" description="Tyre data set, front axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.03"/>
+    <ScalarVariable name="tyre_f.dKx" valueReference="49" description="Tyre data set, front axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="tyre_r.Bx" valueReference="50" description="Tyre data set, rear axle: Longitudinal stiffness factor Bx (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="10"/>
+    <ScalarVariable name="tyre_f.dKy" valueReference="50" description="Tyre data set, front axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="tyre_r.Cx" valueReference="51" description="Tyre data set, rear axle: Longitudinal shape factor Cx (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.9"/>
+    <ScalarVariable name="tyre_f.t0" valueReference="51" description="Tyre data set, front axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="tyre_r.Dx" valueReference="52" description="Tyre data set, rear axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- 53 -->
-    <ScalarVariable name="tyre_r.Ex" valueReference="53" description="Tyre data set, rear axle: Longitudinal curvature factor Ex (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.97"/>
-    </ScalarVariable>
-    <!-- 54 -->
-    <ScalarVariable name="tyre_r.By" valueReference="54" description="Tyre data set, rear axle: Lateral stiffness factor By (&gt; 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_r.Bx" valueReference="52" description="Tyre data set, rear axle: Longitudinal stiffness factor Bx (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="10"/>
     </ScalarVariable>
-    <!-- 55 -->
-    <ScalarVariable name="tyre_r.Cy" valueReference="55" description="Tyre data set, rear axle: Lateral shape factor Cy (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 53 -->
+    <ScalarVariable name="tyre_r.Cx" valueReference="53" description="Tyre data set, rear axle: Longitudinal shape factor Cx (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.9"/>
     </ScalarVariable>
-    <!-- 56 -->
-    <ScalarVariable name="tyre_r.Dy" valueReference="56" description="Tyre data set, rear axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 54 -->
+    <ScalarVariable name="tyre_r.Dx" valueReference="54" description="Tyre data set, rear axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <!-- 57 -->
-    <ScalarVariable name="tyre_r.Ey" valueReference="57" description="Tyre data set, rear axle: Lateral curvature factor Ey (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 55 -->
+    <ScalarVariable name="tyre_r.Ex" valueReference="55" description="Tyre data set, rear axle: Longitudinal curvature factor Ex (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.97"/>
     </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="tyre_r.By" valueReference="56" description="Tyre data set, rear axle: Lateral stiffness factor By (&gt; 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="10"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="tyre_r.Cy" valueReference="57" description="Tyre data set, rear axle: Lateral shape factor Cy (&gt; 1: the curve must have a peak) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.9"/>
+    </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="tyre_r.Fz0" valueReference="58" description="Tyre data set, rear axle: Nominal load Fz0 of the load dependence (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="4000"/>
+    <ScalarVariable name="tyre_r.Dy" valueReference="58" description="Tyre data set, rear axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, &gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="tyre_r.dDx" valueReference="59" description="Tyre data set, rear axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="tyre_r.Ey" valueReference="59" description="Tyre data set, rear axle: Lateral curvature factor Ey (&lt;= 1) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.97"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="tyre_r.dDy" valueReference="60" description="Tyre data set, rear axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="tyre_r.Fz0" valueReference="60" description="Tyre data set, rear axle: Nominal load Fz0 of the load dependence (&gt; 0) [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="4000"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="tyre_r.dKx" valueReference="61" description="Tyre data set, rear axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_r.dDx" valueReference="61" description="Tyre data set, rear axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="tyre_r.dKy" valueReference="62" description="Tyre data set, rear axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_r.dDy" valueReference="62" description="Tyre data set, rear axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="tyre_r.t0" valueReference="63" description="Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.03"/>
+    <ScalarVariable name="tyre_r.dKx" valueReference="63" description="Tyre data set, rear axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="rho_air" valueReference="64" description="Air density (used with every preset), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1.2"/>
+    <ScalarVariable name="tyre_r.dKy" valueReference="64" description="Tyre data set, rear axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="x0" valueReference="65" description="Initial x position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="tyre_r.t0" valueReference="65" description="Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="y0" valueReference="66" description="Initial y position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="rho_air" valueReference="66" description="Air density (used with every preset), &gt;= 0; ignored when air_from_state" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1.2"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="yaw0" valueReference="67" description="Initial heading (yaw angle, counter-clockwise from the global x axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="air_from_state" valueReference="67" description="Take the air density from T_air and p_air (ideal gas, dry air: rho = p_air / (287.05 T_air)) instead of rho_air" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="v0" valueReference="68" description="Initial forward speed; the wheels start spinning at v0 / r_wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="T_air" valueReference="68" description="Air temperature (&gt; 0), used when air_from_state" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="293.15"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="steer" valueReference="69" description="Front road-wheel steer angle, positive = left turn (clipped to +-steer_max)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="p_air" valueReference="69" description="Air pressure (&gt; 0), used when air_from_state" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="101325"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="throttle" valueReference="70" description="Accelerator pedal 0..1 (clipped)" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="rho_air_used" valueReference="70" description="Air density in use (rho_air, or p_air / (287.05 T_air))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg/m3"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="brake" valueReference="71" description="Brake pedal 0..1 (clipped): brake torque = brake * T_brake_max, split by brake_front_share" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="x0" valueReference="71" description="Initial x position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="mu_fl" valueReference="72" description="Road friction scale under the front left wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+    <ScalarVariable name="y0" valueReference="72" description="Initial y position of the CoG (global frame)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="mu_fr" valueReference="73" description="Road friction scale under the front right wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+    <ScalarVariable name="yaw0" valueReference="73" description="Initial heading (yaw angle, counter-clockwise from the global x axis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="mu_rl" valueReference="74" description="Road friction scale under the rear left wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+    <ScalarVariable name="v0" valueReference="74" description="Initial forward speed; the wheels start spinning at v0 / r_wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="mu_rr" valueReference="75" description="Road friction scale under the rear right wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+    <ScalarVariable name="steer" valueReference="75" description="Front road-wheel steer angle, positive = left turn (clipped to +-steer_max)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="zr_fl" valueReference="76" description="Road height under the front left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="throttle" valueReference="76" description="Accelerator pedal 0..1 (clipped)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="zr_fr" valueReference="77" description="Road height under the front right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="brake" valueReference="77" description="Brake pedal 0..1 (clipped): brake torque = brake * T_brake_max, split by brake_front_share" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="zr_rl" valueReference="78" description="Road height under the rear left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="mu_fl" valueReference="78" description="Road friction scale under the front left wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="zr_rr" valueReference="79" description="Road height under the rear right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="mu_fr" valueReference="79" description="Road friction scale under the front right wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="grade" valueReference="80" description="Road slope under the car along the body x axis (positive: nose up), |.| &lt; 1: gravity adds -g sin(grade) to Car.ax" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="mu_rl" valueReference="80" description="Road friction scale under the rear left wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="bank" valueReference="81" description="Road slope under the car along the body y axis (positive: left side up, a crossfall), |.| &lt; 1: gravity adds -g sin(bank) to Car.ay" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="mu_rr" valueReference="81" description="Road friction scale under the rear right wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="Car.x" valueReference="82" description="Global x position of the CoG" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="zr_fl" valueReference="82" description="Road height under the front left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="Car.y" valueReference="83" description="Global y position of the CoG" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="zr_fr" valueReference="83" description="Road height under the front right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="Car.Yaw" valueReference="84" description="Yaw angle (heading), counter-clockwise from the global x axis; continuous (not wrapped to +-pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="zr_rl" valueReference="84" description="Road height under the rear left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="Car.v" valueReference="85" description="Speed magnitude sqrt(vx^2 + vy^2)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="zr_rr" valueReference="85" description="Road height under the rear right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="Car.vx" valueReference="86" description="Longitudinal velocity of the CoG, body frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wind_speed" valueReference="86" description="Wind speed over the ground (&gt;= 0)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="Car.vy" valueReference="87" description="Lateral velocity of the CoG, body frame (positive to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wind_direction" valueReference="87" description="Direction the wind blows towards, global frame, counter-clockwise from +x (-pi/2: a wind from the left of a car heading +x)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="Car.ax" valueReference="88" description="Longitudinal acceleration of the CoG, body frame: vx&apos; - vy r" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="grade" valueReference="88" description="Road slope under the car along the body x axis (positive: nose up), |.| &lt; 1: gravity adds -g sin(grade) to Car.ax" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="Car.ay" valueReference="89" description="Lateral acceleration of the CoG, body frame, incl. centripetal: vy&apos; + vx r" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="bank" valueReference="89" description="Road slope under the car along the body y axis (positive: left side up, a crossfall), |.| &lt; 1: gravity adds -g sin(bank) to Car.ay" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="Car.YawRate" valueReference="90" description="Yaw rate r (positive to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.x" valueReference="90" description="Global x position of the CoG" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="Car.SideSlip" valueReference="91" description="Body side slip angle atan2(vy, vx)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.y" valueReference="91" description="Global y position of the CoG" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="Car.roll" valueReference="92" description="Roll angle of the body (positive: right side down, i.e. positive in a left turn)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Car.Yaw" valueReference="92" description="Yaw angle (heading), counter-clockwise from the global x axis; continuous (not wrapped to +-pi)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="Car.rollvel" valueReference="93" description="Roll rate of the body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.v" valueReference="93" description="Speed magnitude sqrt(vx^2 + vy^2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="Car.pitch" valueReference="94" description="Pitch angle of the body (positive: nose down, i.e. positive when braking)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.vx" valueReference="94" description="Longitudinal velocity of the CoG, body frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="Car.pitchvel" valueReference="95" description="Pitch rate of the body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.vy" valueReference="95" description="Lateral velocity of the CoG, body frame (positive to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="Car.Distance" valueReference="96" description="Distance travelled (integral of Car.v)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="Car.ax" valueReference="96" description="Longitudinal acceleration of the CoG, body frame: vx&apos; - vy r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="Car.Fxfl" valueReference="97" description="Longitudinal tyre force, front left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.ay" valueReference="97" description="Lateral acceleration of the CoG, body frame, incl. centripetal: vy&apos; + vx r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="Car.Fxfr" valueReference="98" description="Longitudinal tyre force, front right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.YawRate" valueReference="98" description="Yaw rate r (positive to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="Car.Fxrl" valueReference="99" description="Longitudinal tyre force, rear left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.SideSlip" valueReference="99" description="Body side slip angle atan2(vy, vx)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="Car.Fxrr" valueReference="100" description="Longitudinal tyre force, rear right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.roll" valueReference="100" description="Roll angle of the body (positive: right side down, i.e. positive in a left turn)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="Car.Fyfl" valueReference="101" description="Lateral tyre force, front left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.rollvel" valueReference="101" description="Roll rate of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="Car.Fyfr" valueReference="102" description="Lateral tyre force, front right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.pitch" valueReference="102" description="Pitch angle of the body (positive: nose down, i.e. positive when braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="Car.Fyrl" valueReference="103" description="Lateral tyre force, rear left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.pitchvel" valueReference="103" description="Pitch rate of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="Car.Fyrr" valueReference="104" description="Lateral tyre force, rear right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Car.Distance" valueReference="104" description="Distance travelled (integral of Car.v)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="Car.Fzfl" valueReference="105" description="Vertical tyre load, front left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Car.Fxfl" valueReference="105" description="Longitudinal tyre force, front left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="Car.Fzfr" valueReference="106" description="Vertical tyre load, front right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Car.Fxfr" valueReference="106" description="Longitudinal tyre force, front right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="Car.Fzrl" valueReference="107" description="Vertical tyre load, rear left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Car.Fxrl" valueReference="107" description="Longitudinal tyre force, rear left, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="Car.Fzrr" valueReference="108" description="Vertical tyre load, rear right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Car.Fxrr" valueReference="108" description="Longitudinal tyre force, rear right, wheel frame (positive: driving)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="Car.WheelSpd_FL" valueReference="109" description="Wheel spin speed, front left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.Fyfl" valueReference="109" description="Lateral tyre force, front left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="Car.WheelSpd_FR" valueReference="110" description="Wheel spin speed, front right" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.Fyfr" valueReference="110" description="Lateral tyre force, front right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="Car.WheelSpd_RL" valueReference="111" description="Wheel spin speed, rear left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.Fyrl" valueReference="111" description="Lateral tyre force, rear left, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="Car.WheelSpd_RR" valueReference="112" description="Wheel spin speed, rear right" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="Car.Fyrr" valueReference="112" description="Lateral tyre force, rear right, wheel frame (positive: to the left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="Car.LongSlipFL" valueReference="113" description="Longitudinal slip kappa = (omega r - v_x)/V, front left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.Fzfl" valueReference="113" description="Vertical tyre load, front left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="Car.LongSlipFR" valueReference="114" description="Longitudinal slip kappa = (omega r - v_x)/V, front right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.Fzfr" valueReference="114" description="Vertical tyre load, front right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="Car.LongSlipRL" valueReference="115" description="Longitudinal slip kappa = (omega r - v_x)/V, rear left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.Fzrl" valueReference="115" description="Vertical tyre load, rear left (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="Car.LongSlipRR" valueReference="116" description="Longitudinal slip kappa = (omega r - v_x)/V, rear right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="Car.Fzrr" valueReference="116" description="Vertical tyre load, rear right (0: wheel lifted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="Car.SlipAngleFL" valueReference="117" description="Slip angle alpha = atan(-v_y/V), front left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.WheelSpd_FL" valueReference="117" description="Wheel spin speed, front left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="Car.SlipAngleFR" valueReference="118" description="Slip angle alpha = atan(-v_y/V), front right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.WheelSpd_FR" valueReference="118" description="Wheel spin speed, front right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="Car.SlipAngleRL" valueReference="119" description="Slip angle alpha = atan(-v_y/V), rear left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.WheelSpd_RL" valueReference="119" description="Wheel spin speed, rear left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="Car.SlipAngleRR" valueReference="120" description="Slip angle alpha = atan(-v_y/V), rear right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="Car.WheelSpd_RR" valueReference="120" description="Wheel spin speed, rear right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="Brake.Trq_FL_Tot" valueReference="121" description="Brake (caliper) torque, front left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- 122 -->
-    <ScalarVariable name="Brake.Trq_FR_Tot" valueReference="122" description="Brake (caliper) torque, front right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- 123 -->
-    <ScalarVariable name="Brake.Trq_RL_Tot" valueReference="123" description="Brake (caliper) torque, rear left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- 124 -->
-    <ScalarVariable name="Brake.Trq_RR_Tot" valueReference="124" description="Brake (caliper) torque, rear right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- 125 -->
-    <ScalarVariable name="Car.WheelLift" valueReference="125" description="Number of wheels lifted off the ground (Fz = 0) now" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- 126 -->
-    <ScalarVariable name="Car.WheelLiftMax" valueReference="126" description="Largest Car.WheelLift seen at any communication point since initialization" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- 127 -->
-    <ScalarVariable name="wheelbase" valueReference="127" description="Wheelbase lf + lr of the data set in use" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- 128 -->
-    <ScalarVariable name="Fz_static_f" valueReference="128" description="Static load of one front wheel, m g lr / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- 129 -->
-    <ScalarVariable name="Fz_static_r" valueReference="129" description="Static load of one rear wheel, m g lf / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- 130 -->
-    <ScalarVariable name="SSF" valueReference="130" description="Static stability factor (track_f + track_r) / (4 h_cg): rigid-vehicle rollover threshold in g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Car.LongSlipFL" valueReference="121" description="Longitudinal slip kappa = (omega r - v_x)/V, front left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 131 -->
-    <ScalarVariable name="ay_lift" valueReference="131" description="Quasi-steady lateral acceleration at which the first inner wheel lifts (roll and roll centres included)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m/s2"/>
+    <!-- 122 -->
+    <ScalarVariable name="Car.LongSlipFR" valueReference="122" description="Longitudinal slip kappa = (omega r - v_x)/V, front right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <!-- 132 -->
-    <ScalarVariable name="roll_per_g" valueReference="132" description="Steady-state roll angle at ay = 1 g: m g h&apos; / (k_roll_f + k_roll_r - m g h&apos;)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <!-- 123 -->
+    <ScalarVariable name="Car.LongSlipRL" valueReference="123" description="Longitudinal slip kappa = (omega r - v_x)/V, rear left (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="Car.LongSlipRR" valueReference="124" description="Longitudinal slip kappa = (omega r - v_x)/V, rear right (positive: driving, -1: locked)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="Car.SlipAngleFL" valueReference="125" description="Slip angle alpha = atan(-v_y/V), front left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="Car.SlipAngleFR" valueReference="126" description="Slip angle alpha = atan(-v_y/V), front right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="Car.SlipAngleRL" valueReference="127" description="Slip angle alpha = atan(-v_y/V), rear left (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="Car.SlipAngleRR" valueReference="128" description="Slip angle alpha = atan(-v_y/V), rear right (positive gives positive Fy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="Brake.Trq_FL_Tot" valueReference="129" description="Brake (caliper) torque, front left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="Brake.Trq_FR_Tot" valueReference="130" description="Brake (caliper) torque, front right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="Brake.Trq_RL_Tot" valueReference="131" description="Brake (caliper) torque, rear left: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="Brake.Trq_RR_Tot" valueReference="132" description="Brake (caliper) torque, rear right: brake * T_brake_max * axle share / 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="understeer_per_g" valueReference="133" description="Understeer gradient of the linear single-track model at 1 g: steer - L/R at ay = 1 g (tyres with trail, roll steer)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Car.WheelLift" valueReference="133" description="Number of wheels lifted off the ground (Fz = 0) now" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="Car.WheelLiftMax" valueReference="134" description="Largest Car.WheelLift seen at any communication point since initialization" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="wheelbase" valueReference="135" description="Wheelbase lf + lr of the data set in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="Fz_static_f" valueReference="136" description="Static load of one front wheel, m g lr / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="Fz_static_r" valueReference="137" description="Static load of one rear wheel, m g lf / (2 L)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="SSF" valueReference="138" description="Static stability factor (track_f + track_r) / (4 h_cg): rigid-vehicle rollover threshold in g" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="ay_lift" valueReference="139" description="Quasi-steady lateral acceleration at which the first inner wheel lifts (roll and roll centres included)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="roll_per_g" valueReference="140" description="Steady-state roll angle at ay = 1 g: m g h&apos; / (k_roll_f + k_roll_r - m g h&apos;)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="understeer_per_g" valueReference="141" description="Understeer gradient of the linear single-track model at 1 g: steer - L/R at ay = 1 g (tyres with trail, roll steer)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies="69 72 73 74 75 76 77 78 79 80"/>
-      <Unknown index="89" dependencies="69 72 73 74 75 76 77 78 79 81"/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="98" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="99" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="100" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="101" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="102" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="103" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="104" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="105" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="106" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="107" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="108" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="114" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="115" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="116" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="117" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="118" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="119" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="120" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="121" dependencies="71"/>
-      <Unknown index="122" dependencies="71"/>
-      <Unknown index="123" dependencies="71"/>
-      <Unknown index="124" dependencies="71"/>
-      <Unknown index="125" dependencies="69 72 73 74 75 76 77 78 79"/>
-      <Unknown index="126" dependencies="69 72 73 74 75 76 77 78 79"/>
+      <Unknown index="96" dependencies="75 78 79 80 81 82 83 84 85 88"/>
+      <Unknown index="97" dependencies="75 78 79 80 81 82 83 84 85 89"/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="106" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="107" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="108" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="109" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="110" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="111" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="112" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="113" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="114" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="115" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="116" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="122" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="123" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="124" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="125" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="126" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="127" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="128" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="129" dependencies="77"/>
+      <Unknown index="130" dependencies="77"/>
+      <Unknown index="131" dependencies="77"/>
+      <Unknown index="132" dependencies="77"/>
+      <Unknown index="133" dependencies="75 78 79 80 81 82 83 84 85"/>
+      <Unknown index="134" dependencies="75 78 79 80 81 82 83 84 85"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
+      <Unknown index="70"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
@@ -737,6 +774,14 @@
       <Unknown index="131"/>
       <Unknown index="132"/>
       <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

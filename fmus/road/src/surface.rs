@@ -253,7 +253,7 @@ fn parse_patch(item: &str) -> Result<Patch, String> {
 }
 
 /// key=value words and an optional side.
-fn keyed<'a>(item: &'a str, keys: &[&str]) -> Result<(Vec<f64>, Side), String> {
+fn keyed(item: &str, keys: &[&str]) -> Result<(Vec<f64>, Side), String> {
     let mut values = vec![None; keys.len()];
     let mut sd = Side::Both;
     for w in item.split_whitespace() {

@@ -15,6 +15,9 @@ use vehicle::{Environment, Inputs, RoadContact, Simulation, VehicleData};
 
 const DRY: MagicFormula = MagicFormula::DRY_TARMAC;
 
+/// Specific gas constant of dry air, J/(kg K).
+pub const R_AIR: f64 = 287.05;
+
 fmi2_export::enumeration! {
     #[allow(non_camel_case_types)]
     pub enum Preset: "Vehicle data set: a built-in one, or Custom for the individual vehicle-data parameters" {
@@ -138,6 +141,12 @@ pub struct Vehicle {
     /// Vertical stiffness of one tyre, > 0: a corner's rate is k_susp k_tyre / (k_susp + k_tyre) [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "k_tyre", unit = "N/m", start = VehicleData::BMW_5.k_tyre)]
     pub k_tyre: f64,
+    /// Aerodynamic side force: slope of its coefficient in the air's side-slip angle times frontal area, >= 0: side force -0.5 rho CyA V v_r (about -q CyA beta) [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "CyA", unit = "m2/rad", start = VehicleData::BMW_5.cya)]
+    pub cya: f64,
+    /// Aerodynamic yaw moment: slope of its coefficient times frontal area and wheelbase (> 0: centre of pressure ahead of the CoG, the nose turns away from the wind): yaw moment -0.5 rho CnAL V v_r [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "CnAL", unit = "m3/rad", start = VehicleData::BMW_5.cnal)]
+    pub cnal: f64,
     /// Road-wheel steer angle limit: steer is clipped to +-steer_max (0 < steer_max < 1.5) [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "steer_max", unit = "rad", start = VehicleData::BMW_5.steer_max)]
     pub steer_max: f64,
@@ -234,9 +243,21 @@ pub struct Vehicle {
     /// Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), >= 0 [used when surface = Custom]
     #[fmi(parameter, fixed, name = "tyre_r.t0", unit = "m", start = PneumaticTrail::DEFAULT.t0)]
     pub tyre_r_t0: f64,
-    /// Air density (used with every preset), >= 0
+    /// Air density (used with every preset), >= 0; ignored when air_from_state
     #[fmi(parameter, fixed, unit = "kg/m3", start = 1.2)]
     pub rho_air: f64,
+    /// Take the air density from T_air and p_air (ideal gas, dry air: rho = p_air / (287.05 T_air)) instead of rho_air
+    #[fmi(parameter, fixed, start = false)]
+    pub air_from_state: bool,
+    /// Air temperature (> 0), used when air_from_state
+    #[fmi(parameter, fixed, name = "T_air", unit = "K", start = 293.15)]
+    pub t_air: f64,
+    /// Air pressure (> 0), used when air_from_state
+    #[fmi(parameter, fixed, unit = "Pa", start = 101325.0)]
+    pub p_air: f64,
+    /// Air density in use (rho_air, or p_air / (287.05 T_air))
+    #[fmi(calculated_parameter, fixed, name = "rho_air_used", unit = "kg/m3")]
+    pub rho_air_used: f64,
     /// Initial x position of the CoG (global frame)
     #[fmi(parameter, fixed, unit = "m", start = 0.0)]
     pub x0: f64,
@@ -283,6 +304,12 @@ pub struct Vehicle {
     /// Road height under the rear right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
     #[fmi(input, unit = "m", start = 0.0)]
     pub zr_rr: f64,
+    /// Wind speed over the ground (>= 0)
+    #[fmi(input, unit = "m/s", start = 0.0)]
+    pub wind_speed: f64,
+    /// Direction the wind blows towards, global frame, counter-clockwise from +x (-pi/2: a wind from the left of a car heading +x)
+    #[fmi(input, unit = "rad", start = 0.0)]
+    pub wind_direction: f64,
     /// Road slope under the car along the body x axis (positive: nose up), |.| < 1: gravity adds -g sin(grade) to Car.ax
     #[fmi(input, unit = "rad", start = 0.0)]
     pub grade: f64,
@@ -657,6 +684,8 @@ impl Vehicle {
             k_susp_f: self.k_susp_f,
             k_susp_r: self.k_susp_r,
             k_tyre: self.k_tyre,
+            cya: self.cya,
+            cnal: self.cnal,
         }
     }
 
@@ -737,12 +766,12 @@ impl Vehicle {
                 return Environment {
                     tyre: self.tyre_data_set(true),
                     tyre_rear: self.tyre_data_set(false),
-                    rho_air: self.rho_air,
+                    rho_air: self.air_density(),
                 }
             }
         };
         Environment {
-            rho_air: self.rho_air,
+            rho_air: self.air_density(),
             ..Environment::on(Tyre::on(surface.curve()))
         }
     }
@@ -787,6 +816,21 @@ impl Vehicle {
                 grade: self.grade,
                 bank: self.bank,
             },
+            wind: if self.wind_speed == 0.0 {
+                [0.0; 2]
+            } else {
+                let (s, c) = self.wind_direction.sin_cos();
+                [self.wind_speed * c, self.wind_speed * s]
+            },
+        }
+    }
+
+    /// The air density in use.
+    pub fn air_density(&self) -> f64 {
+        if self.air_from_state {
+            self.p_air / (R_AIR * self.t_air)
+        } else {
+            self.rho_air
         }
     }
 }
@@ -822,6 +866,9 @@ impl Model for Vehicle {
         // the tyre data sets likewise, by their variables' names
         self.tyre_data_set(true).validate_data_set("tyre_f.")?;
         self.tyre_data_set(false).validate_data_set("tyre_r.")?;
+        for (name, v, unit) in [("T_air", self.t_air, "K"), ("p_air", self.p_air, "Pa")] {
+            fmi2_export::checks::positive(name, v, unit)?;
+        }
         self.environment().validate()?;
         for (name, v, unit) in [
             ("x0", self.x0, "m"),
@@ -851,6 +898,7 @@ impl Model for Vehicle {
         self.ay_lift = data.lift_lateral_acceleration();
         self.roll_per_g = data.roll_gradient() * vehicle::G;
         self.understeer_per_g = understeer_gradient(&data, &env) * vehicle::G;
+        self.rho_air_used = env.rho_air;
         self.update_outputs(ctx.start_time);
         Ok(())
     }
@@ -922,8 +970,16 @@ impl Model for Vehicle {
             .sim
             .as_mut()
             .ok_or_else(|| "the model is not initialized".to_string())?;
-        // the road inputs (the core refuses non-finite values already)
+        // the road and wind inputs (the core refuses non-finite values already)
         inputs.road.validate()?;
+        if self.wind_speed < 0.0 {
+            return Err(fmi2_export::checks::invalid(
+                "wind_speed",
+                self.wind_speed,
+                "m/s",
+                "must be >= 0 (wind_direction gives the direction)",
+            ));
+        }
         sim.time = time;
         sim.step(inputs, step).map_err(|e| e.to_string())?;
         self.update_outputs(time + step);

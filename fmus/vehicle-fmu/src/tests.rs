@@ -607,3 +607,52 @@ fn a_load_dependent_data_set_keeps_the_weight_and_uses_the_wheel_loads() {
     }
     assert!((sum - VehicleData::BMW_5.mass * G).abs() < 1e-6, "{sum}");
 }
+
+#[test]
+fn air_density_from_temperature_and_pressure() {
+    let f = Harness::<Vehicle>::new("car");
+    f.init();
+    assert_eq!(f.real("rho_air_used"), 1.2);
+    let f = Harness::<Vehicle>::new("car");
+    let r = vr::<Vehicle>("air_from_state");
+    let on = 1;
+    // SAFETY: one value reference and one value, both live for the call.
+    unsafe { fmi2_export::abi::set_boolean::<Vehicle>(f.c, &r, 1, &on) };
+    f.set_real("T_air", 273.15 - 10.0);
+    f.set_real("p_air", 95_000.0);
+    f.init();
+    // ideal gas, dry air: p / (R T), R = 287.05 J/(kg K)
+    let rho = 95_000.0 / (287.05 * 263.15);
+    assert!(
+        (f.real("rho_air_used") - rho).abs() < 1e-12,
+        "{}",
+        f.real("rho_air_used")
+    );
+    let f = Harness::<Vehicle>::new("bad");
+    f.set_real("T_air", -5.0);
+    f.setup(None, 0.0);
+    f.enter();
+    assert_eq!(f.exit(), Status::Error);
+    assert!(
+        f.last_error().contains("T_air = -5 K"),
+        "{}",
+        f.last_error()
+    );
+}
+
+#[test]
+fn bad_road_and_wind_inputs_are_refused_at_the_step_by_name() {
+    for (name, value) in [("mu_rl", -0.5), ("bank", 1.5), ("wind_speed", -3.0)] {
+        let f = Harness::<Vehicle>::new("car");
+        f.set_real("v0", 10.0);
+        f.init();
+        assert_eq!(f.step(0.0, 1e-3), Status::Ok);
+        assert_eq!(f.set_real(name, value), Status::Ok);
+        assert_eq!(f.step(1e-3, 1e-3), Status::Error, "{name}");
+        assert!(
+            f.last_error().contains(&format!("{name} = {value}")),
+            "{}",
+            f.last_error()
+        );
+    }
+}

@@ -88,6 +88,15 @@ pub struct VehicleData {
     /// vertical stiffness of one tyre, N/m
     #[serde(default = "default_k_tyre")]
     pub k_tyre: f64,
+    /// aerodynamic side force: its coefficient's slope in the air's side-slip angle times the
+    /// frontal area, m²/rad (side force -½ ρ CyA V v_r, ≈ -q CyA β)
+    #[serde(default)]
+    pub cya: f64,
+    /// aerodynamic yaw moment: its coefficient's slope times frontal area and wheelbase,
+    /// m³/rad (yaw moment -½ ρ CnAL V v_r; > 0: the centre of pressure ahead of the CoG, the
+    /// nose turns away from the wind)
+    #[serde(default)]
+    pub cnal: f64,
 }
 
 fn default_k_susp() -> f64 {
@@ -134,6 +143,8 @@ impl VehicleData {
         k_susp_f: 36_000.0,
         k_susp_r: 46_000.0,
         k_tyre: 300_000.0,
+        cya: 3.0,
+        cnal: 1.6,
     };
 
     /// BMW 5 Series 530i (G30, 2017). See the FMU documentation for the sources.
@@ -171,6 +182,8 @@ impl VehicleData {
         k_susp_f: 24_000.0,
         k_susp_r: 30_000.0,
         k_tyre: 250_000.0,
+        cya: 3.5,
+        cnal: 2.6,
     };
 
     /// Wheelbase lf + lr, m.
@@ -263,6 +276,7 @@ impl VehicleData {
             ("P_drive_max", self.p_drive_max, "W"),
             ("T_brake_max", self.t_brake_max, "N.m"),
             ("CdA", self.cda, "m2"),
+            ("CyA", self.cya, "m2/rad"),
             ("f_roll", self.f_roll, "1"),
         ];
         for (name, v, unit) in must_be_non_negative {
@@ -289,6 +303,7 @@ impl VehicleData {
                 self.steer_max
             ));
         }
+        checks::finite("CnAL", self.cnal, "m3/rad")?;
         for (name, v) in [
             ("roll_steer_f", self.roll_steer_f),
             ("roll_steer_r", self.roll_steer_r),

@@ -17,6 +17,9 @@ pub struct Inputs {
     /// the road under the wheels ([`RoadContact::FLAT`]: flat, the tyres' own friction)
     #[serde(default)]
     pub road: RoadContact,
+    /// the wind's velocity over the ground (global x, y), m/s
+    #[serde(default)]
+    pub wind: [f64; 2],
 }
 
 impl Default for Inputs {
@@ -26,6 +29,7 @@ impl Default for Inputs {
             throttle: 0.0,
             brake: 0.0,
             road: RoadContact::FLAT,
+            wind: [0.0; 2],
         }
     }
 }
@@ -191,6 +195,9 @@ pub struct Prepared {
     unit_friction: bool,
     /// `road` is flat and level (no heights, grade or bank)
     level: bool,
+    /// the wind over the ground (global x, y), m/s; `calm`: none
+    pub wind: [f64; 2],
+    calm: bool,
 }
 
 impl PartialEq for Prepared {
@@ -204,6 +211,7 @@ impl PartialEq for Prepared {
             && self.held == o.held
             && self.locked == o.locked
             && self.road == o.road
+            && self.wind == o.wind
     }
 }
 
@@ -275,8 +283,9 @@ pub struct Vehicle {
     c_roll: f64,
     /// vertical rate of each wheel's corner (VehicleData::corner_rate), N/m
     corner_rate: [f64; 4],
-    /// ½ ρ CdA, f_roll R
+    /// ½ ρ CdA, ½ ρ, f_roll R
     half_rho_cda: f64,
+    half_rho: f64,
     roll_torque: f64,
 }
 
@@ -349,6 +358,7 @@ impl Vehicle {
                 data.corner_rate(false),
             ],
             half_rho_cda: 0.5 * env.rho_air * data.cda,
+            half_rho: 0.5 * env.rho_air,
             roll_torque: data.f_roll * data.r_wheel,
         })
     }
@@ -399,6 +409,8 @@ impl Vehicle {
             road: u.road,
             unit_friction: u.road.mu == [1.0; 4],
             level: u.road.zr == [0.0; 4] && u.road.grade == 0.0 && u.road.bank == 0.0,
+            wind: u.wind,
+            calm: u.wind == [0.0; 2],
         }
     }
 
@@ -533,9 +545,9 @@ impl Vehicle {
             let mut fz = [fz_fl, fz_fr, fz_rl, fz_rr];
             if !p.level {
                 // the road height compresses the corner's compliance (RoadContact)
-                for i in 0..4 {
-                    let v = fz[i] + self.corner_rate[i] * p.road.zr[i];
-                    fz[i] = if v < 0.0 { 0.0 } else { v };
+                for ((f, k), z) in fz.iter_mut().zip(self.corner_rate).zip(p.road.zr) {
+                    let v = *f + k * z;
+                    *f = if v < 0.0 { 0.0 } else { v };
                 }
             }
             fz
@@ -603,17 +615,35 @@ impl Vehicle {
         let (ax, ay) = if p.held {
             (0.0, 0.0)
         } else {
-            let drag = self.half_rho_cda * vx * vx.abs();
-            let mut ax = (sum_x - drag) * self.inv_m;
-            let mut ay = sum_y * self.inv_m;
-            (spec_x, spec_y) = (ax, ay);
+            let (sy, cy) = p.yaw_sin_cos(y[S_YAW]);
+            let (mut ax, mut ay);
+            if p.calm {
+                let drag = self.half_rho_cda * vx * vx.abs();
+                ax = (sum_x - drag) * self.inv_m;
+                ay = sum_y * self.inv_m;
+                (spec_x, spec_y) = (ax, ay);
+            } else {
+                // the air's velocity relative to the car, body frame: u_r, v_r; drag along x
+                // from u_r, side force and yaw moment from V v_r (≈ V² β, β the air's side
+                // slip); the side force acts at the CoG's height, so the body rolls with the
+                // tyre forces alone
+                let [wx, wy] = p.wind;
+                let u_r = vx - (wx * cy + wy * sy);
+                let v_r = vy - (wy * cy - wx * sy);
+                let speed = (u_r * u_r + v_r * v_r).sqrt();
+                let drag = self.half_rho_cda * u_r * u_r.abs();
+                let side = -self.half_rho * d.cya * speed * v_r;
+                sum_mz -= self.half_rho * d.cnal * speed * v_r;
+                ax = (sum_x - drag) * self.inv_m;
+                ay = (sum_y + side) * self.inv_m;
+                (spec_x, spec_y) = (ax, sum_y * self.inv_m);
+            }
             if !p.level {
                 // gravity on a sloped road: in the kinematic accelerations, not in the
                 // forces on the sprung body (roll and pitch follow the tyre forces)
                 ax -= G * p.road.grade.sin();
                 ay -= G * p.road.bank.sin();
             }
-            let (sy, cy) = p.yaw_sin_cos(y[S_YAW]);
             dy[S_X] = vx * cy - vy * sy;
             dy[S_Y] = vx * sy + vy * cy;
             dy[S_YAW] = r;

@@ -751,3 +751,48 @@ fn bad_road_values_are_named() {
     }
     assert!(RoadContact::FLAT.validate().is_ok());
 }
+
+// ---- wind -------------------------------------------------------------------------------
+
+#[test]
+fn wind_acts_through_drag_side_force_and_yaw_moment() {
+    let data = VehicleData::BMW_5;
+    let car = vehicle(data);
+    let (v, yaw) = (20.0, 0.3);
+    let y = car.initial_state(0.0, 0.0, yaw, v);
+    let calm = car.eval(&y, &Inputs::default());
+    let rho = 1.2;
+    // a headwind of 10 m/s (blowing towards -heading): drag ½ ρ CdA (v + w)² instead of v²
+    let head = Inputs {
+        wind: [-10.0 * yaw.cos(), -10.0 * yaw.sin()],
+        ..Inputs::default()
+    };
+    let e = car.eval(&y, &head);
+    let extra = 0.5 * rho * data.cda * ((v + 10.0).powi(2) - v * v) / data.mass;
+    assert!(
+        (calm.ax - e.ax - extra).abs() < 1e-12,
+        "{} {}",
+        calm.ax - e.ax,
+        extra
+    );
+    assert!((e.ay - calm.ay).abs() < 1e-12 && (e.dy[S_R] - calm.dy[S_R]).abs() < 1e-12);
+    // a crosswind of 8 m/s from the car's left (blowing towards its -y): v_r = 8, V² = v² + 64
+    let cross = Inputs {
+        wind: [8.0 * yaw.sin(), -8.0 * yaw.cos()],
+        ..Inputs::default()
+    };
+    let e = car.eval(&y, &cross);
+    let speed = (v * v + 64.0f64).sqrt();
+    let side = -0.5 * rho * data.cya * speed * 8.0;
+    let moment = -0.5 * rho * data.cnal * speed * 8.0;
+    assert!((e.ay - calm.ay - side / data.mass).abs() < 1e-12);
+    assert!((e.dy[S_R] - calm.dy[S_R] - moment / data.izz).abs() < 1e-12);
+    assert!(
+        side < 0.0 && moment < 0.0,
+        "pushed to the right, nose turned away from the wind"
+    );
+    // drag still from the longitudinal relative speed (v: the wind is square to the car)
+    assert!((e.ax - calm.ax).abs() < 1e-12);
+    // the body rolls with the tyre forces (unchanged at this state)
+    assert_eq!(e.dy[S_ROLLVEL], calm.dy[S_ROLLVEL]);
+}
