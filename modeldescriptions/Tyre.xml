@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Tyre"
-  guid="{e675a865-e55c-5edc-3629-0dd0f850085f}"
+  guid="{fdd3ea70-2c32-df6d-fee6-d9ccb5a62697}"
   description="Magic Formula tyre (lab experiment 4): Fx, Fy = Fz D sin(C atan(B s - E (B s - atan(B s)))) in kappa and alpha, combined slip, aligning torque; dry/wet tarmac, snow, ice"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
@@ -115,19 +115,19 @@
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="dDx" valueReference="15" description="Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="dDy" valueReference="16" description="Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="dKx" valueReference="17" description="Load sensitivity of the slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="dKy" valueReference="18" description="Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="combined_slip" valueReference="19" description="Combined slip by the normalized-slip friction ellipse (false: Fx from kappa alone, Fy from alpha alone)" causality="parameter" variability="fixed" initial="exact">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Vehicle"
-  guid="{74cc1873-5d5e-082c-443f-dc864e06486c}"
+  guid="{b23f91b7-9f35-ad6b-2425-9694a567280d}"
   description="CarMaker-style virtual vehicle (lab experiments 6-9): four-wheel handling model with roll, pitch, wheel spin, Magic Formula tyres, load transfer; Audi_R8 / BMW_5 / Custom data sets"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
@@ -301,19 +301,19 @@
     </ScalarVariable>
     <!-- 47 -->
     <ScalarVariable name="tyre_f.dDx" valueReference="47" description="Tyre data set, front axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="tyre_f.dDy" valueReference="48" description="Tyre data set, front axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 49 -->
     <ScalarVariable name="tyre_f.dKx" valueReference="49" description="Tyre data set, front axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="tyre_f.dKy" valueReference="50" description="Tyre data set, front axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 51 -->
     <ScalarVariable name="tyre_f.t0" valueReference="51" description="Tyre data set, front axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
@@ -357,19 +357,19 @@
     </ScalarVariable>
     <!-- 61 -->
     <ScalarVariable name="tyre_r.dDx" valueReference="61" description="Tyre data set, rear axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 62 -->
     <ScalarVariable name="tyre_r.dDy" valueReference="62" description="Tyre data set, rear axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 63 -->
     <ScalarVariable name="tyre_r.dKx" valueReference="63" description="Tyre data set, rear axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 64 -->
     <ScalarVariable name="tyre_r.dKy" valueReference="64" description="Tyre data set, rear axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
+      <Real unit="1" min="-1" max="0" start="0"/>
     </ScalarVariable>
     <!-- 65 -->
     <ScalarVariable name="tyre_r.t0" valueReference="65" description="Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), &gt;= 0 [used when surface = Custom]" causality="parameter" variability="fixed" initial="exact">
@@ -425,19 +425,19 @@
     </ScalarVariable>
     <!-- 78 -->
     <ScalarVariable name="mu_fl" valueReference="78" description="Road friction scale under the front left wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="mu_fr" valueReference="79" description="Road friction scale under the front right wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <!-- 80 -->
     <ScalarVariable name="mu_rl" valueReference="80" description="Road friction scale under the rear left wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <!-- 81 -->
     <ScalarVariable name="mu_rr" valueReference="81" description="Road friction scale under the rear right wheel (&gt;= 0; 1: the tyre&apos;s own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre&apos;s lambda_mu: the peak force scales, the slip stiffness stays)" causality="input" variability="continuous">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <!-- 82 -->
     <ScalarVariable name="zr_fl" valueReference="82" description="Road height under the front left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)" causality="input" variability="continuous">
@@ -457,7 +457,7 @@
     </ScalarVariable>
     <!-- 86 -->
     <ScalarVariable name="wind_speed" valueReference="86" description="Wind speed over the ground (&gt;= 0)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="0" start="0"/>
     </ScalarVariable>
     <!-- 87 -->
     <ScalarVariable name="wind_direction" valueReference="87" description="Direction the wind blows towards, global frame, counter-clockwise from +x (-pi/2: a wind from the left of a car heading +x)" causality="input" variability="continuous">

@@ -44,6 +44,17 @@ plot exp8_lateral_figure8 exp8_lateral_figure8 --panel 'car.Car.Fy*' --panel car
 run exp9_rollover_figure8
 plot exp9_rollover_figure8 exp9_rollover_figure8 --panel car.Car.roll --panel car.Car.rollvel \
   --panel 'car.Car.Fz*' --panel car.Car.ay --title "Experiment 9: BMW 5 with increasing speed on the figure-eight"
+run exp6_split_mu_braking
+plot exp6_split_mu_braking exp6_split_mu_braking --panel 'road.mu_*' --panel car.Car.YawRate \
+  --panel driver.steer --panel 'car.Car.Fx*' --panel car.Car.v --title "Experiment 6: braking on split-mu"
+run exp6_wet_bend
+plot exp6_wet_bend exp6_wet_bend --panel road.mu_fl --panel 'car.Car.SlipAngle*' \
+  --panel driver.DM.LatErr --title "Experiment 6: a wet patch in a bend of the oval"
+run exp6_bump
+plot exp6_bump exp6_bump --panel 'road.zr_*' --panel 'car.Car.Fz*' --title "Experiment 6: a bump at 20 m/s"
+run exp6_crosswind
+plot exp6_crosswind exp6_crosswind --panel car.wind_speed --panel driver.DM.LatErr --panel driver.steer \
+  --panel car.Car.YawRate --title "Experiment 6: a crosswind gust at 30 m/s"
 run handling_steady_circle
 plot handling_steady_circle handling_steady_circle --x car.Car.ay --y car.Car.SideSlip \
   --title "Steady-state circle, R = 40 m"

@@ -353,7 +353,8 @@ def test_data_set_load_dependence_follows_the_documented_formula(slave):
             for i, (coef, dd, dk, slip) in enumerate(((lon, ddx, dkx, kappa), (lat, ddy, dky, alpha))):
                 b, c, d, e = coef
                 scaled = (b * lam(dk, fz) / lam(dd, fz), c, d * lam(dd, fz), e)
-                assert_close(out[i], magic(scaled, slip, fz), TOL, f"F{'xy'[i]} at {fz} N")
+                want = float(magic(scaled, slip, fz))
+                assert abs(out[i] - want) <= TOL, f"F{'xy'[i]} at {fz} N: {out[i]} vs {want}"
     # the cornering stiffness at Fz: By Cy Dy Fz lam(dKy) (above the vertex: held)
     for fz in (2000.0, 5000.0):
         h = 1e-7

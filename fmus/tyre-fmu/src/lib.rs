@@ -64,16 +64,16 @@ pub struct Tyre {
     #[fmi(parameter, fixed, name = "Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
     pub fz0: f64,
     /// Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]
-    #[fmi(parameter, fixed, name = "dDx", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "dDx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub d_dx: f64,
     /// Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = DataSet]
-    #[fmi(parameter, fixed, name = "dDy", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "dDy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub d_dy: f64,
     /// Load sensitivity of the slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]
-    #[fmi(parameter, fixed, name = "dKx", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "dKx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub d_kx: f64,
     /// Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = DataSet]
-    #[fmi(parameter, fixed, name = "dKy", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "dKy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub d_ky: f64,
     /// Combined slip by the normalized-slip friction ellipse (false: Fx from kappa alone, Fy from alpha alone)
     #[fmi(parameter, fixed, start = true)]

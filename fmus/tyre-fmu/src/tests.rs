@@ -313,7 +313,13 @@ fn bad_data_sets_are_refused_by_name() {
         for surface in [1, Surface::DataSet as i32] {
             let f = Harness::<Tyre>::new("bad");
             set_integer(&f, "surface", surface);
-            assert_eq!(f.set_real(name, value), Status::Ok);
+            // outside a declared range (the sensitivities' [-1, 0]): refused at fmi2SetReal
+            if f.set_real(name, value) != Status::Ok {
+                let e = f.last_error();
+                assert!(e.contains(name) && e.contains(&format!("{value}")), "{e}");
+                assert!(e.contains("outside its range"), "{e}");
+                continue;
+            }
             f.setup(None, 0.0);
             f.enter();
             assert_eq!(f.exit(), Status::Error, "{name} = {value}");

@@ -187,16 +187,16 @@ pub struct Vehicle {
     #[fmi(parameter, fixed, name = "tyre_f.Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
     pub tyre_f_fz0: f64,
     /// Tyre data set, front axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_f.dDx", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_f.dDx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_f_d_dx: f64,
     /// Tyre data set, front axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_f.dDy", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_f.dDy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_f_d_dy: f64,
     /// Tyre data set, front axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_f.dKx", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_f.dKx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_f_d_kx: f64,
     /// Tyre data set, front axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_f.dKy", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_f.dKy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_f_d_ky: f64,
     /// Tyre data set, front axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), >= 0 [used when surface = Custom]
     #[fmi(parameter, fixed, name = "tyre_f.t0", unit = "m", start = PneumaticTrail::DEFAULT.t0)]
@@ -229,16 +229,16 @@ pub struct Vehicle {
     #[fmi(parameter, fixed, name = "tyre_r.Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
     pub tyre_r_fz0: f64,
     /// Tyre data set, rear axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_r.dDx", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_r.dDx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_r_d_dx: f64,
     /// Tyre data set, rear axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_r.dDy", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_r.dDy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_r_d_dy: f64,
     /// Tyre data set, rear axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_r.dKx", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_r.dKx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_r_d_kx: f64,
     /// Tyre data set, rear axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
-    #[fmi(parameter, fixed, name = "tyre_r.dKy", unit = "1", start = 0.0)]
+    #[fmi(parameter, fixed, name = "tyre_r.dKy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
     pub tyre_r_d_ky: f64,
     /// Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), >= 0 [used when surface = Custom]
     #[fmi(parameter, fixed, name = "tyre_r.t0", unit = "m", start = PneumaticTrail::DEFAULT.t0)]
@@ -281,16 +281,16 @@ pub struct Vehicle {
     #[fmi(input, unit = "1", start = 0.0)]
     pub brake: f64,
     /// Road friction scale under the front left wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
-    #[fmi(input, unit = "1", start = 1.0)]
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
     pub mu_fl: f64,
     /// Road friction scale under the front right wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
-    #[fmi(input, unit = "1", start = 1.0)]
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
     pub mu_fr: f64,
     /// Road friction scale under the rear left wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
-    #[fmi(input, unit = "1", start = 1.0)]
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
     pub mu_rl: f64,
     /// Road friction scale under the rear right wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
-    #[fmi(input, unit = "1", start = 1.0)]
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
     pub mu_rr: f64,
     /// Road height under the front left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
     #[fmi(input, unit = "m", start = 0.0)]
@@ -305,7 +305,7 @@ pub struct Vehicle {
     #[fmi(input, unit = "m", start = 0.0)]
     pub zr_rr: f64,
     /// Wind speed over the ground (>= 0)
-    #[fmi(input, unit = "m/s", start = 0.0)]
+    #[fmi(input, unit = "m/s", start = 0.0, min = 0.0)]
     pub wind_speed: f64,
     /// Direction the wind blows towards, global frame, counter-clockwise from +x (-pi/2: a wind from the left of a car heading +x)
     #[fmi(input, unit = "rad", start = 0.0)]

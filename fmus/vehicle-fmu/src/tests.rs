@@ -548,7 +548,12 @@ fn bad_tyre_data_sets_are_refused_by_name() {
             if name == "tyre_r.Cx" {
                 f.set_real("tyre_r.Ex", 1.0);
             }
-            assert_eq!(f.set_real(name, value), Status::Ok);
+            // outside a declared range (the sensitivities' [-1, 0]): refused at fmi2SetReal
+            if f.set_real(name, value) != Status::Ok {
+                let e = f.last_error();
+                assert!(e.contains(name) && e.contains(&format!("{value}")), "{e}");
+                continue;
+            }
             f.setup(None, 0.0);
             f.enter();
             assert_eq!(f.exit(), Status::Error, "{name} = {value}");
@@ -647,12 +652,12 @@ fn bad_road_and_wind_inputs_are_refused_at_the_step_by_name() {
         f.set_real("v0", 10.0);
         f.init();
         assert_eq!(f.step(0.0, 1e-3), Status::Ok);
-        assert_eq!(f.set_real(name, value), Status::Ok);
-        assert_eq!(f.step(1e-3, 1e-3), Status::Error, "{name}");
-        assert!(
-            f.last_error().contains(&format!("{name} = {value}")),
-            "{}",
-            f.last_error()
-        );
+        // below a declared minimum (mu_*, wind_speed) fmi2SetReal refuses it, else the step
+        if f.set_real(name, value) == Status::Ok {
+            assert_eq!(f.step(1e-3, 1e-3), Status::Error, "{name}");
+            assert!(f.last_error().contains(&format!("{name} = {value}")));
+        }
+        let e = f.last_error();
+        assert!(e.contains(name) && e.contains(&format!("{value}")), "{e}");
     }
 }
