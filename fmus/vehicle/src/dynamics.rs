@@ -76,6 +76,14 @@ impl RoadContact {
     /// Checks the values, naming them as the Vehicle FMU's inputs (`mu_fl`, ..., `zr_rr`,
     /// `grade`, `bank`).
     pub fn validate(&self) -> Result<(), String> {
+        // (checked at every step: the names are formatted only for a message)
+        let fine = self.mu.iter().all(|m| m.is_finite() && *m >= 0.0)
+            && self.zr.iter().all(|z| z.is_finite())
+            && self.grade.abs() < 1.0
+            && self.bank.abs() < 1.0;
+        if fine {
+            return Ok(());
+        }
         const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
         for (i, w) in WHEELS.iter().enumerate() {
             checks::non_negative(&format!("mu_{w}"), self.mu[i], "1")?;
@@ -487,8 +495,7 @@ impl Vehicle {
 
         // slips and load-independent friction coefficients (the general path: friction that
         // depends on the load or on the road's friction scale, below)
-        let load_dependent = self.tyres.load_dependent();
-        let general = !p.held && (load_dependent || !p.unit_friction);
+        let general = !p.held && (self.tyres.load_dependent() || !p.unit_friction);
         let rw = d.r_wheel;
         let mut kappa = [0.0; 4];
         let mut alpha = [0.0; 4];
@@ -531,48 +538,16 @@ impl Vehicle {
         // g the body-frame lateral friction coefficient of a wheel, q = h_rc / track
         let elastic_f = (d.k_roll_f * phi + d.c_roll_f * phid) * self.inv_tf;
         let elastic_r = (d.k_roll_r * phi + d.c_roll_r * phid) * self.inv_tr;
-        let loads = |mu: &[[f64; 2]; 4]| {
-            let g_lat = |i: usize| mu[i][0] * sc[i].0 + mu[i][1] * sc[i].1;
-            let axle = |w: f64, gl: f64, gr: f64, q: f64, elastic: f64| {
-                let half = 0.5 * w;
-                let den = (1.0 - q * (gr - gl)).max(0.1);
-                // `half` comes from the state: `clip`, not `clamp`, which panics on NaN
-                let df = clip((q * (gl + gr) * half + elastic) / den, -half, half);
-                (half - df, half + df)
-            };
-            let (fz_fl, fz_fr) = axle(wf, g_lat(FL), g_lat(FR), self.q_f, elastic_f);
-            let (fz_rl, fz_rr) = axle(wr, g_lat(RL), g_lat(RR), self.q_r, elastic_r);
-            let mut fz = [fz_fl, fz_fr, fz_rl, fz_rr];
-            if !p.level {
-                // the road height compresses the corner's compliance (RoadContact)
-                for ((f, k), z) in fz.iter_mut().zip(self.corner_rate).zip(p.road.zr) {
-                    let v = *f + k * z;
-                    *f = if v < 0.0 { 0.0 } else { v };
-                }
-            }
-            fz
+        let ctx = LoadCtx {
+            sc: &sc,
+            wf,
+            wr,
+            elastic_f,
+            elastic_r,
         };
-        let mut fz = loads(&mu);
+        let mut fz = self.loads(&mu, &ctx, p);
         if general {
-            // the friction depends on the loads (load-dependent tyres), which depend on it
-            // through the geometric transfer (a contraction by about q dμ/dFz Fz, a few %):
-            // from the loads without geometric transfer (μ = 0), fixed-point passes, then the
-            // forces from the friction at the last loads. Load-independent friction (only a
-            // road friction scale): one evaluation, then the loads from it exactly.
-            let passes = if load_dependent { LOAD_PASSES } else { 0 };
-            for pass in 0..=passes {
-                let (mx, my, psi) = self.tyres.friction4_road(&kappa, &alpha, &fz, &p.road.mu);
-                for i in 0..4 {
-                    mu[i] = [mx[i], my[i]];
-                    trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
-                }
-                if pass < passes {
-                    fz = loads(&mu);
-                }
-            }
-            if !load_dependent {
-                fz = loads(&mu);
-            }
+            self.general_friction(&kappa, &alpha, &mut mu, &mut trail, &mut fz, &ctx, p);
         }
 
         let share = &self.drive_share;
@@ -621,23 +596,13 @@ impl Vehicle {
                 let drag = self.half_rho_cda * vx * vx.abs();
                 ax = (sum_x - drag) * self.inv_m;
                 ay = sum_y * self.inv_m;
-                (spec_x, spec_y) = (ax, ay);
             } else {
-                // the air's velocity relative to the car, body frame: u_r, v_r; drag along x
-                // from u_r, side force and yaw moment from V v_r (≈ V² β, β the air's side
-                // slip); the side force acts at the CoG's height, so the body rolls with the
-                // tyre forces alone
-                let [wx, wy] = p.wind;
-                let u_r = vx - (wx * cy + wy * sy);
-                let v_r = vy - (wy * cy - wx * sy);
-                let speed = (u_r * u_r + v_r * v_r).sqrt();
-                let drag = self.half_rho_cda * u_r * u_r.abs();
-                let side = -self.half_rho * d.cya * speed * v_r;
-                sum_mz -= self.half_rho * d.cnal * speed * v_r;
+                let (drag, side, moment) = self.wind_forces(vx, vy, sy, cy, p.wind);
+                sum_mz += moment;
                 ax = (sum_x - drag) * self.inv_m;
                 ay = (sum_y + side) * self.inv_m;
-                (spec_x, spec_y) = (ax, sum_y * self.inv_m);
             }
+            (spec_x, spec_y) = (ax, sum_y * self.inv_m);
             if !p.level {
                 // gravity on a sloped road: in the kinematic accelerations, not in the
                 // forces on the sprung body (roll and pitch follow the tyre forces)
@@ -678,6 +643,104 @@ impl Vehicle {
             steer: p.steer,
             lifted,
         };
+    }
+}
+
+/// What the vertical loads of one evaluation depend on besides the friction coefficients.
+struct LoadCtx<'a> {
+    /// sine and cosine of each wheel's steer angle
+    sc: &'a [(f64, f64); 4],
+    /// axle loads (pitch transfer included), N
+    wf: f64,
+    wr: f64,
+    /// elastic lateral transfer of each axle (roll stiffness and damping), N
+    elastic_f: f64,
+    elastic_r: f64,
+}
+
+impl Vehicle {
+    /// The wheel loads for the friction coefficients `mu`: the lateral transfer per axle,
+    /// ΔF = q (g_l (W/2 - ΔF) + g_r (W/2 + ΔF)) + elastic (g the body-frame lateral friction
+    /// coefficient of a wheel, q = h_rc / track), then the road heights.
+    #[inline(always)]
+    fn loads(&self, mu: &[[f64; 2]; 4], c: &LoadCtx, p: &Prepared) -> [f64; 4] {
+        let sc = c.sc;
+        let g_lat = |i: usize| mu[i][0] * sc[i].0 + mu[i][1] * sc[i].1;
+        let axle = |w: f64, gl: f64, gr: f64, q: f64, elastic: f64| {
+            let half = 0.5 * w;
+            let den = (1.0 - q * (gr - gl)).max(0.1);
+            // `half` comes from the state: `clip`, not `clamp`, which panics on NaN
+            let df = clip((q * (gl + gr) * half + elastic) / den, -half, half);
+            (half - df, half + df)
+        };
+        let (fz_fl, fz_fr) = axle(c.wf, g_lat(FL), g_lat(FR), self.q_f, c.elastic_f);
+        let (fz_rl, fz_rr) = axle(c.wr, g_lat(RL), g_lat(RR), self.q_r, c.elastic_r);
+        let mut fz = [fz_fl, fz_fr, fz_rl, fz_rr];
+        if !p.level {
+            // the road height compresses the corner's compliance (RoadContact)
+            for ((f, k), z) in fz.iter_mut().zip(self.corner_rate).zip(p.road.zr) {
+                let v = *f + k * z;
+                *f = if v < 0.0 { 0.0 } else { v };
+            }
+        }
+        fz
+    }
+
+    /// Drag, side force and yaw moment of the air moving at `wind` (global x, y) over the
+    /// ground, for the body velocity (vx, vy) at heading (sin, cos) = (sy, cy): the air's
+    /// velocity relative to the car in the body frame (u_r, v_r), drag from u_r, side force
+    /// and yaw moment from V v_r (≈ V² β, β the air's side slip). The side force acts at the
+    /// CoG's height, so the body rolls with the tyre forces alone. (Out of line: still air
+    /// never comes here.)
+    #[cold]
+    #[inline(never)]
+    fn wind_forces(&self, vx: f64, vy: f64, sy: f64, cy: f64, wind: [f64; 2]) -> (f64, f64, f64) {
+        let d = &self.data;
+        let [wx, wy] = wind;
+        let u_r = vx - (wx * cy + wy * sy);
+        let v_r = vy - (wy * cy - wx * sy);
+        let speed = (u_r * u_r + v_r * v_r).sqrt();
+        (
+            self.half_rho_cda * u_r * u_r.abs(),
+            -self.half_rho * d.cya * speed * v_r,
+            -self.half_rho * d.cnal * speed * v_r,
+        )
+    }
+
+    /// Friction that depends on the loads (load-dependent tyres), which depend on it through
+    /// the geometric transfer (a contraction by about q dμ/dFz Fz, a few %): from the loads
+    /// without geometric transfer (μ = 0), fixed-point passes, then the forces from the
+    /// friction at the last loads. Load-independent friction (only a road friction scale):
+    /// one evaluation, then the loads from it exactly. (Out of line: the usual tyre on the
+    /// usual road never comes here.)
+    #[cold]
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn general_friction(
+        &self,
+        kappa: &[f64; 4],
+        alpha: &[f64; 4],
+        mu: &mut [[f64; 2]; 4],
+        trail: &mut [f64; 4],
+        fz: &mut [f64; 4],
+        c: &LoadCtx,
+        p: &Prepared,
+    ) {
+        let load_dependent = self.tyres.load_dependent();
+        let passes = if load_dependent { LOAD_PASSES } else { 0 };
+        for pass in 0..=passes {
+            let (mx, my, psi) = self.tyres.friction4_road(kappa, alpha, fz, &p.road.mu);
+            for i in 0..4 {
+                mu[i] = [mx[i], my[i]];
+                trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
+            }
+            if pass < passes {
+                *fz = self.loads(mu, c, p);
+            }
+        }
+        if !load_dependent {
+            *fz = self.loads(mu, c, p);
+        }
     }
 }
 
