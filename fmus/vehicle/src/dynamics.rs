@@ -524,7 +524,7 @@ impl Vehicle {
                 let (mx, my, psi) = self.tyres.friction4(&kappa, &alpha);
                 for i in 0..4 {
                     mu[i] = [mx[i], my[i]];
-                    trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
+                    trail[i] = self.tyres.trail(i).trail(psi[i]);
                 }
             }
         }
@@ -732,7 +732,7 @@ impl Vehicle {
             let (mx, my, psi) = self.tyres.friction4_road(kappa, alpha, fz, &p.road.mu);
             for i in 0..4 {
                 mu[i] = [mx[i], my[i]];
-                trail[i] = self.tyres.of(i).pneumatic_trail.trail(psi[i]);
+                trail[i] = self.tyres.trail(i).trail(psi[i]);
             }
             if pass < passes {
                 *fz = self.loads(mu, c, p);

@@ -24,6 +24,10 @@ pub struct TyreModel {
     pub rear: Tyre,
     /// the curve's table when the fast path applies
     table: Option<Arc<ShapeTable>>,
+    /// whether a tyre's friction depends on its load
+    load_dependent: bool,
+    /// each wheel's pneumatic trail
+    trails: [tyre::PneumaticTrail; 4],
     atan: Arc<OddTable>,
 }
 
@@ -54,6 +58,13 @@ impl TyreModel {
         TyreModel {
             tyre,
             rear,
+            load_dependent: !(front.load.is_none() && rear.load.is_none()),
+            trails: [
+                front.pneumatic_trail,
+                front.pneumatic_trail,
+                rear.pneumatic_trail,
+                rear.pneumatic_trail,
+            ],
             table: uniform.then(|| Arc::new(ShapeTable::new(&tyre.lateral))),
             atan: Arc::new(OddTable::new(f64::atan, 1.0, ATAN_TOLERANCE)),
         }
@@ -82,8 +93,15 @@ impl TyreModel {
     }
 
     /// Whether a tyre's friction depends on its load (then [`TyreModel::friction4_road`]).
+    #[inline(always)]
     pub fn load_dependent(&self) -> bool {
-        !(self.tyre.load.is_none() && self.rear.load.is_none())
+        self.load_dependent
+    }
+
+    /// The pneumatic trail of wheel i's tyre.
+    #[inline(always)]
+    pub fn trail(&self, i: usize) -> &tyre::PneumaticTrail {
+        &self.trails[i]
     }
 
     /// [`Tyre::friction`] of the four wheels at their loads `fz` on a road of friction scale
