@@ -10,8 +10,13 @@
 
 use fmi2_export::{export_fmu, Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
 use serde::{Deserialize, Serialize};
-use tyre::Tyre;
-use vehicle::{Environment, Inputs, Simulation, VehicleData};
+use tyre::{CombinedSlip, LoadDependence, MagicFormula, PneumaticTrail, Tyre};
+use vehicle::{Environment, Inputs, RoadContact, Simulation, VehicleData};
+
+const DRY: MagicFormula = MagicFormula::DRY_TARMAC;
+
+/// Specific gas constant of dry air, J/(kg K).
+pub const R_AIR: f64 = 287.05;
 
 fmi2_export::enumeration! {
     #[allow(non_camel_case_types)]
@@ -23,11 +28,12 @@ fmi2_export::enumeration! {
 }
 
 fmi2_export::enumeration! {
-    pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions, all four tyres)" {
+    pub enum Surface: "Road surface: the lab manual's Magic Formula coefficients B, C, D, E (both directions, all four tyres), or Custom for a tyre data set per axle" {
         DryTarmac = 1: "dry tarmac: B 10, C 1.9, D 1, E 0.97",
         WetTarmac = 2: "wet tarmac: B 12, C 2.3, D 0.82, E 1",
         Snow = 3: "snow: B 5, C 2, D 0.3, E 1",
         Ice = 4: "ice: B 4, C 2, D 0.1, E 1",
+        Custom = 5: "the tyre data set of each axle: tyre_f.* on the front wheels, tyre_r.* on the rear wheels",
     }
 }
 
@@ -126,6 +132,21 @@ pub struct Vehicle {
     /// Rolling resistance coefficient (>= 0) [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "f_roll", unit = "1", start = VehicleData::BMW_5.f_roll)]
     pub f_roll: f64,
+    /// Suspension wheel rate of a front corner (spring rate at the wheel), > 0; with k_tyre it sets how a road height under the wheel loads it [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "k_susp_f", unit = "N/m", start = VehicleData::BMW_5.k_susp_f)]
+    pub k_susp_f: f64,
+    /// Suspension wheel rate of a rear corner, > 0 [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "k_susp_r", unit = "N/m", start = VehicleData::BMW_5.k_susp_r)]
+    pub k_susp_r: f64,
+    /// Vertical stiffness of one tyre, > 0: a corner's rate is k_susp k_tyre / (k_susp + k_tyre) [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "k_tyre", unit = "N/m", start = VehicleData::BMW_5.k_tyre)]
+    pub k_tyre: f64,
+    /// Aerodynamic side force: slope of its coefficient in the air's side-slip angle times frontal area, >= 0: side force -0.5 rho CyA V v_r (about -q CyA beta) [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "CyA", unit = "m2/rad", start = VehicleData::BMW_5.cya)]
+    pub cya: f64,
+    /// Aerodynamic yaw moment: slope of its coefficient times frontal area and wheelbase (> 0: centre of pressure ahead of the CoG, the nose turns away from the wind): yaw moment -0.5 rho CnAL V v_r [Custom data set; start = BMW_5]
+    #[fmi(parameter, fixed, name = "CnAL", unit = "m3/rad", start = VehicleData::BMW_5.cnal)]
+    pub cnal: f64,
     /// Road-wheel steer angle limit: steer is clipped to +-steer_max (0 < steer_max < 1.5) [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "steer_max", unit = "rad", start = VehicleData::BMW_5.steer_max)]
     pub steer_max: f64,
@@ -135,12 +156,108 @@ pub struct Vehicle {
     /// Rear roll steer: the rear wheels steer by +roll_steer_r * roll (> 0: roll understeer), |.| <= 1 [Custom data set; start = BMW_5]
     #[fmi(parameter, fixed, name = "roll_steer_r", unit = "1", start = VehicleData::BMW_5.roll_steer_r)]
     pub roll_steer_r: f64,
-    /// Road surface of all four tyres (used with every preset)
+    /// Road surface of all four tyres (used with every preset); Custom: the tyre data sets tyre_f.* and tyre_r.*
     #[fmi(parameter, fixed, start = Surface::DryTarmac)]
     pub surface: Surface,
-    /// Air density (used with every preset), >= 0
+    /// Tyre data set, front axle: Longitudinal stiffness factor Bx (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Bx", unit = "1", start = DRY.b)]
+    pub tyre_f_b_x: f64,
+    /// Tyre data set, front axle: Longitudinal shape factor Cx (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Cx", unit = "1", start = DRY.c)]
+    pub tyre_f_c_x: f64,
+    /// Tyre data set, front axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Dx", unit = "1", start = DRY.d)]
+    pub tyre_f_d_x: f64,
+    /// Tyre data set, front axle: Longitudinal curvature factor Ex (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Ex", unit = "1", start = DRY.e)]
+    pub tyre_f_e_x: f64,
+    /// Tyre data set, front axle: Lateral stiffness factor By (> 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.By", unit = "1", start = DRY.b)]
+    pub tyre_f_b_y: f64,
+    /// Tyre data set, front axle: Lateral shape factor Cy (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Cy", unit = "1", start = DRY.c)]
+    pub tyre_f_c_y: f64,
+    /// Tyre data set, front axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Dy", unit = "1", start = DRY.d)]
+    pub tyre_f_d_y: f64,
+    /// Tyre data set, front axle: Lateral curvature factor Ey (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Ey", unit = "1", start = DRY.e)]
+    pub tyre_f_e_y: f64,
+    /// Tyre data set, front axle: Nominal load Fz0 of the load dependence (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
+    pub tyre_f_fz0: f64,
+    /// Tyre data set, front axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dDx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_f_d_dx: f64,
+    /// Tyre data set, front axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dDy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_f_d_dy: f64,
+    /// Tyre data set, front axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dKx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_f_d_kx: f64,
+    /// Tyre data set, front axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.dKy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_f_d_ky: f64,
+    /// Tyre data set, front axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), >= 0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_f.t0", unit = "m", start = PneumaticTrail::DEFAULT.t0)]
+    pub tyre_f_t0: f64,
+    /// Tyre data set, rear axle: Longitudinal stiffness factor Bx (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Bx", unit = "1", start = DRY.b)]
+    pub tyre_r_b_x: f64,
+    /// Tyre data set, rear axle: Longitudinal shape factor Cx (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Cx", unit = "1", start = DRY.c)]
+    pub tyre_r_c_x: f64,
+    /// Tyre data set, rear axle: Longitudinal peak factor Dx at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Dx", unit = "1", start = DRY.d)]
+    pub tyre_r_d_x: f64,
+    /// Tyre data set, rear axle: Longitudinal curvature factor Ex (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Ex", unit = "1", start = DRY.e)]
+    pub tyre_r_e_x: f64,
+    /// Tyre data set, rear axle: Lateral stiffness factor By (> 0); cornering stiffness at Fz0 = By Cy Dy Fz0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.By", unit = "1", start = DRY.b)]
+    pub tyre_r_b_y: f64,
+    /// Tyre data set, rear axle: Lateral shape factor Cy (> 1: the curve must have a peak) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Cy", unit = "1", start = DRY.c)]
+    pub tyre_r_c_y: f64,
+    /// Tyre data set, rear axle: Lateral peak factor Dy at the nominal load Fz0 (peak friction coefficient, > 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Dy", unit = "1", start = DRY.d)]
+    pub tyre_r_d_y: f64,
+    /// Tyre data set, rear axle: Lateral curvature factor Ey (<= 1) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Ey", unit = "1", start = DRY.e)]
+    pub tyre_r_e_y: f64,
+    /// Tyre data set, rear axle: Nominal load Fz0 of the load dependence (> 0) [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.Fz0", unit = "N", start = LoadDependence::NONE.fz0)]
+    pub tyre_r_fz0: f64,
+    /// Tyre data set, rear axle: Load sensitivity of Dx: Dx(Fz) = Dx (1 + dDx (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dDx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_r_d_dx: f64,
+    /// Tyre data set, rear axle: Load sensitivity of Dy: Dy(Fz) = Dy (1 + dDy (Fz - Fz0)/Fz0), the peak force held beyond its maximum; in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dDy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_r_d_dy: f64,
+    /// Tyre data set, rear axle: Load sensitivity of the longitudinal slip stiffness: K(Fz) = Bx Cx Dx Fz (1 + dKx (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dKx", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_r_d_kx: f64,
+    /// Tyre data set, rear axle: Load sensitivity of the cornering stiffness: K(Fz) = By Cy Dy Fz (1 + dKy (Fz - Fz0)/Fz0); in [-1, 0], 0: none [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.dKy", unit = "1", start = 0.0, min = -1.0, max = 0.0)]
+    pub tyre_r_d_ky: f64,
+    /// Tyre data set, rear axle: Pneumatic trail at zero slip (brush model; Mz = -t Fy), >= 0 [used when surface = Custom]
+    #[fmi(parameter, fixed, name = "tyre_r.t0", unit = "m", start = PneumaticTrail::DEFAULT.t0)]
+    pub tyre_r_t0: f64,
+    /// Air density (used with every preset), >= 0; ignored when air_from_state
     #[fmi(parameter, fixed, unit = "kg/m3", start = 1.2)]
     pub rho_air: f64,
+    /// Take the air density from T_air and p_air (ideal gas, dry air: rho = p_air / (287.05 T_air)) instead of rho_air
+    #[fmi(parameter, fixed, start = false)]
+    pub air_from_state: bool,
+    /// Air temperature (> 0), used when air_from_state
+    #[fmi(parameter, fixed, name = "T_air", unit = "K", start = 293.15)]
+    pub t_air: f64,
+    /// Air pressure (> 0), used when air_from_state
+    #[fmi(parameter, fixed, unit = "Pa", start = 101325.0)]
+    pub p_air: f64,
+    /// Air density in use (rho_air, or p_air / (287.05 T_air))
+    #[fmi(calculated_parameter, fixed, name = "rho_air_used", unit = "kg/m3")]
+    pub rho_air_used: f64,
     /// Initial x position of the CoG (global frame)
     #[fmi(parameter, fixed, unit = "m", start = 0.0)]
     pub x0: f64,
@@ -163,6 +280,42 @@ pub struct Vehicle {
     /// Brake pedal 0..1 (clipped): brake torque = brake * T_brake_max, split by brake_front_share
     #[fmi(input, unit = "1", start = 0.0)]
     pub brake: f64,
+    /// Road friction scale under the front left wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
+    pub mu_fl: f64,
+    /// Road friction scale under the front right wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
+    pub mu_fr: f64,
+    /// Road friction scale under the rear left wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
+    pub mu_rl: f64,
+    /// Road friction scale under the rear right wheel (>= 0; 1: the tyre's own friction): its peak factors Dx, Dy times it, B divided by it (MF-Tyre's lambda_mu: the peak force scales, the slip stiffness stays)
+    #[fmi(input, unit = "1", start = 1.0, min = 0.0)]
+    pub mu_rr: f64,
+    /// Road height under the front left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_fl: f64,
+    /// Road height under the front right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_fr: f64,
+    /// Road height under the rear left wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_rl: f64,
+    /// Road height under the rear right wheel (positive: a bump): the wheel load rises by k_susp k_tyre/(k_susp + k_tyre) times it, the body not following (no heave state; a dip can lift the wheel)
+    #[fmi(input, unit = "m", start = 0.0)]
+    pub zr_rr: f64,
+    /// Wind speed over the ground (>= 0)
+    #[fmi(input, unit = "m/s", start = 0.0, min = 0.0)]
+    pub wind_speed: f64,
+    /// Direction the wind blows towards, global frame, counter-clockwise from +x (-pi/2: a wind from the left of a car heading +x)
+    #[fmi(input, unit = "rad", start = 0.0)]
+    pub wind_direction: f64,
+    /// Road slope under the car along the body x axis (positive: nose up), |.| < 1: gravity adds -g sin(grade) to Car.ax
+    #[fmi(input, unit = "rad", start = 0.0)]
+    pub grade: f64,
+    /// Road slope under the car along the body y axis (positive: left side up, a crossfall), |.| < 1: gravity adds -g sin(bank) to Car.ay
+    #[fmi(input, unit = "rad", start = 0.0)]
+    pub bank: f64,
 
     /// Global x position of the CoG
     #[fmi(output, name = "Car.x", unit = "m", depends_on = "")]
@@ -183,10 +336,20 @@ pub struct Vehicle {
     #[fmi(output, name = "Car.vy", unit = "m/s", depends_on = "")]
     pub car_vy: f64,
     /// Longitudinal acceleration of the CoG, body frame: vx' - vy r
-    #[fmi(output, name = "Car.ax", unit = "m/s2", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.ax",
+        unit = "m/s2",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr grade"
+    )]
     pub car_ax: f64,
     /// Lateral acceleration of the CoG, body frame, incl. centripetal: vy' + vx r
-    #[fmi(output, name = "Car.ay", unit = "m/s2", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.ay",
+        unit = "m/s2",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr bank"
+    )]
     pub car_ay: f64,
     /// Yaw rate r (positive to the left)
     #[fmi(output, name = "Car.YawRate", unit = "rad/s", depends_on = "")]
@@ -210,40 +373,100 @@ pub struct Vehicle {
     #[fmi(output, name = "Car.Distance", unit = "m", depends_on = "")]
     pub car_distance: f64,
     /// Longitudinal tyre force, front left, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxfl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxfl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_fl: f64,
     /// Longitudinal tyre force, front right, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxfr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxfr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_fr: f64,
     /// Longitudinal tyre force, rear left, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxrl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxrl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_rl: f64,
     /// Longitudinal tyre force, rear right, wheel frame (positive: driving)
-    #[fmi(output, name = "Car.Fxrr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fxrr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fx_rr: f64,
     /// Lateral tyre force, front left, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyfl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyfl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_fl: f64,
     /// Lateral tyre force, front right, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyfr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyfr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_fr: f64,
     /// Lateral tyre force, rear left, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyrl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyrl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_rl: f64,
     /// Lateral tyre force, rear right, wheel frame (positive: to the left)
-    #[fmi(output, name = "Car.Fyrr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fyrr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fy_rr: f64,
     /// Vertical tyre load, front left (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzfl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzfl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_fl: f64,
     /// Vertical tyre load, front right (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzfr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzfr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_fr: f64,
     /// Vertical tyre load, rear left (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzrl", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzrl",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_rl: f64,
     /// Vertical tyre load, rear right (0: wheel lifted)
-    #[fmi(output, name = "Car.Fzrr", unit = "N", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.Fzrr",
+        unit = "N",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub fz_rr: f64,
     /// Wheel spin speed, front left
     #[fmi(output, name = "Car.WheelSpd_FL", unit = "rad/s", depends_on = "")]
@@ -258,28 +481,68 @@ pub struct Vehicle {
     #[fmi(output, name = "Car.WheelSpd_RR", unit = "rad/s", depends_on = "")]
     pub wheel_spd_rr: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, front left (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipFL", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipFL",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_fl: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, front right (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipFR", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipFR",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_fr: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, rear left (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipRL", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipRL",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_rl: f64,
     /// Longitudinal slip kappa = (omega r - v_x)/V, rear right (positive: driving, -1: locked)
-    #[fmi(output, name = "Car.LongSlipRR", unit = "1", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.LongSlipRR",
+        unit = "1",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub long_slip_rr: f64,
     /// Slip angle alpha = atan(-v_y/V), front left (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleFL", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleFL",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_fl: f64,
     /// Slip angle alpha = atan(-v_y/V), front right (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleFR", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleFR",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_fr: f64,
     /// Slip angle alpha = atan(-v_y/V), rear left (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleRL", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleRL",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_rl: f64,
     /// Slip angle alpha = atan(-v_y/V), rear right (positive gives positive Fy)
-    #[fmi(output, name = "Car.SlipAngleRR", unit = "rad", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.SlipAngleRR",
+        unit = "rad",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub slip_angle_rr: f64,
     /// Brake (caliper) torque, front left: brake * T_brake_max * axle share / 2 (>= 0)
     #[fmi(output, name = "Brake.Trq_FL_Tot", unit = "N.m", depends_on = "brake")]
@@ -294,10 +557,18 @@ pub struct Vehicle {
     #[fmi(output, name = "Brake.Trq_RR_Tot", unit = "N.m", depends_on = "brake")]
     pub brake_trq_rr: f64,
     /// Number of wheels lifted off the ground (Fz = 0) now
-    #[fmi(output, name = "Car.WheelLift", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.WheelLift",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub wheel_lift: i32,
     /// Largest Car.WheelLift seen at any communication point since initialization
-    #[fmi(output, name = "Car.WheelLiftMax", depends_on = "steer")]
+    #[fmi(
+        output,
+        name = "Car.WheelLiftMax",
+        depends_on = "steer mu_fl mu_fr mu_rl mu_rr zr_fl zr_fr zr_rl zr_rr"
+    )]
     pub wheel_lift_max: i32,
 
     /// Wheelbase lf + lr of the data set in use
@@ -410,6 +681,11 @@ impl Vehicle {
             steer_max: self.steer_max,
             roll_steer_f: self.roll_steer_f,
             roll_steer_r: self.roll_steer_r,
+            k_susp_f: self.k_susp_f,
+            k_susp_r: self.k_susp_r,
+            k_tyre: self.k_tyre,
+            cya: self.cya,
+            cnal: self.cnal,
         }
     }
 
@@ -422,16 +698,81 @@ impl Vehicle {
         }
     }
 
+    /// The tyre data set of one axle from the tyre_f.* (`front`) or tyre_r.* parameters.
+    pub fn tyre_data_set(&self, front: bool) -> Tyre {
+        let v = if front {
+            [
+                self.tyre_f_b_x,
+                self.tyre_f_c_x,
+                self.tyre_f_d_x,
+                self.tyre_f_e_x,
+                self.tyre_f_b_y,
+                self.tyre_f_c_y,
+                self.tyre_f_d_y,
+                self.tyre_f_e_y,
+                self.tyre_f_fz0,
+                self.tyre_f_d_dx,
+                self.tyre_f_d_dy,
+                self.tyre_f_d_kx,
+                self.tyre_f_d_ky,
+                self.tyre_f_t0,
+            ]
+        } else {
+            [
+                self.tyre_r_b_x,
+                self.tyre_r_c_x,
+                self.tyre_r_d_x,
+                self.tyre_r_e_x,
+                self.tyre_r_b_y,
+                self.tyre_r_c_y,
+                self.tyre_r_d_y,
+                self.tyre_r_e_y,
+                self.tyre_r_fz0,
+                self.tyre_r_d_dx,
+                self.tyre_r_d_dy,
+                self.tyre_r_d_kx,
+                self.tyre_r_d_ky,
+                self.tyre_r_t0,
+            ]
+        };
+        let mf = |i: usize| MagicFormula {
+            b: v[i],
+            c: v[i + 1],
+            d: v[i + 2],
+            e: v[i + 3],
+        };
+        Tyre {
+            longitudinal: mf(0),
+            lateral: mf(4),
+            combined_slip: CombinedSlip::FrictionEllipse,
+            pneumatic_trail: PneumaticTrail { t0: v[13] },
+            load: LoadDependence {
+                fz0: v[8],
+                d_dx: v[9],
+                d_dy: v[10],
+                d_kx: v[11],
+                d_ky: v[12],
+            },
+        }
+    }
+
     pub fn environment(&self) -> Environment {
         let surface = match self.surface {
             Surface::DryTarmac => tyre::Surface::DryTarmac,
             Surface::WetTarmac => tyre::Surface::WetTarmac,
             Surface::Snow => tyre::Surface::Snow,
             Surface::Ice => tyre::Surface::Ice,
+            Surface::Custom => {
+                return Environment {
+                    tyre: self.tyre_data_set(true),
+                    tyre_rear: self.tyre_data_set(false),
+                    rho_air: self.air_density(),
+                }
+            }
         };
         Environment {
-            tyre: Tyre::on(surface.curve()),
-            rho_air: self.rho_air,
+            rho_air: self.air_density(),
+            ..Environment::on(Tyre::on(surface.curve()))
         }
     }
 
@@ -469,19 +810,46 @@ impl Vehicle {
             steer: self.steer,
             throttle: self.throttle,
             brake: self.brake,
+            road: RoadContact {
+                mu: [self.mu_fl, self.mu_fr, self.mu_rl, self.mu_rr],
+                zr: [self.zr_fl, self.zr_fr, self.zr_rl, self.zr_rr],
+                grade: self.grade,
+                bank: self.bank,
+            },
+            wind: if self.wind_speed == 0.0 {
+                [0.0; 2]
+            } else {
+                let (s, c) = self.wind_direction.sin_cos();
+                [self.wind_speed * c, self.wind_speed * s]
+            },
+        }
+    }
+
+    /// The air density in use.
+    pub fn air_density(&self) -> f64 {
+        if self.air_from_state {
+            self.p_air / (R_AIR * self.t_air)
+        } else {
+            self.rho_air
         }
     }
 }
 
 /// Understeer gradient of the linear single-track model, rad per m/s² (see the documentation).
+/// Axle cornering stiffness from each axle's tyre at its static wheel load (with its load
+/// dependence), force points shifted back by each tyre's pneumatic trail.
 pub fn understeer_gradient(d: &VehicleData, env: &Environment) -> f64 {
     let l = d.wheelbase();
     let m = d.mass;
-    let t0 = env.tyre.pneumatic_trail.t0;
-    let lat = env.tyre.lateral;
-    let c_f = lat.slope() * lat.d * m * vehicle::G * d.lr / l;
-    let c_r = lat.slope() * lat.d * m * vehicle::G * d.lf / l;
-    m / l * ((d.lr + t0) / c_f - (d.lf - t0) / c_r)
+    let (front, rear) = (&env.tyre, &env.tyre_rear);
+    let (t0_f, t0_r) = (front.pneumatic_trail.t0, rear.pneumatic_trail.t0);
+    let axle = |t: &Tyre, share: f64, fz_wheel: f64| {
+        let lat = t.lateral;
+        lat.slope() * lat.d * m * vehicle::G * share / l * t.load.factor(t.load.d_ky, fz_wheel)
+    };
+    let c_f = axle(front, d.lr, d.fz_static_front());
+    let c_r = axle(rear, d.lf, d.fz_static_rear());
+    m / l * ((d.lr + t0_f) / c_f - (d.lf - t0_r) / c_r)
         + (d.roll_steer_f + d.roll_steer_r) * d.roll_gradient()
 }
 
@@ -495,6 +863,12 @@ impl Model for Vehicle {
     fn validate(&self) -> Result<(), String> {
         // the Custom data are checked whatever the preset: a bad value is a mistake even while unused
         self.custom().validate()?;
+        // the tyre data sets likewise, by their variables' names
+        self.tyre_data_set(true).validate_data_set("tyre_f.")?;
+        self.tyre_data_set(false).validate_data_set("tyre_r.")?;
+        for (name, v, unit) in [("T_air", self.t_air, "K"), ("p_air", self.p_air, "Pa")] {
+            fmi2_export::checks::positive(name, v, unit)?;
+        }
         self.environment().validate()?;
         for (name, v, unit) in [
             ("x0", self.x0, "m"),
@@ -524,6 +898,7 @@ impl Model for Vehicle {
         self.ay_lift = data.lift_lateral_acceleration();
         self.roll_per_g = data.roll_gradient() * vehicle::G;
         self.understeer_per_g = understeer_gradient(&data, &env) * vehicle::G;
+        self.rho_air_used = env.rho_air;
         self.update_outputs(ctx.start_time);
         Ok(())
     }
@@ -595,6 +970,16 @@ impl Model for Vehicle {
             .sim
             .as_mut()
             .ok_or_else(|| "the model is not initialized".to_string())?;
+        // the road and wind inputs (the core refuses non-finite values already)
+        inputs.road.validate()?;
+        if self.wind_speed < 0.0 {
+            return Err(fmi2_export::checks::invalid(
+                "wind_speed",
+                self.wind_speed,
+                "m/s",
+                "must be >= 0 (wind_direction gives the direction)",
+            ));
+        }
         sim.time = time;
         sim.step(inputs, step).map_err(|e| e.to_string())?;
         self.update_outputs(time + step);

@@ -79,6 +79,32 @@ pub struct VehicleData {
     pub roll_steer_f: f64,
     /// rear roll steer: rear wheels steer by +roll_steer_r φ (> 0: roll understeer)
     pub roll_steer_r: f64,
+    /// suspension wheel rate of a front corner (spring at the wheel), N/m
+    #[serde(default = "default_k_susp")]
+    pub k_susp_f: f64,
+    /// suspension wheel rate of a rear corner, N/m
+    #[serde(default = "default_k_susp")]
+    pub k_susp_r: f64,
+    /// vertical stiffness of one tyre, N/m
+    #[serde(default = "default_k_tyre")]
+    pub k_tyre: f64,
+    /// aerodynamic side force: its coefficient's slope in the air's side-slip angle times the
+    /// frontal area, m²/rad (side force -½ ρ CyA V v_r, ≈ -q CyA β)
+    #[serde(default)]
+    pub cya: f64,
+    /// aerodynamic yaw moment: its coefficient's slope times frontal area and wheelbase,
+    /// m³/rad (yaw moment -½ ρ CnAL V v_r; > 0: the centre of pressure ahead of the CoG, the
+    /// nose turns away from the wind)
+    #[serde(default)]
+    pub cnal: f64,
+}
+
+fn default_k_susp() -> f64 {
+    VehicleData::BMW_5.k_susp_f
+}
+
+fn default_k_tyre() -> f64 {
+    VehicleData::BMW_5.k_tyre
 }
 
 impl VehicleData {
@@ -114,6 +140,11 @@ impl VehicleData {
         steer_max: 0.48,
         roll_steer_f: 0.05,
         roll_steer_r: 0.03,
+        k_susp_f: 36_000.0,
+        k_susp_r: 46_000.0,
+        k_tyre: 300_000.0,
+        cya: 3.0,
+        cnal: 1.6,
     };
 
     /// BMW 5 Series 530i (G30, 2017). See the FMU documentation for the sources.
@@ -148,6 +179,11 @@ impl VehicleData {
         steer_max: 0.52,
         roll_steer_f: 0.08,
         roll_steer_r: 0.05,
+        k_susp_f: 24_000.0,
+        k_susp_r: 30_000.0,
+        k_tyre: 250_000.0,
+        cya: 3.5,
+        cnal: 2.6,
     };
 
     /// Wheelbase lf + lr, m.
@@ -169,6 +205,14 @@ impl VehicleData {
     pub fn roll_gradient(&self) -> f64 {
         let mh = self.mass * self.roll_arm();
         mh / (self.k_roll_f + self.k_roll_r - mh * G)
+    }
+
+    /// Vertical rate of a corner, the suspension's wheel rate in series with the tyre,
+    /// k_s k_t/(k_s + k_t), N/m: front (`front`) or rear. The wheel load rises by it times the
+    /// road height under the wheel ([`crate::RoadContact`]).
+    pub fn corner_rate(&self, front: bool) -> f64 {
+        let ks = if front { self.k_susp_f } else { self.k_susp_r };
+        ks * self.k_tyre / (ks + self.k_tyre)
     }
 
     /// Static load of one front wheel, N.
@@ -215,6 +259,9 @@ impl VehicleData {
             ("r_wheel", self.r_wheel, "m"),
             ("J_wheel", self.j_wheel, "kg.m2"),
             ("steer_max", self.steer_max, "rad"),
+            ("k_susp_f", self.k_susp_f, "N/m"),
+            ("k_susp_r", self.k_susp_r, "N/m"),
+            ("k_tyre", self.k_tyre, "N/m"),
         ];
         for (name, v, unit) in must_be_positive {
             positive(name, v, unit)?;
@@ -229,6 +276,7 @@ impl VehicleData {
             ("P_drive_max", self.p_drive_max, "W"),
             ("T_brake_max", self.t_brake_max, "N.m"),
             ("CdA", self.cda, "m2"),
+            ("CyA", self.cya, "m2/rad"),
             ("f_roll", self.f_roll, "1"),
         ];
         for (name, v, unit) in must_be_non_negative {
@@ -255,6 +303,7 @@ impl VehicleData {
                 self.steer_max
             ));
         }
+        checks::finite("CnAL", self.cnal, "m3/rad")?;
         for (name, v) in [
             ("roll_steer_f", self.roll_steer_f),
             ("roll_steer_r", self.roll_steer_r),
@@ -281,20 +330,28 @@ impl VehicleData {
     }
 }
 
-/// The environment: tyre/road and air.
+/// The environment: tyres on the road surface and air.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Environment {
-    /// the tyre on this road surface (same tyre on all four wheels)
+    /// the front wheels' tyre on this road surface
     pub tyre: Tyre,
+    /// the rear wheels' tyre on this road surface
+    pub tyre_rear: Tyre,
     /// air density, kg/m³
     pub rho_air: f64,
 }
 
 impl Environment {
-    pub const DRY: Environment = Environment {
-        tyre: Tyre::on(tyre::MagicFormula::DRY_TARMAC),
-        rho_air: 1.2,
-    };
+    pub const DRY: Environment = Environment::on(Tyre::on(tyre::MagicFormula::DRY_TARMAC));
+
+    /// The same tyre on all four wheels, air density 1.2 kg/m³.
+    pub const fn on(tyre: Tyre) -> Environment {
+        Environment {
+            tyre,
+            tyre_rear: tyre,
+            rho_air: 1.2,
+        }
+    }
 
     pub fn validate(&self) -> Result<(), String> {
         if !(self.rho_air.is_finite() && self.rho_air >= 0.0) {
@@ -303,6 +360,7 @@ impl Environment {
                 self.rho_air
             ));
         }
-        self.tyre.validate()
+        self.tyre.validate()?;
+        self.tyre_rear.validate()
     }
 }

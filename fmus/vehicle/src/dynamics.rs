@@ -6,13 +6,94 @@ use core::cell::Cell;
 use serde::{Deserialize, Serialize};
 use wide::{f64x4, CmpGe};
 
-/// Driver inputs (clipped when used: throttle and brake to [0, 1], steer to ±steer_max).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+/// Driver inputs (clipped when used: throttle and brake to [0, 1], steer to ±steer_max) and
+/// the road under the wheels.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     /// front road-wheel angle, rad, positive to the left
     pub steer: f64,
     pub throttle: f64,
     pub brake: f64,
+    /// the road under the wheels ([`RoadContact::FLAT`]: flat, the tyres' own friction)
+    #[serde(default)]
+    pub road: RoadContact,
+    /// the wind's velocity over the ground (global x, y), m/s
+    #[serde(default)]
+    pub wind: [f64; 2],
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Inputs {
+            steer: 0.0,
+            throttle: 0.0,
+            brake: 0.0,
+            road: RoadContact::FLAT,
+            wind: [0.0; 2],
+        }
+    }
+}
+
+/// The road under each wheel (FL, FR, RL, RR) and under the car.
+///
+/// - `mu`: friction scale of the road under the wheel (MF-Tyre's λμ): the peak factors Dx, Dy
+///   of the wheel's tyre are multiplied by it and B divided by it, so the peak force scales and
+///   the slip stiffnesses stay (a wet or icy road makes the tyre slide earlier, not softer).
+///   0 gives no force; >= 0.
+/// - `zr`: road height under the wheel, m (positive: a bump). It compresses the corner's
+///   vertical compliance (the suspension's wheel rate in series with the tyre,
+///   [`VehicleData::corner_rate`]) with the body held where it is, so the wheel load rises by
+///   k_c zr (down to 0: a dip can lift the wheel). The body has no heave state and the extra
+///   loads make no roll or pitch moment: the model of an obstacle passed faster than the body
+///   can follow (its heave period, about 1 s) but slower than the wheel hops (about 0.1 s).
+/// - `grade`, `bank`: the road's slope under the car along the body's x axis (positive: nose
+///   up) and y axis (positive: left side up), rad; gravity then pulls with -m g sin(grade)
+///   along x and -m g sin(bank) along y (the loads keep m g: small angles). Roll and pitch
+///   follow the tyre forces (the accelerations without gravity).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RoadContact {
+    pub mu: [f64; 4],
+    pub zr: [f64; 4],
+    pub grade: f64,
+    pub bank: f64,
+}
+
+impl Default for RoadContact {
+    fn default() -> Self {
+        RoadContact::FLAT
+    }
+}
+
+impl RoadContact {
+    /// Flat, level road with the tyres' own friction.
+    pub const FLAT: RoadContact = RoadContact {
+        mu: [1.0; 4],
+        zr: [0.0; 4],
+        grade: 0.0,
+        bank: 0.0,
+    };
+
+    /// Checks the values, naming them as the Vehicle FMU's inputs (`mu_fl`, ..., `zr_rr`,
+    /// `grade`, `bank`).
+    pub fn validate(&self) -> Result<(), String> {
+        // (checked at every step: the names are formatted only for a message)
+        let fine = self.mu.iter().all(|m| m.is_finite() && *m >= 0.0)
+            && self.zr.iter().all(|z| z.is_finite())
+            && self.grade.abs() < 1.0
+            && self.bank.abs() < 1.0;
+        if fine {
+            return Ok(());
+        }
+        const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
+        for (i, w) in WHEELS.iter().enumerate() {
+            checks::non_negative(&format!("mu_{w}"), self.mu[i], "1")?;
+            checks::finite(&format!("zr_{w}"), self.zr[i], "m")?;
+        }
+        for (name, v) in [("grade", self.grade), ("bank", self.bank)] {
+            checks::check(name, v, "rad", v.abs() < 1.0, "must be in (-1, 1) rad")?;
+        }
+        Ok(())
+    }
 }
 
 /// Everything computed from a state and the inputs (derivatives and the outputs).
@@ -87,6 +168,9 @@ pub(crate) fn sin_cos_small(x: f64) -> (f64, f64) {
     }
 }
 
+/// Fixed-point passes between loads and friction for load-dependent tyres ([`Vehicle::eval_into`]).
+pub const LOAD_PASSES: usize = 2;
+
 /// Speed below which a car whose brakes hold against the drive torque is taken to stand
 /// still (static friction: the hold mode of [`Simulation`]), m/s.
 pub const V_HOLD: f64 = 1e-3;
@@ -113,6 +197,15 @@ pub struct Prepared {
     pub held: bool,
     /// wheels held at ω = 0 by the static friction of their brakes
     pub locked: [bool; 4],
+    /// the road under the wheels
+    pub road: RoadContact,
+    /// `road.mu` is 1 everywhere (the tyres' own friction)
+    unit_friction: bool,
+    /// `road` is flat and level (no heights, grade or bank)
+    level: bool,
+    /// the wind over the ground (global x, y), m/s; `calm`: none
+    pub wind: [f64; 2],
+    calm: bool,
 }
 
 impl PartialEq for Prepared {
@@ -125,6 +218,8 @@ impl PartialEq for Prepared {
             && self.brake_torque == o.brake_torque
             && self.held == o.held
             && self.locked == o.locked
+            && self.road == o.road
+            && self.wind == o.wind
     }
 }
 
@@ -194,8 +289,11 @@ pub struct Vehicle {
     m_h: f64,
     k_roll: f64,
     c_roll: f64,
-    /// ½ ρ CdA, f_roll R
+    /// vertical rate of each wheel's corner (VehicleData::corner_rate), N/m
+    corner_rate: [f64; 4],
+    /// ½ ρ CdA, ½ ρ, f_roll R
     half_rho_cda: f64,
+    half_rho: f64,
     roll_torque: f64,
 }
 
@@ -239,7 +337,7 @@ impl Vehicle {
         Ok(Vehicle {
             data,
             env,
-            tyres: TyreModel::new(env.tyre),
+            tyres: TyreModel::axles(env.tyre, env.tyre_rear),
             pos: [[a, tf], [a, -tf], [-b, tr], [-b, -tr]],
             pos_x: [a, a, -b, -b],
             pos_y: [tf, -tf, tr, -tr],
@@ -261,7 +359,14 @@ impl Vehicle {
             m_h: data.mass * data.h_cg,
             k_roll: data.k_roll_f + data.k_roll_r,
             c_roll: data.c_roll_f + data.c_roll_r,
+            corner_rate: [
+                data.corner_rate(true),
+                data.corner_rate(true),
+                data.corner_rate(false),
+                data.corner_rate(false),
+            ],
             half_rho_cda: 0.5 * env.rho_air * data.cda,
+            half_rho: 0.5 * env.rho_air,
             roll_torque: data.f_roll * data.r_wheel,
         })
     }
@@ -309,6 +414,11 @@ impl Vehicle {
             brake_torque: self.brake_torques(u),
             held: false,
             locked: [false; 4],
+            road: u.road,
+            unit_friction: u.road.mu == [1.0; 4],
+            level: u.road.zr == [0.0; 4] && u.road.grade == 0.0 && u.road.bank == 0.0,
+            wind: u.wind,
+            calm: u.wind == [0.0; 2],
         }
     }
 
@@ -371,7 +481,6 @@ impl Vehicle {
     #[inline]
     pub fn eval_into(&self, y: &[f64; N], p: &Prepared, out: &mut Eval) {
         let d = &self.data;
-        let tyre = &self.env.tyre;
         let (vx, vy, r) = (y[S_VX], y[S_VY], y[S_R]);
         let (phi, phid, theta, thetad) = (y[S_ROLL], y[S_ROLLVEL], y[S_PITCH], y[S_PITCHVEL]);
 
@@ -384,7 +493,9 @@ impl Vehicle {
         let (sr, cr) = sin_cos_small(d.roll_steer_r * phi);
         let sc = [(sf, cf), (sf, cf), (sr, cr), (sr, cr)];
 
-        // slips and load-independent friction coefficients
+        // slips and load-independent friction coefficients (the general path: friction that
+        // depends on the load or on the road's friction scale, below)
+        let general = !p.held && (self.tyres.load_dependent() || !p.unit_friction);
         let rw = d.r_wheel;
         let mut kappa = [0.0; 4];
         let mut alpha = [0.0; 4];
@@ -409,10 +520,12 @@ impl Vehicle {
             let omega = f64x4::from([y[S_OMEGA], y[S_OMEGA + 1], y[S_OMEGA + 2], y[S_OMEGA + 3]]);
             kappa = ((omega * rw - vxw) * inv).to_array();
             alpha = self.tyres.atan4((-vyw * inv).to_array());
-            let (mx, my, psi) = self.tyres.friction4(&kappa, &alpha);
-            for i in 0..4 {
-                mu[i] = [mx[i], my[i]];
-                trail[i] = tyre.pneumatic_trail.trail(psi[i]);
+            if !general {
+                let (mx, my, psi) = self.tyres.friction4(&kappa, &alpha);
+                for i in 0..4 {
+                    mu[i] = [mx[i], my[i]];
+                    trail[i] = self.tyres.trail(i).trail(psi[i]);
+                }
             }
         }
 
@@ -423,29 +536,19 @@ impl Vehicle {
         let wr = mg - wf;
         // lateral transfer per axle: ΔF = q (g_l (W/2 - ΔF) + g_r (W/2 + ΔF)) + elastic,
         // g the body-frame lateral friction coefficient of a wheel, q = h_rc / track
-        let g_lat = |i: usize| mu[i][0] * sc[i].0 + mu[i][1] * sc[i].1;
-        let axle = |w: f64, gl: f64, gr: f64, q: f64, elastic: f64| {
-            let half = 0.5 * w;
-            let den = (1.0 - q * (gr - gl)).max(0.1);
-            // `half` comes from the state: `clip`, not `clamp`, which panics on NaN
-            let df = clip((q * (gl + gr) * half + elastic) / den, -half, half);
-            (half - df, half + df)
-        };
-        let (fz_fl, fz_fr) = axle(
+        let elastic_f = (d.k_roll_f * phi + d.c_roll_f * phid) * self.inv_tf;
+        let elastic_r = (d.k_roll_r * phi + d.c_roll_r * phid) * self.inv_tr;
+        let ctx = LoadCtx {
+            sc: &sc,
             wf,
-            g_lat(FL),
-            g_lat(FR),
-            self.q_f,
-            (d.k_roll_f * phi + d.c_roll_f * phid) * self.inv_tf,
-        );
-        let (fz_rl, fz_rr) = axle(
             wr,
-            g_lat(RL),
-            g_lat(RR),
-            self.q_r,
-            (d.k_roll_r * phi + d.c_roll_r * phid) * self.inv_tr,
-        );
-        let fz = [fz_fl, fz_fr, fz_rl, fz_rr];
+            elastic_f,
+            elastic_r,
+        };
+        let mut fz = self.loads(&mu, &ctx, p);
+        if general {
+            self.general_friction(&kappa, &alpha, &mut mu, &mut trail, &mut fz, &ctx, p);
+        }
 
         let share = &self.drive_share;
         let drive_torque = self.drive_torques(y, p);
@@ -482,13 +585,30 @@ impl Vehicle {
                     * self.inv_j
             };
         }
+        // the accelerations from the tyre forces and drag alone (the body's roll and pitch)
+        let (mut spec_x, mut spec_y) = (0.0, 0.0);
         let (ax, ay) = if p.held {
             (0.0, 0.0)
         } else {
-            let drag = self.half_rho_cda * vx * vx.abs();
-            let ax = (sum_x - drag) * self.inv_m;
-            let ay = sum_y * self.inv_m;
             let (sy, cy) = p.yaw_sin_cos(y[S_YAW]);
+            let (mut ax, mut ay);
+            if p.calm {
+                let drag = self.half_rho_cda * vx * vx.abs();
+                ax = (sum_x - drag) * self.inv_m;
+                ay = sum_y * self.inv_m;
+            } else {
+                let (drag, side, moment) = self.wind_forces(vx, vy, sy, cy, p.wind);
+                sum_mz += moment;
+                ax = (sum_x - drag) * self.inv_m;
+                ay = (sum_y + side) * self.inv_m;
+            }
+            (spec_x, spec_y) = (ax, sum_y * self.inv_m);
+            if !p.level {
+                // gravity on a sloped road: in the kinematic accelerations, not in the
+                // forces on the sprung body (roll and pitch follow the tyre forces)
+                ax -= G * p.road.grade.sin();
+                ay -= G * p.road.bank.sin();
+            }
             dy[S_X] = vx * cy - vy * sy;
             dy[S_Y] = vx * sy + vy * cy;
             dy[S_YAW] = r;
@@ -499,10 +619,10 @@ impl Vehicle {
             (ax, ay)
         };
         dy[S_ROLL] = phid;
-        dy[S_ROLLVEL] =
-            (self.m_hp * (ay + G * phi) - self.k_roll * phi - self.c_roll * phid) * self.inv_ixx;
+        dy[S_ROLLVEL] = (self.m_hp * (spec_y + G * phi) - self.k_roll * phi - self.c_roll * phid)
+            * self.inv_ixx;
         dy[S_PITCH] = thetad;
-        dy[S_PITCHVEL] = (self.m_h * (G * theta - ax) - pitch_moment) * self.inv_iyy;
+        dy[S_PITCHVEL] = (self.m_h * (G * theta - spec_x) - pitch_moment) * self.inv_iyy;
 
         *out = Eval {
             dy,
@@ -523,6 +643,104 @@ impl Vehicle {
             steer: p.steer,
             lifted,
         };
+    }
+}
+
+/// What the vertical loads of one evaluation depend on besides the friction coefficients.
+struct LoadCtx<'a> {
+    /// sine and cosine of each wheel's steer angle
+    sc: &'a [(f64, f64); 4],
+    /// axle loads (pitch transfer included), N
+    wf: f64,
+    wr: f64,
+    /// elastic lateral transfer of each axle (roll stiffness and damping), N
+    elastic_f: f64,
+    elastic_r: f64,
+}
+
+impl Vehicle {
+    /// The wheel loads for the friction coefficients `mu`: the lateral transfer per axle,
+    /// ΔF = q (g_l (W/2 - ΔF) + g_r (W/2 + ΔF)) + elastic (g the body-frame lateral friction
+    /// coefficient of a wheel, q = h_rc / track), then the road heights.
+    #[inline(always)]
+    fn loads(&self, mu: &[[f64; 2]; 4], c: &LoadCtx, p: &Prepared) -> [f64; 4] {
+        let sc = c.sc;
+        let g_lat = |i: usize| mu[i][0] * sc[i].0 + mu[i][1] * sc[i].1;
+        let axle = |w: f64, gl: f64, gr: f64, q: f64, elastic: f64| {
+            let half = 0.5 * w;
+            let den = (1.0 - q * (gr - gl)).max(0.1);
+            // `half` comes from the state: `clip`, not `clamp`, which panics on NaN
+            let df = clip((q * (gl + gr) * half + elastic) / den, -half, half);
+            (half - df, half + df)
+        };
+        let (fz_fl, fz_fr) = axle(c.wf, g_lat(FL), g_lat(FR), self.q_f, c.elastic_f);
+        let (fz_rl, fz_rr) = axle(c.wr, g_lat(RL), g_lat(RR), self.q_r, c.elastic_r);
+        let mut fz = [fz_fl, fz_fr, fz_rl, fz_rr];
+        if !p.level {
+            // the road height compresses the corner's compliance (RoadContact)
+            for ((f, k), z) in fz.iter_mut().zip(self.corner_rate).zip(p.road.zr) {
+                let v = *f + k * z;
+                *f = if v < 0.0 { 0.0 } else { v };
+            }
+        }
+        fz
+    }
+
+    /// Drag, side force and yaw moment of the air moving at `wind` (global x, y) over the
+    /// ground, for the body velocity (vx, vy) at heading (sin, cos) = (sy, cy): the air's
+    /// velocity relative to the car in the body frame (u_r, v_r), drag from u_r, side force
+    /// and yaw moment from V v_r (≈ V² β, β the air's side slip). The side force acts at the
+    /// CoG's height, so the body rolls with the tyre forces alone. (Out of line: still air
+    /// never comes here.)
+    #[cold]
+    #[inline(never)]
+    fn wind_forces(&self, vx: f64, vy: f64, sy: f64, cy: f64, wind: [f64; 2]) -> (f64, f64, f64) {
+        let d = &self.data;
+        let [wx, wy] = wind;
+        let u_r = vx - (wx * cy + wy * sy);
+        let v_r = vy - (wy * cy - wx * sy);
+        let speed = (u_r * u_r + v_r * v_r).sqrt();
+        (
+            self.half_rho_cda * u_r * u_r.abs(),
+            -self.half_rho * d.cya * speed * v_r,
+            -self.half_rho * d.cnal * speed * v_r,
+        )
+    }
+
+    /// Friction that depends on the loads (load-dependent tyres), which depend on it through
+    /// the geometric transfer (a contraction by about q dμ/dFz Fz, a few %): from the loads
+    /// without geometric transfer (μ = 0), fixed-point passes, then the forces from the
+    /// friction at the last loads. Load-independent friction (only a road friction scale):
+    /// one evaluation, then the loads from it exactly. (Out of line: the usual tyre on the
+    /// usual road never comes here.)
+    #[cold]
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn general_friction(
+        &self,
+        kappa: &[f64; 4],
+        alpha: &[f64; 4],
+        mu: &mut [[f64; 2]; 4],
+        trail: &mut [f64; 4],
+        fz: &mut [f64; 4],
+        c: &LoadCtx,
+        p: &Prepared,
+    ) {
+        let load_dependent = self.tyres.load_dependent();
+        let passes = if load_dependent { LOAD_PASSES } else { 0 };
+        for pass in 0..=passes {
+            let (mx, my, psi) = self.tyres.friction4_road(kappa, alpha, fz, &p.road.mu);
+            for i in 0..4 {
+                mu[i] = [mx[i], my[i]];
+                trail[i] = self.tyres.trail(i).trail(psi[i]);
+            }
+            if pass < passes {
+                *fz = self.loads(mu, c, p);
+            }
+        }
+        if !load_dependent {
+            *fz = self.loads(mu, c, p);
+        }
     }
 }
 
