@@ -92,21 +92,14 @@ impl Manipulator for Hook<'_> {
     }
 }
 
-/// The run options `cosim run`/`simulate` would use for these arguments (cli.rs `options`):
-/// unset times from the system's DefaultExperiment, the step from it or else the smallest
-/// FMU stepSize, else 1e-3; rows at the system's output interval, else every step.
-/// The times a caller gives (None: the default), in seconds.
-#[derive(Default)]
-struct Times {
-    start: Option<f64>,
-    stop: Option<f64>,
-    step: Option<f64>,
-    output_interval: Option<f64>,
-}
+/// The times a caller gives (None: the system's default, as `cosim run` takes it).
+type Times = cosim::algorithm::Times;
 
 /// One FMU's inputs from Python: the times, and per input its name and values.
 type InputColumns = (Vec<f64>, Vec<(String, Vec<f64>)>);
 
+/// The run options `cosim run`/`simulate` would use for these arguments
+/// ([`RunOptions::for_system`]).
 fn options(
     sys: &System,
     times: Times,
@@ -114,38 +107,16 @@ fn options(
     tolerance: Option<f64>,
     max_steps: Option<u64>,
 ) -> cosim::Result<RunOptions> {
-    let Times {
-        start,
-        stop,
-        step,
-        output_interval,
-    } = times;
-    let de = sys.default_experiment;
-    let fmu_step = sys
-        .fmus
-        .iter()
-        .filter_map(|f| f.description().default_experiment.step_size)
-        .filter(|s| s.is_finite() && *s > 0.0)
-        .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))));
-    let start = start.or(de.start_time).unwrap_or(0.0);
-    let stop = stop.or(de.stop_time).unwrap_or(start + 1.0);
-    let step = step.or(de.step_size).or(fmu_step).unwrap_or(1e-3);
     let algorithm = Algorithm::from_str(algorithm).map_err(|_| {
         Error::invalid(format!(
             "unknown algorithm \"{algorithm}\" (algorithms: gauss-seidel, jacobi)"
         ))
     })?;
     Ok(RunOptions {
-        start,
-        stop,
-        step,
-        output_interval: output_interval
-            .or(sys.results.output_interval)
-            .unwrap_or(step),
         algorithm,
         tolerance,
         max_steps,
-        ..RunOptions::default()
+        ..RunOptions::for_system(sys, times)
     })
 }
 

@@ -284,29 +284,17 @@ pub enum Command {
 }
 
 fn options(sys: &System, t: &TimeArgs, algorithm: Algorithm) -> (RunOptions, bool) {
-    let de = sys.default_experiment;
-    let fmu_step = sys
-        .fmus
-        .iter()
-        .filter_map(|f| f.description().default_experiment.step_size)
-        .filter(|s| s.is_finite() && *s > 0.0)
-        .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))));
-    let start = t.start_time.or(de.start_time).unwrap_or(0.0);
-    let stop = t.stop_time.or(de.stop_time).unwrap_or(start + 1.0);
-    let step = t.step_size.or(de.step_size).or(fmu_step).unwrap_or(1e-3);
+    let times = algorithm::Times {
+        start: t.start_time,
+        stop: t.stop_time,
+        step: t.step_size,
+        output_interval: t.output_interval,
+    };
     let opts = RunOptions {
-        start,
-        stop,
-        step,
-        output_interval: t
-            .output_interval
-            .or(sys.results.output_interval)
-            .unwrap_or(step),
         algorithm: algorithm.into(),
         tolerance: t.tolerance,
         max_steps: t.max_steps,
-        loop_tolerance: None,
-        loop_max_iterations: None,
+        ..RunOptions::for_system(sys, times)
     };
     (opts, !t.quiet)
 }

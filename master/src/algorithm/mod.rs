@@ -77,7 +77,45 @@ impl Default for RunOptions {
     }
 }
 
+/// The times a user gives a run; each `None` takes the system's default (see
+/// [`RunOptions::for_system`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Times {
+    pub start: Option<f64>,
+    pub stop: Option<f64>,
+    pub step: Option<f64>,
+    pub output_interval: Option<f64>,
+}
+
 impl RunOptions {
+    /// The options of a run of `sys` as `cosim run` defaults them, one rule for the CLI, the
+    /// Python package and parameter studies: start and stop from the system's
+    /// DefaultExperiment (else 0 and start + 1 s), the step from it, else the smallest
+    /// DefaultExperiment stepSize of the FMUs, else 1e-3 s; a row every step unless the
+    /// system's results annotation says otherwise. Everything else at its default.
+    pub fn for_system(sys: &System, t: Times) -> RunOptions {
+        let de = sys.default_experiment;
+        let fmu_step = sys
+            .fmus
+            .iter()
+            .filter_map(|f| f.description().default_experiment.step_size)
+            .filter(|s| s.is_finite() && *s > 0.0)
+            .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))));
+        let start = t.start.or(de.start_time).unwrap_or(0.0);
+        let stop = t.stop.or(de.stop_time).unwrap_or(start + 1.0);
+        let step = t.step.or(de.step_size).or(fmu_step).unwrap_or(1e-3);
+        RunOptions {
+            start,
+            stop,
+            step,
+            output_interval: t
+                .output_interval
+                .or(sys.results.output_interval)
+                .unwrap_or(step),
+            ..RunOptions::default()
+        }
+    }
+
     /// How algebraic loops are iterated.
     pub fn loop_limits(&self) -> LoopLimits {
         let d = LoopLimits::default();

@@ -26,28 +26,17 @@ use std::sync::Arc;
 /// The run options of a study, defaulted from the system exactly as `cosim run` defaults
 /// them (the DefaultExperiment, else the FMUs' smallest step, else 1e-3).
 pub fn run_options(sys: &System, r: &spec::RunSettings) -> RunOptions {
-    let de = sys.default_experiment;
-    let fmu_step = sys
-        .fmus
-        .iter()
-        .filter_map(|f| f.description().default_experiment.step_size)
-        .filter(|s| s.is_finite() && *s > 0.0)
-        .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))));
-    let start = r.start_time.or(de.start_time).unwrap_or(0.0);
-    let stop = r.stop_time.or(de.stop_time).unwrap_or(start + 1.0);
-    let step = r.step_size.or(de.step_size).or(fmu_step).unwrap_or(1e-3);
+    let times = algorithm::Times {
+        start: r.start_time,
+        stop: r.stop_time,
+        step: r.step_size,
+        output_interval: r.output_interval,
+    };
     RunOptions {
-        start,
-        stop,
-        step,
-        output_interval: r
-            .output_interval
-            .or(sys.results.output_interval)
-            .unwrap_or(step),
         algorithm: r.algorithm.unwrap_or(algorithm::Algorithm::GaussSeidel),
         tolerance: r.tolerance,
         max_steps: r.max_steps,
-        ..RunOptions::default()
+        ..RunOptions::for_system(sys, times)
     }
 }
 
