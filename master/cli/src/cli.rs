@@ -6,7 +6,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use cosim::algorithm::{self, RunOptions, RunSummary};
 use cosim::fmi::Fmu;
 use cosim::manipulator::{InputTable, Manipulator};
-use cosim::observer::{CsvWriter, Observer};
+use cosim::observer::{CsvWriter, Observer, QuantitiesObserver, QuantityValue};
 use cosim::ssp::SspPackage;
 use cosim::system::System;
 use cosim::values::{parse_value, split_assignment};
@@ -414,10 +414,15 @@ fn execute(
     algorithm::grid(opts)?;
     algorithm::check(sys, opts)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
+    let mut quantities = QuantitiesObserver::new(&sys.results.summary);
+    quantities.start(&columns)?;
     let mut csv = CsvWriter::create(output, &columns)?;
     csv.report_on_crash();
     let mut bar = ProgressBar::new();
     let mut observers: Vec<&mut dyn Observer> = vec![&mut csv];
+    if !sys.results.summary.is_empty() {
+        observers.push(&mut quantities);
+    }
     if *progress {
         observers.push(&mut bar);
     }
@@ -441,7 +446,29 @@ fn execute(
             },
             other => other,
         })?;
-    Ok(report(csv.path(), columns.len(), opts.start, &summary))
+    let mut text = report(csv.path(), columns.len(), opts.start, &summary);
+    if !sys.results.summary.is_empty() {
+        text.push_str(&summary_quantities(output, &quantities.values())?);
+    }
+    Ok(text)
+}
+
+/// Writes `<output>.summary.csv` and returns the quantities as printed lines.
+fn summary_quantities(output: &Path, values: &[QuantityValue]) -> Result<String> {
+    let path = output.with_extension("summary.csv");
+    std::fs::write(&path, cosim::observer::quantities::summary_csv(values))
+        .map_err(|e| Error::io(&path, e))?;
+    let width = values.iter().map(|v| v.name.len()).max().unwrap_or(0);
+    let mut s = format!("\nsummary ({}):", path.display());
+    for v in values {
+        s.push_str(&format!("\n  {:width$}  ", v.name));
+        if v.value.is_nan() {
+            s.push_str(&format!("-  ({})", v.note));
+        } else {
+            s.push_str(&format!("{:.4} {}", v.value, v.unit));
+        }
+    }
+    Ok(s)
 }
 
 /// Open an SSP system; `load`: load the FMUs' binaries too (not needed to describe it).
@@ -507,11 +534,20 @@ pub fn run(cli: Cli) -> Result<String> {
             let output = output.unwrap_or_else(|| default_output(&sys.name));
             // the system's own choice unless the command line makes one (no patterns: every
             // output)
-            let record = if record.is_empty() && !every_output {
+            let mut record = if record.is_empty() && !every_output {
                 sys.results.record.clone()
             } else {
                 record
             };
+            // the summary quantities read their columns from the recorded ones (no patterns
+            // records every output already)
+            if !record.is_empty() {
+                for c in QuantitiesObserver::needed_columns(&sys.results.summary) {
+                    if !record.contains(&c) {
+                        record.push(c);
+                    }
+                }
+            }
             execute(&sys, &opts, &output, &inputs, &record, true, None)
         }
         Command::Simulate {

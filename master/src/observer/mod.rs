@@ -7,11 +7,13 @@
 
 pub mod csv;
 pub mod memory;
+pub mod quantities;
 pub mod select;
 pub mod summary;
 
 pub use self::csv::CsvWriter;
 pub use memory::MemoryObserver;
+pub use quantities::{QuantitiesObserver, Quantity, QuantityKind, QuantityValue};
 pub use select::columns;
 pub use summary::{ColumnSummary, SummaryObserver};
 

@@ -408,7 +408,29 @@ pub const RESULTS_ANNOTATION: &str = "org.vdcosim.results";
 pub struct ResultSettings {
     pub output_interval: Option<f64>,
     pub record: Vec<String>,
+    /// the summary quantities a run reports ([`SUMMARY_ANNOTATION`])
+    pub summary: Vec<crate::observer::Quantity>,
 }
+
+/// The type of the `ssc:Annotation` in `ssd:DefaultExperiment` naming the summary quantities
+/// a run prints and writes to `<output>.summary.csv` (as CarMaker reports them):
+///
+/// ```xml
+/// <ssc:Annotation type="org.vdcosim.summary">
+///   <Summary>
+///     <Quantity kind="stopping_distance" speed="car.Car.v" brake="driver.brake" level="0.01"
+///               standstill="0.01"/>
+///     <Quantity kind="mean_deceleration" speed="car.Car.v" brake="driver.brake"/>
+///     <Quantity kind="max_ay" column="car.Car.ay"/>
+///     <Quantity kind="max_lateral_deviation" column="driver.DM.LatErr"/>
+///     <Quantity kind="lap_time" distance="car.Car.Distance" from="0" length="557.08"/>
+///   </Summary>
+/// </ssc:Annotation>
+/// ```
+///
+/// `name` (optional) renames a quantity; the columns are recorded whether or not a `Record`
+/// names them. See [`crate::observer::QuantityKind`] for the definitions.
+pub const SUMMARY_ANNOTATION: &str = "org.vdcosim.summary";
 
 impl SystemStructure {
     pub fn unit(&self, name: &str) -> Option<&SspUnit> {

@@ -89,7 +89,116 @@ fn parse_results(cx: &Ctx, experiment: &Element) -> Result<ResultSettings> {
             settings.record.push(pattern.to_string());
         }
     }
+    let summaries = experiment
+        .children_named("Annotations")
+        .flat_map(|a| a.children_named("Annotation"))
+        .filter(|a| a.attr("type") == Some(SUMMARY_ANNOTATION));
+    for annotation in summaries {
+        let summary = annotation.child("Summary").ok_or_else(|| {
+            cx.error(
+                annotation,
+                format!("<ssc:Annotation type=\"{SUMMARY_ANNOTATION}\"> has no <Summary>"),
+            )
+        })?;
+        for q in summary.children_named("Quantity") {
+            let quantity = parse_quantity(cx, q)?;
+            if settings.summary.iter().any(|o| o.name == quantity.name) {
+                return Err(cx.error(
+                    q,
+                    format!("<Quantity>: a second quantity named \"{}\"", quantity.name),
+                ));
+            }
+            settings.summary.push(quantity);
+        }
+    }
     Ok(settings)
+}
+
+/// One `<Quantity>` of the [`SUMMARY_ANNOTATION`].
+fn parse_quantity(cx: &Ctx, q: &Element) -> Result<crate::observer::Quantity> {
+    use crate::observer::QuantityKind as K;
+    let what = "<Quantity>";
+    let kind = cx.required(q, "kind", what)?;
+    let column = |key: &str| -> Result<String> {
+        let c = cx.required(q, key, what)?.trim();
+        if c.is_empty() {
+            return Err(cx.error(q, format!("{what}: {key}=\"\" names no column")));
+        }
+        Ok(c.to_string())
+    };
+    let number = |key: &str, default: f64, min: f64| -> Result<f64> {
+        let v = cx.real(q, key, what)?.unwrap_or(default);
+        if !(v.is_finite() && v >= min) {
+            return Err(cx.error(
+                q,
+                format!("{what}: {key}=\"{v}\" must be a finite number >= {min}"),
+            ));
+        }
+        Ok(v)
+    };
+    let kind = match kind {
+        "stopping_distance" | "mean_deceleration" => {
+            let (speed, brake) = (column("speed")?, column("brake")?);
+            let (level, standstill) = (
+                number("level", 0.01, 0.0)?,
+                number("standstill", 0.01, 0.0)?,
+            );
+            if kind == "stopping_distance" {
+                K::StoppingDistance {
+                    speed,
+                    brake,
+                    level,
+                    standstill,
+                }
+            } else {
+                K::MeanDeceleration {
+                    speed,
+                    brake,
+                    level,
+                    standstill,
+                }
+            }
+        }
+        "max_ay" => K::MaxAy {
+            column: column("column")?,
+        },
+        "max_lateral_deviation" => K::MaxLateralDeviation {
+            column: column("column")?,
+        },
+        "lap_time" => {
+            let length = cx
+                .real(q, "length", what)?
+                .ok_or_else(|| cx.error(q, format!("{what}: lap_time needs length=\"...\" (m)")))?;
+            if !(length.is_finite() && length > 0.0) {
+                return Err(cx.error(
+                    q,
+                    format!("{what}: length=\"{length}\" must be a finite number > 0"),
+                ));
+            }
+            K::LapTime {
+                distance: column("distance")?,
+                from: number("from", 0.0, f64::MIN)?,
+                length,
+            }
+        }
+        other => {
+            return Err(cx.error(
+                q,
+                format!(
+                    "{what}: kind=\"{other}\" is not a summary quantity (stopping_distance, \
+                     mean_deceleration, max_ay, max_lateral_deviation, lap_time)"
+                ),
+            ))
+        }
+    };
+    let name = match q.attr("name") {
+        Some(n) if n.trim().is_empty() => {
+            return Err(cx.error(q, format!("{what}: name=\"\" is empty")))
+        }
+        Some(n) => n.trim().to_string(),
+        None => kind.keyword().to_string(),
+    };
+    Ok(crate::observer::Quantity { name, kind })
 }
 
 /// Deeper nesting than this is refused (a recursion limit, far beyond what tools write).

@@ -160,6 +160,7 @@ fn results_annotation_sets_the_default_recording() {
         ResultSettings {
             output_interval: Some(0.01),
             record: vec!["car.Brake.*".into(), "car.Car.v".into()],
+            summary: Vec::new(),
         }
     );
     assert_eq!(s.default_experiment.stop_time, Some(2.0));
