@@ -108,3 +108,16 @@ def test_bad_annotation_is_one_error_line(tmp_path, quantity, message):
     assert proc.returncode == 1
     assert_clean_error(proc, message)
     assert not (tmp_path / "out.summary.csv").exists()
+
+
+def test_record_on_the_command_line_reports_what_it_lacks(tmp_path):
+    """--record records what it says; a quantity whose column is left out is reported as not
+    available (empty value in the CSV is "nan", the note names the column)."""
+    out = tmp_path / "few.csv"
+    proc = check_ok(run_cosim(["run", lab_system("exp7_braking_oval"), "--output", out, "--quiet",
+                               "--record", "car.Car.v", "--record", "car.Car.ay"]))
+    s = summary(tmp_path / "few.summary.csv")
+    assert math.isnan(float(s["stopping_distance"]["value"]))
+    assert s["stopping_distance"]["note"] == "driver.brake is not recorded"
+    assert "driver.brake is not recorded" in proc.stdout
+    assert float(s["max_ay"]["value"]) == np.max(np.abs(Result(out)["car.Car.ay"]))

@@ -155,7 +155,9 @@ def test_a_testrun_records_its_experiments_quantities_by_default(tmp_path):
     wheels = ("fl", "fr", "rl", "rr")
     expected = ({f"car.Car.F{a}{w}" for a in "xyz" for w in wheels}
                 | {f"car.Brake.Trq_{w.upper()}_Tot" for w in wheels}
-                | {"car.Car.v", "car.Car.ax", "car.Car.x", "car.Car.y"})
+                | {"car.Car.v", "car.Car.ax", "car.Car.x", "car.Car.y"}
+                # the columns its summary quantities read (org.vdcosim.summary)
+                | {"car.Car.ay", "driver.brake"})
     assert set(r.columns) == expected, sorted(set(r.columns) ^ expected)
     assert np.allclose(np.diff(t[:-1]), 0.01)
     # the summary ends with the real-time factor of the stepping

@@ -267,6 +267,33 @@ pub enum Command {
         /// The histogram's number of bins
         #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=10000))]
         bins: u32,
+        /// A TestRun's top view (PNG or SVG, -o; default <csv>.track.png): route, patches, the
+        /// driven path (Car.x, Car.y) coloured by --color, a marker every --markers seconds
+        #[arg(long, conflicts_with_all = ["x", "y", "panel", "group", "pareto", "hist"])]
+        track: bool,
+        /// A TestRun's animation: the car moving along the track with its tyre forces (a GIF)
+        #[arg(long, value_name = "GIF", conflicts_with_all = ["x", "y", "panel", "group", "pareto", "hist", "track", "output"])]
+        animate: Option<PathBuf>,
+        /// The system that produced the CSV (--track, --animate: the route and the friction
+        /// patches)
+        #[arg(long, value_name = "SYSTEM")]
+        system: Option<PathBuf>,
+        /// --track, --animate: the column that colours the path [default: Car.v]
+        #[arg(long, value_name = "COLUMN")]
+        color: Option<String>,
+        /// --track: a marker every this many seconds (0: none)
+        #[arg(long, value_name = "SECONDS", default_value_t = 5.0)]
+        markers: f64,
+        /// --animate: frames per second
+        #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=100))]
+        fps: u32,
+        /// --animate: length of the GIF in seconds; the run plays over it [default: the
+        /// simulated time, at most 20 s]
+        #[arg(long, value_name = "SECONDS")]
+        duration: Option<f64>,
+        /// --animate: width of the view around the car, m
+        #[arg(long, value_name = "METRES", default_value_t = 40.0)]
+        view: f64,
     },
     /// Run a parameter study: a system over grids, lists and Monte Carlo samples (a TOML
     /// spec), on every core or as shards of a cluster job; one summary row per case
@@ -415,7 +442,6 @@ fn execute(
     algorithm::check(sys, opts)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
     let mut quantities = QuantitiesObserver::new(&sys.results.summary);
-    quantities.start(&columns)?;
     let mut csv = CsvWriter::create(output, &columns)?;
     csv.report_on_crash();
     let mut bar = ProgressBar::new();
@@ -534,14 +560,15 @@ pub fn run(cli: Cli) -> Result<String> {
             let output = output.unwrap_or_else(|| default_output(&sys.name));
             // the system's own choice unless the command line makes one (no patterns: every
             // output)
-            let mut record = if record.is_empty() && !every_output {
+            let defaults = record.is_empty() && !every_output;
+            let mut record = if defaults {
                 sys.results.record.clone()
             } else {
                 record
             };
-            // the summary quantities read their columns from the recorded ones (no patterns
-            // records every output already)
-            if !record.is_empty() {
+            // the system's own recording includes what its summary quantities read (no
+            // patterns record every output already); --record records what it says
+            if defaults && !record.is_empty() {
                 for c in QuantitiesObserver::needed_columns(&sys.results.summary) {
                     if !record.contains(&c) {
                         record.push(c);
@@ -603,7 +630,44 @@ pub fn run(cli: Cli) -> Result<String> {
             pareto,
             hist,
             bins,
+            track,
+            animate,
+            system,
+            color,
+            markers,
+            fps,
+            duration,
+            view,
         } => {
+            if track || animate.is_some() {
+                let spec = crate::plot_track::TrackSpec {
+                    system,
+                    color,
+                    markers,
+                    title,
+                };
+                return match animate {
+                    Some(gif) => crate::plot_track::animate(
+                        &csv,
+                        &gif,
+                        &crate::plot_track::AnimateSpec {
+                            track: spec,
+                            fps,
+                            duration,
+                            view,
+                        },
+                    ),
+                    None => {
+                        let out = output.unwrap_or_else(|| csv.with_extension("track.png"));
+                        crate::plot_track::plot_track(&csv, &out, &spec)
+                    }
+                };
+            }
+            if system.is_some() || color.is_some() {
+                return Err(Error::invalid(
+                    "--system and --color are for --track and --animate",
+                ));
+            }
             let units = match &units_from {
                 Some(p) => units_of(p)?,
                 None => Default::default(),

@@ -6,6 +6,7 @@ mod guard;
 mod info;
 mod plot;
 mod plot_summary;
+mod plot_track;
 mod progress;
 mod sweep;
 

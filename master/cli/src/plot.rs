@@ -39,12 +39,12 @@ pub struct PlotSpec {
 }
 
 /// A result table: column names and their values (Strings and blanks become NaN).
-struct Table {
-    names: Vec<String>,
-    columns: Vec<Vec<f64>>,
+pub(crate) struct Table {
+    pub(crate) names: Vec<String>,
+    pub(crate) columns: Vec<Vec<f64>>,
 }
 
-fn read(path: &Path) -> Result<Table> {
+pub(crate) fn read(path: &Path) -> Result<Table> {
     let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
     let mut r = csv::Reader::from_reader(file);
     let names: Vec<String> = r

@@ -4,7 +4,7 @@
 //! (`crate::ssp::SUMMARY_ANNOTATION`); the definitions are in the README ("Summary quantities").
 
 use super::{Column, Observer, Row};
-use crate::error::{Error, Result};
+use crate::error::Result;
 
 /// One quantity a TestRun asks for.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,8 +95,8 @@ pub struct QuantityValue {
 #[derive(Debug, Clone, Default)]
 pub struct QuantitiesObserver {
     quantities: Vec<Quantity>,
-    /// per needed column: its name and index in the row
-    needed: Vec<(String, usize)>,
+    /// per needed column: its name and index in the row (None: not recorded)
+    needed: Vec<(String, Option<usize>)>,
     time: Vec<f64>,
     values: Vec<Vec<f64>>,
 }
@@ -124,8 +124,15 @@ impl QuantitiesObserver {
 
     fn series(&self, name: &str) -> &[f64] {
         let i = self.needed.iter().position(|(n, _)| n == name);
-        // start() made sure each needed column is there
-        &self.values[i.expect("a needed column")]
+        &self.values[i.expect("start() lists every needed column")]
+    }
+
+    /// The first column `q` reads that the run does not record.
+    fn missing<'q>(&self, q: &'q Quantity) -> Option<&'q str> {
+        q.kind
+            .columns()
+            .into_iter()
+            .find(|c| self.needed.iter().any(|(n, i)| n == c && i.is_none()))
     }
 
     /// The quantities, in the order the system names them.
@@ -133,7 +140,12 @@ impl QuantitiesObserver {
         self.quantities
             .iter()
             .map(|q| {
+                let not_recorded;
                 let (value, note) = match &q.kind {
+                    _ if self.missing(q).is_some() => {
+                        not_recorded = format!("{} is not recorded", self.missing(q).unwrap_or(""));
+                        (f64::NAN, not_recorded.as_str())
+                    }
                     QuantityKind::StoppingDistance {
                         speed,
                         brake,
@@ -240,16 +252,8 @@ impl Observer for QuantitiesObserver {
     fn start(&mut self, columns: &[Column]) -> Result<()> {
         self.needed.clear();
         for name in Self::needed_columns(&self.quantities) {
-            let Some(i) = columns.iter().position(|c| c.name == name) else {
-                let q = self
-                    .quantities
-                    .iter()
-                    .find(|q| q.kind.columns().contains(&name.as_str()))
-                    .map_or("", |q| q.name.as_str());
-                return Err(Error::invalid(format!(
-                    "summary quantity \"{q}\" reads {name}, which is not a recorded column"
-                )));
-            };
+            // a run recording less (`--record`) reports the quantity as not available
+            let i = columns.iter().position(|c| c.name == name);
             self.needed.push((name, i));
         }
         self.values = vec![Vec::new(); self.needed.len()];
@@ -260,7 +264,7 @@ impl Observer for QuantitiesObserver {
     fn observe(&mut self, row: &Row<'_>) -> Result<()> {
         self.time.push(row.time);
         for ((_, i), v) in self.needed.iter().zip(self.values.iter_mut()) {
-            v.push(row.numbers[*i]);
+            v.push(i.map_or(f64::NAN, |i| row.numbers[i]));
         }
         Ok(())
     }
@@ -430,7 +434,7 @@ mod tests {
     }
 
     #[test]
-    fn a_column_not_recorded_is_refused() {
+    fn a_column_not_recorded_gives_nan() {
         let q = Quantity {
             name: "sd".into(),
             kind: QuantityKind::MaxAy {
@@ -438,7 +442,15 @@ mod tests {
             },
         };
         let mut o = QuantitiesObserver::new(&[q]);
-        let err = o.start(&[]).unwrap_err().to_string();
-        assert!(err.contains("\"sd\" reads car.ay"), "{err}");
+        o.start(&[]).unwrap();
+        o.observe(&Row {
+            time: 0.0,
+            numbers: &[],
+            texts: &[],
+        })
+        .unwrap();
+        let v = o.values().remove(0);
+        assert!(v.value.is_nan());
+        assert_eq!(v.note, "car.ay is not recorded");
     }
 }
