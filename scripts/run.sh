@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: build the FMUs, the cosim master and the lab systems, then run every lab
 # experiment with `cosim run` and draw the manual's figures with `cosim plot`:
-# out/<system>.csv and out/<figure>.png.
+# out/<system>.csv and out/<figure>.png; the top view of every TestRun into docs/testruns/
+# (committed: the README shows them) and the split-mu animation into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -10,6 +11,8 @@ cosim=target/release/cosim
 
 run() { $cosim run "systems/$1.ssp" --output "out/$1.csv" --quiet; }
 plot() { local s=$1 png=$2; shift 2; $cosim plot "out/$s.csv" --units-from "systems/$s.ssp" -o "out/$png.png" "$@"; }
+top() { local s=$1; shift; $cosim plot "out/$s.csv" --track --system "systems/$s.ssp" -o "docs/testruns/$s.png" "$@"; }
+mkdir -p docs/testruns
 
 run exp1_addition
 plot exp1_addition exp1_addition --y sum.y --title "Experiment 1: 10 + 15"
@@ -61,3 +64,11 @@ plot handling_steady_circle handling_steady_circle --x car.Car.ay --y car.Car.Si
 run handling_step_steer
 plot handling_step_steer handling_step_steer --panel car.Car.YawRate --panel car.Car.ay \
   --title "Step steer at 20 m/s"
+
+# the top views (route, friction patches, path coloured by the speed, a marker every 5 s)
+for s in exp6_split_mu_braking exp6_wet_bend exp6_bump exp6_crosswind exp7_braking_oval \
+  exp8_lateral_figure8 exp9_rollover_figure8 handling_steady_circle handling_step_steer; do
+  top "$s" --title "$s: top view"
+done
+$cosim plot out/exp6_split_mu_braking.csv --animate out/exp6_split_mu_braking.gif \
+  --system systems/exp6_split_mu_braking.ssp --fps 10 --duration 8 --view 30 --title "split-mu braking"
