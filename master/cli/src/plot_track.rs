@@ -205,13 +205,12 @@ fn patch_color(mu: f64) -> RGBAColor {
 }
 
 fn patch_name(mu: f64) -> String {
-    match mu {
-        m if m == 0.1 => "ice".into(),
-        m if m == 0.3 => "snow".into(),
-        m if m == 0.82 => "wet".into(),
-        m if m == 1.0 => "dry".into(),
-        m => format!("mu={m}"),
-    }
+    // the RoadSurface's named surfaces
+    let named = [(0.1, "ice"), (0.3, "snow"), (0.82, "wet"), (1.0, "dry")];
+    named
+        .iter()
+        .find(|(m, _)| *m == mu)
+        .map_or_else(|| format!("mu={mu}"), |(_, n)| n.to_string())
 }
 
 /// Half the road width drawn, m.

@@ -200,6 +200,71 @@ fn bad_results_annotations_are_named() {
 }
 
 #[test]
+fn summary_annotation_names_the_quantities() {
+    use crate::observer::{Quantity, QuantityKind};
+    let a = r#"<ssc:Annotations><ssc:Annotation type="org.vdcosim.summary"><Summary>
+      <Quantity kind="stopping_distance" speed="car.Car.v" brake="driver.brake" level="0.05"/>
+      <Quantity kind="lap_time" name="lap 2" distance="driver.DM.s" from="377" length="376.99"/>
+      <Quantity kind="max_ay" column=" car.Car.ay "/>
+    </Summary></ssc:Annotation></ssc:Annotations>"#;
+    let s = parse_ssd(&with_experiment(a), "r.ssd").unwrap();
+    assert_eq!(
+        s.results.summary,
+        vec![
+            Quantity {
+                name: "stopping_distance".into(),
+                kind: QuantityKind::StoppingDistance {
+                    speed: "car.Car.v".into(),
+                    brake: "driver.brake".into(),
+                    level: 0.05,
+                    standstill: 0.01,
+                },
+            },
+            Quantity {
+                name: "lap 2".into(),
+                kind: QuantityKind::LapTime {
+                    distance: "driver.DM.s".into(),
+                    from: 377.0,
+                    length: 376.99,
+                },
+            },
+            Quantity {
+                name: "max_ay".into(),
+                kind: QuantityKind::MaxAy {
+                    column: "car.Car.ay".into(),
+                },
+            },
+        ]
+    );
+}
+
+#[test]
+fn bad_summary_annotations_are_named() {
+    let case = |inner: &str| {
+        let a = format!(
+            r#"<ssc:Annotations><ssc:Annotation type="org.vdcosim.summary">{inner}</ssc:Annotation></ssc:Annotations>"#
+        );
+        parse_err(parse_ssd(&with_experiment(&a), "r.ssd")).3
+    };
+    let q = |quantities: &str| case(&format!("<Summary>{quantities}</Summary>"));
+    assert!(case("<Other/>").contains("has no <Summary>"));
+    let m = q(r#"<Quantity kind="top_speed"/>"#);
+    assert!(m.contains("kind=\"top_speed\" is not a summary quantity"), "{m}");
+    let m = q(r#"<Quantity kind="max_ay"/>"#);
+    assert!(m.contains("\"column\""), "{m}");
+    let m = q(r#"<Quantity kind="max_ay" column=""/>"#);
+    assert!(m.contains("names no column"), "{m}");
+    let m = q(r#"<Quantity kind="mean_deceleration" speed="v" brake="b" level="-1"/>"#);
+    assert!(m.contains("level=\"-1\" must be a finite number >= 0"), "{m}");
+    let m = q(r#"<Quantity kind="lap_time" distance="s"/>"#);
+    assert!(m.contains("lap_time needs length"), "{m}");
+    let m = q(r#"<Quantity kind="lap_time" distance="s" length="0"/>"#);
+    assert!(m.contains("length=\"0\" must be a finite number > 0"), "{m}");
+    let m = q(r#"<Quantity kind="max_ay" column="a"/><Quantity kind="max_ay" column="b"/>"#);
+    assert!(m.contains("a second quantity named \"max_ay\""), "{m}");
+}
+
+#[test]
 fn parses_every_element() {
     let s = parse_ssd(SSD, "test.ssd").unwrap();
     assert_eq!(s.name, "QuarterCarTest");
