@@ -249,17 +249,26 @@ fn bad_summary_annotations_are_named() {
     let q = |quantities: &str| case(&format!("<Summary>{quantities}</Summary>"));
     assert!(case("<Other/>").contains("has no <Summary>"));
     let m = q(r#"<Quantity kind="top_speed"/>"#);
-    assert!(m.contains("kind=\"top_speed\" is not a summary quantity"), "{m}");
+    assert!(
+        m.contains("kind=\"top_speed\" is not a summary quantity"),
+        "{m}"
+    );
     let m = q(r#"<Quantity kind="max_ay"/>"#);
     assert!(m.contains("\"column\""), "{m}");
     let m = q(r#"<Quantity kind="max_ay" column=""/>"#);
     assert!(m.contains("names no column"), "{m}");
     let m = q(r#"<Quantity kind="mean_deceleration" speed="v" brake="b" level="-1"/>"#);
-    assert!(m.contains("level=\"-1\" must be a finite number >= 0"), "{m}");
+    assert!(
+        m.contains("level=\"-1\" must be a finite number >= 0"),
+        "{m}"
+    );
     let m = q(r#"<Quantity kind="lap_time" distance="s"/>"#);
     assert!(m.contains("lap_time needs length"), "{m}");
     let m = q(r#"<Quantity kind="lap_time" distance="s" length="0"/>"#);
-    assert!(m.contains("length=\"0\" must be a finite number > 0"), "{m}");
+    assert!(
+        m.contains("length=\"0\" must be a finite number > 0"),
+        "{m}"
+    );
     let m = q(r#"<Quantity kind="max_ay" column="a"/><Quantity kind="max_ay" column="b"/>"#);
     assert!(m.contains("a second quantity named \"max_ay\""), "{m}");
 }
