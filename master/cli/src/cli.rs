@@ -560,21 +560,13 @@ pub fn run(cli: Cli) -> Result<String> {
             let output = output.unwrap_or_else(|| default_output(&sys.name));
             // the system's own choice unless the command line makes one (no patterns: every
             // output)
-            let defaults = record.is_empty() && !every_output;
-            let mut record = if defaults {
+            // the system's own choice (with the columns its summary quantities read) unless
+            // the command line makes one
+            let record = if record.is_empty() && !every_output {
                 sys.results.record.clone()
             } else {
                 record
             };
-            // the system's own recording includes what its summary quantities read (no
-            // patterns record every output already); --record records what it says
-            if defaults && !record.is_empty() {
-                for c in QuantitiesObserver::needed_columns(&sys.results.summary) {
-                    if !record.contains(&c) {
-                        record.push(c);
-                    }
-                }
-            }
             execute(&sys, &opts, &output, &inputs, &record, true, None)
         }
         Command::Simulate {

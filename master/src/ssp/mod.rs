@@ -428,8 +428,8 @@ pub struct ResultSettings {
 /// </ssc:Annotation>
 /// ```
 ///
-/// `name` (optional) renames a quantity; the columns are recorded whether or not a `Record`
-/// names them. See [`crate::observer::QuantityKind`] for the definitions.
+/// `name` (optional) renames a quantity; when the results annotation names what to record,
+/// the quantities' columns are added to its `record`. See [`crate::observer::QuantityKind`] for the definitions.
 pub const SUMMARY_ANNOTATION: &str = "org.vdcosim.summary";
 
 impl SystemStructure {

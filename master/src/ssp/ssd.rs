@@ -111,6 +111,15 @@ fn parse_results(cx: &Ctx, experiment: &Element) -> Result<ResultSettings> {
             settings.summary.push(quantity);
         }
     }
+    // the system's own recording includes what its summary quantities read (no Record:
+    // every output is recorded already)
+    if !settings.record.is_empty() {
+        for c in crate::observer::QuantitiesObserver::needed_columns(&settings.summary) {
+            if !settings.record.contains(&c) {
+                settings.record.push(c);
+            }
+        }
+    }
     Ok(settings)
 }
 

@@ -208,6 +208,17 @@ fn summary_annotation_names_the_quantities() {
       <Quantity kind="max_ay" column=" car.Car.ay "/>
     </Summary></ssc:Annotation></ssc:Annotations>"#;
     let s = parse_ssd(&with_experiment(a), "r.ssd").unwrap();
+    // no Record: every output is recorded, nothing to add
+    assert!(s.results.record.is_empty());
+    let recorded = a.replace(
+        "<ssc:Annotations>",
+        r#"<ssc:Annotations><ssc:Annotation type="org.vdcosim.results"><Results><Record variables="car.Car.v"/></Results></ssc:Annotation>"#,
+    );
+    let r = parse_ssd(&with_experiment(&recorded), "r.ssd").unwrap();
+    assert_eq!(
+        r.results.record,
+        ["car.Car.v", "driver.brake", "driver.DM.s", "car.Car.ay"]
+    );
     assert_eq!(
         s.results.summary,
         vec![
