@@ -6,7 +6,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use cosim::algorithm::{self, RunOptions, RunSummary};
 use cosim::fmi::Fmu;
 use cosim::manipulator::{InputTable, Manipulator};
-use cosim::observer::{CsvWriter, Observer};
+use cosim::observer::{CsvWriter, Observer, QuantitiesObserver, QuantityValue};
 use cosim::ssp::SspPackage;
 use cosim::system::System;
 use cosim::values::{parse_value, split_assignment};
@@ -267,6 +267,33 @@ pub enum Command {
         /// The histogram's number of bins
         #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=10000))]
         bins: u32,
+        /// A TestRun's top view (PNG or SVG, -o; default <csv>.track.png): route, patches, the
+        /// driven path (Car.x, Car.y) coloured by --color, a marker every --markers seconds
+        #[arg(long, conflicts_with_all = ["x", "y", "panel", "group", "pareto", "hist"])]
+        track: bool,
+        /// A TestRun's animation: the car moving along the track with its tyre forces (a GIF)
+        #[arg(long, value_name = "GIF", conflicts_with_all = ["x", "y", "panel", "group", "pareto", "hist", "track", "output"])]
+        animate: Option<PathBuf>,
+        /// The system that produced the CSV (--track, --animate: the route and the friction
+        /// patches)
+        #[arg(long, value_name = "SYSTEM")]
+        system: Option<PathBuf>,
+        /// --track, --animate: the column that colours the path [default: Car.v]
+        #[arg(long, value_name = "COLUMN")]
+        color: Option<String>,
+        /// --track: a marker every this many seconds (0: none)
+        #[arg(long, value_name = "SECONDS", default_value_t = 5.0)]
+        markers: f64,
+        /// --animate: frames per second
+        #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=100))]
+        fps: u32,
+        /// --animate: length of the GIF in seconds; the run plays over it [default: the
+        /// simulated time, at most 20 s]
+        #[arg(long, value_name = "SECONDS")]
+        duration: Option<f64>,
+        /// --animate: width of the view around the car, m
+        #[arg(long, value_name = "METRES", default_value_t = 40.0)]
+        view: f64,
     },
     /// Run a parameter study: a system over grids, lists and Monte Carlo samples (a TOML
     /// spec), on every core or as shards of a cluster job; one summary row per case
@@ -402,10 +429,14 @@ fn execute(
     algorithm::grid(opts)?;
     algorithm::check(sys, opts)?;
     let columns = cosim::observer::columns(sys, record, qualified)?;
+    let mut quantities = QuantitiesObserver::new(&sys.results.summary);
     let mut csv = CsvWriter::create(output, &columns)?;
     csv.report_on_crash();
     let mut bar = ProgressBar::new();
     let mut observers: Vec<&mut dyn Observer> = vec![&mut csv];
+    if !sys.results.summary.is_empty() {
+        observers.push(&mut quantities);
+    }
     if *progress {
         observers.push(&mut bar);
     }
@@ -429,7 +460,29 @@ fn execute(
             },
             other => other,
         })?;
-    Ok(report(csv.path(), columns.len(), opts.start, &summary))
+    let mut text = report(csv.path(), columns.len(), opts.start, &summary);
+    if !sys.results.summary.is_empty() {
+        text.push_str(&summary_quantities(output, &quantities.values())?);
+    }
+    Ok(text)
+}
+
+/// Writes `<output>.summary.csv` and returns the quantities as printed lines.
+fn summary_quantities(output: &Path, values: &[QuantityValue]) -> Result<String> {
+    let path = output.with_extension("summary.csv");
+    std::fs::write(&path, cosim::observer::quantities::summary_csv(values))
+        .map_err(|e| Error::io(&path, e))?;
+    let width = values.iter().map(|v| v.name.len()).max().unwrap_or(0);
+    let mut s = format!("\nsummary ({}):", path.display());
+    for v in values {
+        s.push_str(&format!("\n  {:width$}  ", v.name));
+        if v.value.is_nan() {
+            s.push_str(&format!("-  ({})", v.note));
+        } else {
+            s.push_str(&format!("{:.4} {}", v.value, v.unit));
+        }
+    }
+    Ok(s)
 }
 
 /// Open an SSP system; `load`: load the FMUs' binaries too (not needed to describe it).
@@ -495,6 +548,8 @@ pub fn run(cli: Cli) -> Result<String> {
             let output = output.unwrap_or_else(|| default_output(&sys.name));
             // the system's own choice unless the command line makes one (no patterns: every
             // output)
+            // the system's own choice (with the columns its summary quantities read) unless
+            // the command line makes one
             let record = if record.is_empty() && !every_output {
                 sys.results.record.clone()
             } else {
@@ -555,7 +610,44 @@ pub fn run(cli: Cli) -> Result<String> {
             pareto,
             hist,
             bins,
+            track,
+            animate,
+            system,
+            color,
+            markers,
+            fps,
+            duration,
+            view,
         } => {
+            if track || animate.is_some() {
+                let spec = crate::plot_track::TrackSpec {
+                    system,
+                    color,
+                    markers,
+                    title,
+                };
+                return match animate {
+                    Some(gif) => crate::plot_track::animate(
+                        &csv,
+                        &gif,
+                        &crate::plot_track::AnimateSpec {
+                            track: spec,
+                            fps,
+                            duration,
+                            view,
+                        },
+                    ),
+                    None => {
+                        let out = output.unwrap_or_else(|| csv.with_extension("track.png"));
+                        crate::plot_track::plot_track(&csv, &out, &spec)
+                    }
+                };
+            }
+            if system.is_some() || color.is_some() {
+                return Err(Error::invalid(
+                    "--system and --color are for --track and --animate",
+                ));
+            }
             let units = match &units_from {
                 Some(p) => units_of(p)?,
                 None => Default::default(),
