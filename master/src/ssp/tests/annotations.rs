@@ -177,4 +177,3 @@ fn the_isolate_annotation_marks_its_component_only() {
         .collect();
     assert_eq!(isolated, [("car", true), ("road", false), ("other", false)]);
 }
-
