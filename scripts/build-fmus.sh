@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Build every FMU crate (workspace members whose library is a cdylib) in release mode and
-# package each into target/fmus/<ModelIdentifier>.fmu with fmu-package, which reads the
+# package each into target/fmus/<ModelIdentifier>.fmu (FMI 2.0) and
+# target/fmus/fmi3/<ModelIdentifier>.fmu (FMI 3.0) with fmu-package, which reads the
 # modelIdentifier, modelDescription.xml and documentation from the built library itself.
 # Prints the paths of the FMUs.
 set -euo pipefail

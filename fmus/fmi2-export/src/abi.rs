@@ -21,7 +21,7 @@ pub fn get_version() -> *const c_char {
     fmi2Version.as_ptr()
 }
 
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         s.to_string()
     } else if let Some(s) = p.downcast_ref::<String>() {
@@ -33,7 +33,7 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 
 /// Run `f` on the instance behind `c`; a panic becomes `fmi2Error` with a logged message
 /// and leaves the instance in the Error state.
-unsafe fn with_instance<M: Model>(
+pub(crate) unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     function: &str,
     f: impl FnOnce(&mut Instance<M>) -> Status,
@@ -58,7 +58,7 @@ unsafe fn with_instance<M: Model>(
 }
 
 /// A C array argument: NULL is fine only when it is empty.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -69,7 +69,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -80,7 +80,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
+pub(crate) unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
@@ -106,11 +106,12 @@ pub unsafe fn instantiate<M: Model>(
         let functions = unsafe { *functions };
         let name = unsafe { c_str(instance_name) };
         let mut logger = Logger {
-            callback: functions.logger,
+            callback: functions.logger.map(crate::logger::Callback::Fmi2),
             env: functions.componentEnvironment,
             instance_name: CString::new(name.unwrap_or("?")).unwrap_or_default(),
             events: logging_on != fmi2False,
             calls: false,
+            fmi3_function: None,
         };
         let refuse = |logger: &Logger, m: String| {
             logger.error(&format!("fmi2Instantiate: {m}"));
@@ -401,7 +402,7 @@ pub unsafe fn set_string<M: Model>(
 
 /// The state behind `state` if this instance created it and it is still live (checked
 /// before the pointer is touched), and it carries this model's tag; else the refusal.
-unsafe fn our_state<'a, M: Model>(
+pub(crate) unsafe fn our_state<'a, M: Model>(
     inst: &Instance<M>,
     function: &str,
     state: fmi2FMUstate,
@@ -425,7 +426,7 @@ unsafe fn our_state<'a, M: Model>(
 
 /// Store `snap` in `*state`: a new registered state when it is NULL, else the existing one
 /// (which must be ours).
-unsafe fn store_state<M: Model>(
+pub(crate) unsafe fn store_state<M: Model>(
     inst: &mut Instance<M>,
     function: &str,
     state: *mut fmi2FMUstate,

@@ -9,13 +9,15 @@
 //! (parameter checks, one message style), `ode_model`
 //! (the core's integration of models that are ODEs), `instance` (state machine, safe), `abi`
 //! (the unsafe C boundary), `xml`/`docs` (generated files), `metadata` (the generated files
-//! handed to the packager by the built library), `package` (the committed copies).
+//! handed to the packager by the built library), `package` (the committed copies), `fmi3`
+//! (the FMI 3.0 Co-Simulation functions and modelDescription on the same instance).
 
 pub mod abi;
 /// Parameter checks with one message style (the `checks` crate, shared with the physics libraries).
 pub use checks;
 pub mod docs;
 pub mod ffi;
+pub mod fmi3;
 pub mod instance;
 mod logger;
 pub mod metadata;
@@ -75,10 +77,12 @@ macro_rules! enumeration {
     };
 }
 
-/// Export `$model` as an FMI 2.0 Co-Simulation FMU: the `fmi2*` symbols of the shared library.
+/// Export `$model` as an FMI 2.0 Co-Simulation FMU: the `fmi2*` symbols of the shared library
+/// (and the `fmi3*` ones of its FMI 3.0 Co-Simulation FMU, see [`fmi3`]).
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
+        $crate::__export_fmi3!($model);
         mod __fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;

@@ -1,5 +1,5 @@
 //! The FMU's own description of itself, for the packager: `export_fmu!` exports
-//! [`SYMBOL`], which hands the modelIdentifier, `modelDescription.xml` and
+//! [`SYMBOL`], which hands the modelIdentifier, `modelDescription.xml` (FMI 2.0 and FMI 3.0) and
 //! `documentation/index.html` to a callback. The built shared library is thus the one source
 //! of truth for the `.fmu` around it (`fmus/fmu-package` reads it). No FMI importer calls it.
 
@@ -16,6 +16,8 @@ pub const SYMBOL: &str = "vdcosim_fmu_metadata";
 pub const MODEL_IDENTIFIER: c_int = 0;
 pub const MODEL_DESCRIPTION: c_int = 1;
 pub const DOCUMENTATION: c_int = 2;
+/// The FMI 3.0 `modelDescription.xml` (of the same library's `fmi3*` functions).
+pub const MODEL_DESCRIPTION_FMI3: c_int = 3;
 
 /// Receives one document: `kind`, then `len` bytes of UTF-8 at `data`, valid only during
 /// the call. `ctx` is the caller's, passed through.
@@ -35,6 +37,10 @@ pub unsafe fn export<M: Model>(sink: Sink, ctx: *mut c_void) -> c_int {
             (MODEL_IDENTIFIER, M::MODEL_IDENTIFIER.to_string()),
             (MODEL_DESCRIPTION, xml::model_description::<M>()),
             (DOCUMENTATION, docs::index_html::<M>()),
+            (
+                MODEL_DESCRIPTION_FMI3,
+                crate::fmi3::xml::model_description::<M>(),
+            ),
         ]
     });
     let Ok(documents) = documents else {

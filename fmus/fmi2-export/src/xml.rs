@@ -60,11 +60,11 @@ pub fn escape(s: &str) -> String {
 }
 
 /// Shortest decimal that round-trips (Rust's `{}` for f64 does exactly that).
-fn real(v: f64) -> String {
+pub(crate) fn real(v: f64) -> String {
     format!("{v}")
 }
 
-fn unit_definition(name: &str) -> String {
+pub(crate) fn unit_definition(name: &str) -> String {
     let Some((_, exps, factor)) = UNITS.iter().find(|(n, _, _)| *n == name) else {
         panic!("unit \"{name}\" is not in fmi2-export's unit table (xml.rs UNITS): add it");
     };
@@ -283,7 +283,7 @@ fn body<M: Model>(guid: &str) -> String {
 }
 
 /// 128-bit FNV-1a, enough to tell two interfaces apart.
-fn fnv1a128(data: &[u8]) -> u128 {
+pub(crate) fn fnv1a128(data: &[u8]) -> u128 {
     let mut h: u128 = 0x6c62272e07bb014262b821756295c58d;
     for &b in data {
         h ^= b as u128;

@@ -1,11 +1,14 @@
-//! `fmu-package`: writes `<OUT_DIR>/<modelIdentifier>.fmu` for built FMU libraries
+//! `fmu-package`: writes `<OUT_DIR>/<modelIdentifier>.fmu` (FMI 2.0) and
+//! `<OUT_DIR>/fmi3/<modelIdentifier>.fmu` (FMI 3.0) for built FMU libraries
 //! (`scripts/build-fmus.sh` runs it on every FMU crate's `.so`).
 //!
-//! The library itself says what goes into its `.fmu`: `export_fmu!` exports
+//! The library itself says what goes into its `.fmu`s: `export_fmu!` exports
 //! `vdcosim_fmu_metadata` (see `fmi2_export::metadata`), which hands over the
-//! modelIdentifier, `modelDescription.xml` and `documentation/index.html` generated from the
-//! model's declaration. The archive holds those two files and the library as
-//! `binaries/linux64/<modelIdentifier>.so`.
+//! modelIdentifier, the FMI 2.0 and FMI 3.0 `modelDescription.xml` and
+//! `documentation/index.html` generated from the model's declaration. Each archive holds its
+//! description, the documentation and the same library (it exports both the `fmi2*` and the
+//! `fmi3*` functions) in the version's platform folder: `binaries/linux64/<id>.so` for
+//! FMI 2.0, `binaries/x86_64-linux/<id>.so` for FMI 3.0.
 
 use fmi2_export::metadata::{self, MetadataFn};
 use std::ffi::c_void;
@@ -15,8 +18,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const USAGE: &str = "usage:
-  fmu-package package LIBRARY.so... OUT_DIR    write OUT_DIR/<modelIdentifier>.fmu for each
-  fmu-package model-description LIBRARY.so     print its modelDescription.xml
+  fmu-package package LIBRARY.so... OUT_DIR    write OUT_DIR/<modelIdentifier>.fmu (FMI 2.0) and
+                                               OUT_DIR/fmi3/<modelIdentifier>.fmu (FMI 3.0) for each
+  fmu-package model-description LIBRARY.so     print its FMI 2.0 modelDescription.xml
+  fmu-package model-description-fmi3 LIBRARY.so  print its FMI 3.0 modelDescription.xml
   fmu-package documentation LIBRARY.so         print its documentation/index.html";
 
 /// What a built FMU library says about itself.
@@ -24,11 +29,12 @@ struct Metadata {
     model_identifier: String,
     model_description: String,
     documentation: String,
+    model_description_fmi3: String,
 }
 
 /// The documents handed to [`collect`], by kind.
 #[derive(Default)]
-struct Collected([Option<String>; 3]);
+struct Collected([Option<String>; 4]);
 
 /// The sink given to the library's metadata function.
 ///
@@ -71,21 +77,68 @@ fn read_metadata(library: &Path) -> Result<Metadata, String> {
     if status != 0 {
         return Err(err(&"generating its modelDescription failed"));
     }
-    let [Some(model_identifier), Some(model_description), Some(documentation)] = collected.0 else {
+    let [Some(model_identifier), Some(model_description), Some(documentation), Some(model_description_fmi3)] =
+        collected.0
+    else {
         return Err(err(&"its metadata is incomplete"));
     };
     Ok(Metadata {
         model_identifier,
         model_description,
         documentation,
+        model_description_fmi3,
     })
 }
 
-/// Write `<out_dir>/<id>.fmu` with modelDescription.xml, the binary and the documentation.
-fn write_fmu(library: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+/// Where each FMI version's archive goes and what differs in it.
+struct Version {
+    /// Under the output directory.
+    subdir: &'static str,
+    /// The platform folder under `binaries/`.
+    platform: &'static str,
+}
+
+const FMI2: Version = Version {
+    subdir: "",
+    platform: "linux64",
+};
+const FMI3: Version = Version {
+    subdir: "fmi3",
+    platform: "x86_64-linux",
+};
+
+/// Write `<out_dir>/<id>.fmu` (FMI 2.0) and `<out_dir>/fmi3/<id>.fmu` (FMI 3.0).
+fn write_fmus(library: &Path, out_dir: &Path) -> Result<[PathBuf; 2], String> {
     let m = read_metadata(library)?;
-    let id = &m.model_identifier;
     let so = std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+    Ok([
+        write_fmu(
+            &m,
+            &m.model_description,
+            &so,
+            &out_dir.join(FMI2.subdir),
+            FMI2.platform,
+        )?,
+        write_fmu(
+            &m,
+            &m.model_description_fmi3,
+            &so,
+            &out_dir.join(FMI3.subdir),
+            FMI3.platform,
+        )?,
+    ])
+}
+
+/// Write `<out_dir>/<id>.fmu` with `model_description`, the binary in
+/// `binaries/<platform>/` and the documentation.
+fn write_fmu(
+    m: &Metadata,
+    model_description: &str,
+    so: &[u8],
+    out_dir: &Path,
+    platform: &str,
+) -> Result<PathBuf, String> {
+    let id = &m.model_identifier;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{id}.fmu"));
     // unique per process: two packaging runs at once must not share a half-written file
@@ -94,20 +147,17 @@ fn write_fmu(library: &Path, out_dir: &Path) -> Result<PathBuf, String> {
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(String, Vec<u8>); 3] = [
-        (
-            "modelDescription.xml".into(),
-            m.model_description.into_bytes(),
-        ),
-        (format!("binaries/linux64/{id}.so"), so),
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), model_description.as_bytes()),
+        (format!("binaries/{platform}/{id}.so"), so),
         (
             "documentation/index.html".into(),
-            m.documentation.into_bytes(),
+            m.documentation.as_bytes(),
         ),
     ];
     for (name, data) in entries {
         zip.start_file(name.as_str(), opts)
-            .and_then(|_| zip.write_all(&data).map_err(Into::into))
+            .and_then(|_| zip.write_all(data).map_err(Into::into))
             .map_err(|e| format!("{}: {e}", tmp.display()))?;
     }
     zip.finish()
@@ -122,16 +172,22 @@ fn run(args: &[&str]) -> Result<(), String> {
             print!("{}", read_metadata(Path::new(library))?.model_description);
             Ok(())
         }
+        ["model-description-fmi3", library] => {
+            print!(
+                "{}",
+                read_metadata(Path::new(library))?.model_description_fmi3
+            );
+            Ok(())
+        }
         ["documentation", library] => {
             print!("{}", read_metadata(Path::new(library))?.documentation);
             Ok(())
         }
         ["package", libraries @ .., out] if !libraries.is_empty() => {
             for library in libraries {
-                println!(
-                    "{}",
-                    write_fmu(Path::new(library), Path::new(out))?.display()
-                );
+                for path in write_fmus(Path::new(library), Path::new(out))? {
+                    println!("{}", path.display());
+                }
             }
             Ok(())
         }
@@ -181,6 +237,6 @@ mod tests {
             // SAFETY: `ctx` is a live `Collected`; `text` is `len` valid bytes.
             unsafe { collect(ctx, kind, text.as_ptr(), text.len()) };
         }
-        assert_eq!(c.0, [None, None, Some("doc".to_string())]);
+        assert_eq!(c.0, [None, None, Some("doc".to_string()), None]);
     }
 }
