@@ -10,15 +10,10 @@ file: 1 segfault, 2 abort, 3 exit(3), 4 hang, 5 log flood, 6 fmi2Error, 7 fmi2Fa
 from __future__ import annotations
 
 import pathlib
-import shutil
-import subprocess
-import zipfile
 
-import fmpy
-import pytest
+from c_fmus import build_c_fmu
 
 SOURCE = pathlib.Path(__file__).resolve().parent / "hostile_fmus" / "hostile.c"
-HEADERS = pathlib.Path(fmpy.__file__).resolve().parent / "c-code"
 
 BEHAVIOUR = {"none": 0, "segfault": 1, "abort": 2, "exit": 3, "hang": 4, "flood": 5, "error": 6, "fatal": 7}
 
@@ -44,16 +39,5 @@ MODEL_DESCRIPTION = """<?xml version="1.0" encoding="UTF-8"?>
 
 def build_hostile_fmu(dest_dir, model_identifier: str = "Hostile", null_version: bool = False) -> pathlib.Path:
     """Compile hostile.c and pack it as dest_dir/<model_identifier>.fmu."""
-    cc = shutil.which("cc") or shutil.which("gcc")
-    if cc is None:
-        pytest.fail("a C compiler (cc or gcc) is needed to build the hostile FMU")
-    dest_dir = pathlib.Path(dest_dir)
-    so = dest_dir / f"{model_identifier}.so"
     flags = ["-DHOSTILE_NULL_VERSION"] if null_version else []
-    subprocess.run([cc, "-shared", "-fPIC", "-O1", "-Wall", "-Werror", *flags, f"-I{HEADERS}", "-o", so, SOURCE],
-                   check=True)
-    fmu = dest_dir / f"{model_identifier}.fmu"
-    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("modelDescription.xml", MODEL_DESCRIPTION.format(id=model_identifier))
-        z.write(so, f"binaries/linux64/{model_identifier}.so")
-    return fmu
+    return build_c_fmu(dest_dir, model_identifier, [SOURCE], MODEL_DESCRIPTION.format(id=model_identifier), flags)
