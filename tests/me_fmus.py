@@ -7,7 +7,8 @@ ModelStructure cannot drift apart).
 - Staircase: `count` (Integer) and `y` step up by one every `period` s (time events);
   x' = count.
 - VanDerPol: x1' = x2, x2' = mu (1 - x1^2) x2 - x1, mu = 1000 (stiff); directional
-  derivatives; `steps` counts fmi2CompletedIntegratorStep, `nfev` fmi2GetDerivatives.
+  derivatives; `steps` counts fmi2CompletedIntegratorStep, `nfev` fmi2GetDerivatives,
+  `njac` fmi2GetDirectionalDerivative.
 - Terminator: x' = -a x, x(0) = 1; terminateSimulation at the time event t_stop = 1.55.
 - NeverSettles: x' = -x; at t_event = 0.5 the event iteration never settles.
 - BlowUp: x' = x^2, x(0) = 1, escapes to infinity at t = 1 (the solver must fail).
@@ -80,6 +81,7 @@ MODELS = {m.name: m for m in [
         param("mu", 4, 1000.0, "stiffness"),
         Var("steps", 5, "output", description="calls of fmi2CompletedIntegratorStep so far"),
         Var("nfev", 6, "output", description="calls of fmi2GetDerivatives so far"),
+        Var("njac", 7, "output", description="calls of fmi2GetDirectionalDerivative so far"),
     ], directional=True, stop_time=3000.0, step_size=10.0),
     Model("Terminator", [
         state("x", 0, 1.0), der("x", 1), param("a", 2, 1.0, "decay rate [1/s]"),

@@ -320,6 +320,8 @@ def test_van_der_pol_cosim_bdf_matches_radau_in_few_steps(me, tmp_path, van_der_
     assert_close(res["x2"], ref[1], 1e-5 * np.abs(ref[1]).max(), "x2", t)
     steps = res["steps"][-1]
     assert 0 < steps < 10_000, f"{steps} integrator steps (fmi2CompletedIntegratorStep calls), nfev {res['nfev'][-1]}"
+    # the FMU provides directional derivatives: the BDF's Jacobian comes from them
+    assert res["njac"][-1] > 0, "fmi2GetDirectionalDerivative was never called"
 
 
 @pytest.mark.parametrize("solver", ["bdf", "rk45", "euler"])

@@ -1,10 +1,11 @@
 /* Van der Pol's oscillator, stiff for large mu (1000 by default):
  *   x1' = x2,  x2' = mu (1 - x1^2) x2 - x1.
  * It provides fmi2GetDirectionalDerivative (the exact Jacobian) and counts the master's
- * work: `nfev` the calls of fmi2GetDerivatives, `steps` those of fmi2CompletedIntegratorStep. */
+ * work: `nfev` the calls of fmi2GetDerivatives, `steps` those of fmi2CompletedIntegratorStep,
+ * `njac` those of fmi2GetDirectionalDerivative. */
 #include "model.h"
 
-enum { X1, DER_X1, X2, DER_X2, MU, STEPS, NFEV };
+enum { X1, DER_X1, X2, DER_X2, MU, STEPS, NFEV, NJAC };
 
 const char *const MODEL_GUID = "{me-test-vanderpol}";
 const int NX = 2, NZ = 0;
@@ -24,6 +25,7 @@ void model_calculate(Model *m) {
     m->r[DER_X2] = m->r[MU] * (1 - x1 * x1) * x2 - x1;
     m->r[STEPS] = m->n_steps;
     m->r[NFEV] = m->n_derivatives;
+    m->r[NJAC] = m->n_directional;
 }
 
 void model_event_indicators(Model *m, double z[]) { (void)m; (void)z; }

@@ -102,7 +102,7 @@ fmi2Status fmi2Reset(fmi2Component c) {
     memset(m->r, 0, sizeof m->r);
     memset(m->i, 0, sizeof m->i);
     m->flag = m->next_event_defined = 0;
-    m->n_derivatives = m->n_steps = 0;
+    m->n_derivatives = m->n_steps = m->n_directional = 0;
     m->time = 0;
     m->mode = INSTANTIATED;
     model_start(m);
@@ -192,6 +192,7 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
     if (!model_directional_derivative) return fail(m, "fmi2GetDirectionalDerivative: not provided");
     if (!allowed(m, "fmi2GetDirectionalDerivative", 0, M(INITIALIZATION) | M(EVENT) | M(CONTINUOUS) | M(STEP)))
         return fmi2Error;
+    m->n_directional += 1;
     return model_directional_derivative(m, unknown, n_unknown, known, n_known, dv_known, dv_unknown);
 }
 

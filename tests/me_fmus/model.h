@@ -27,6 +27,7 @@ typedef struct {
     double next_event;
     double n_derivatives;     /* calls of fmi2GetDerivatives */
     double n_steps;           /* calls of fmi2CompletedIntegratorStep */
+    double n_directional;     /* calls of fmi2GetDirectionalDerivative */
 } Model;
 
 /* supplied by each model */
