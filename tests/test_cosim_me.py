@@ -28,7 +28,8 @@ from scipy.integrate import solve_ivp
 
 from conftest import fmu_path
 from cosim_helpers import (
-    Comp, Conn, Result, assert_clean_error, assert_close, check_ok, describe, grid, run_cosim, ssd_xml, write_zip,
+    Comp, Conn, Result, assert_clean_error, assert_close, check_ok, describe, grid, repack_fmu, run_cosim, ssd_xml,
+    write_zip,
 )
 from hostile_fmus import build_hostile_fmu
 from me_fmus import MODELS, build_me_fmus
@@ -47,9 +48,11 @@ def cvode(fmu, **kw):
     return simulate_fmu(str(fmu), fmi_type="ModelExchange", solver="CVode", **kw)
 
 
-def simulate(fmu, tmp_path, *args, name="out.csv"):
+def simulate(fmu, tmp_path, *args, name="out.csv", interface=True):
+    """`cosim simulate FMU -q [--interface me] ARGS --output-file tmp_path/name`."""
     out = tmp_path / name
-    proc = run_cosim(["simulate", fmu, "-q", "--interface", "me", *args, "--output-file", out])
+    flag = ["--interface", "me"] if interface else []
+    proc = run_cosim(["simulate", fmu, "-q", *flag, *args, "--output-file", out])
     return proc, out
 
 
@@ -290,7 +293,9 @@ def test_bouncing_ball_cosim(me, tmp_path):
 
 
 def test_staircase_cosim(me, tmp_path):
-    proc, out = simulate(me["Staircase"], tmp_path, "--stop-time", 5, "--step-size", 0.1, "--event-rows")
+    # an FMU offering Model Exchange only is integrated without being asked (no --interface)
+    proc, out = simulate(me["Staircase"], tmp_path, "--stop-time", 5, "--step-size", 0.1, "--event-rows",
+                         interface=False)
     check_ok(proc)
     res = Result(out)
     t = res.time
@@ -332,9 +337,12 @@ def test_solvers_on_the_lag(me, tmp_path, solver):
     check_ok(proc)
     res = Result(out)
     assert_close(res.time, grid(0, 2, h), 1e-12, "time")
-    # explicit Euler at a step no larger than h: global error <= h/(2T) max t e^(-t/T) = h/(2e)
-    tol = 1e-6 if solver != "euler" else h / (2 * math.e) * 1.01
-    assert_close(res["y"], lag_reference(res.time, 1.0), tol, f"y ({solver})", res.time)
+    if solver == "euler":
+        # forward Euler at the step size: y_n = 1 - (1 - h/T)^n exactly (3.7e-3 off the ODE)
+        n = np.arange(len(res))
+        assert_close(res["y"], 1 - (1 - h / 0.5) ** n, 1e-12, "y (euler)", res.time)
+    else:
+        assert_close(res["y"], lag_reference(res.time, 1.0), 1e-6, f"y ({solver})", res.time)
     assert np.all(res["interface"] == 0), "--interface me must instantiate the Model Exchange interface"
 
 
@@ -394,7 +402,7 @@ ME_ANNOTATION = ('        <ssd:Annotations>\n'
                  '        </ssd:Annotations>\n')
 
 
-def lag_system(tmp_path, lag_fmu, as_me: bool):
+def lag_system(tmp_path, lag_fmu, as_me: bool, case: str):
     """Sine (CS) -> Lag (ME or CS) -> Gain (CS, k = 2)."""
     sine, gain = fmu_path("Sine"), fmu_path("Gain")
     comps = [Comp("sine", sine, [("y", "output", "Real")]),
@@ -406,28 +414,42 @@ def lag_system(tmp_path, lag_fmu, as_me: bool):
         head, tail = text.split('<ssd:Component name="lag"', 1)
         body, rest = tail.split("</ssd:Component>", 1)
         text = head + '<ssd:Component name="lag"' + body + ME_ANNOTATION + "      </ssd:Component>" + rest
-    ssp = tmp_path / f"lagged_{'me' if as_me else 'cs'}.ssp"
+    ssp = tmp_path / f"lagged_{case}.ssp"
     return write_zip(ssp, {"SystemStructure.ssd": text, "resources/Sine.fmu": sine, "resources/Gain.fmu": gain,
                            f"resources/{lag_fmu.name}": lag_fmu})
+
+
+def me_only(fmu, dest_dir):
+    """The same FMU with the <CoSimulation> element taken out of its model description."""
+    dest_dir.mkdir(exist_ok=True)
+    def drop_cs(xml: bytes) -> bytes:
+        text = xml.decode()
+        start = text.index("<CoSimulation")
+        return (text[:start] + text[text.index("/>", start) + 3:]).encode()
+    return repack_fmu(fmu, dest_dir / fmu.name, replace={"modelDescription.xml": drop_cs})
 
 
 def test_model_exchange_component_in_a_system_matches_co_simulation(me, tmp_path):
     """The ME lag integrates from communication point to communication point with its input
     held, the CS lag steps exactly for the held input: the same piecewise-constant-input ODE,
-    so the two systems differ only by the ME solver's error. At --tolerance 1e-10 over 200
-    steps of a contracting ODE (|y| <= 1) that stays below 1e-7; 1e-6 leaves a margin."""
+    so the systems differ only by the ME solver's error. At --tolerance 1e-10 over 200 steps
+    of a contracting ODE (|y| <= 1) that stays below 1e-8; 1e-6 leaves room for a solver
+    that controls its error less tightly than asked. Three runs: the lag as CS (the default
+    for an FMU offering both), as ME by the component annotation, and an ME-only lag."""
+    lag_me_only = me_only(me["Lag"], tmp_path / "me_only")
+    assert validate_fmu(str(lag_me_only)) == []
+    assert read_model_description(str(lag_me_only)).coSimulation is None
     runs = {}
-    for as_me in (False, True):
-        ssp = lag_system(tmp_path, me["Lag"], as_me)
-        out = tmp_path / f"{ssp.stem}.csv"
+    for case, fmu, annotate in (("cs", me["Lag"], False), ("annotated", me["Lag"], True),
+                                ("me_only", lag_me_only, False)):
+        ssp = lag_system(tmp_path, fmu, annotate, case)
+        out = tmp_path / f"{case}.csv"
         check_ok(run_cosim(["run", ssp, "-q", "--stop-time", 2, "--step-size", 0.01, "--tolerance", 1e-10,
                             "--output", out]))
-        runs[as_me] = Result(out)
-    cs, me_ = runs[False], runs[True]
+        runs[case] = Result(out)
+    cs = runs["cs"]
     # the lag reports the interface it was instantiated with (0 ME, 1 CS)
     assert np.all(cs["lag.interface"] == 1), "an FMU offering both interfaces runs as Co-Simulation by default"
-    assert np.all(me_["lag.interface"] == 0), "the annotation must make the lag run as Model Exchange"
-    assert cs.header == me_.header and np.array_equal(cs.time, me_.time)
     # the CS run is the lag's exact ZOH response to the sine it was given (whichever ordering)
     y, u = cs["lag.y"], None
     for candidate in (np.sin(2 * np.pi * cs.time), np.sin(2 * np.pi * (cs.time + 0.01))):
@@ -438,5 +460,9 @@ def test_model_exchange_component_in_a_system_matches_co_simulation(me, tmp_path
             u = candidate
     assert u is not None, "the CS lag is not the exact ZOH response of the sine"
     assert np.max(np.abs(y)) > 0.1  # the signal is not trivially zero
-    for col in ("lag.y", "gain.y"):
-        assert_close(me_[col], cs[col], 1e-6, col, cs.time)
+    for case in ("me_only", "annotated"):
+        res = runs[case]
+        assert np.all(res["lag.interface"] == 0), f"{case}: the lag must run as Model Exchange"
+        assert res.header == cs.header and np.array_equal(res.time, cs.time), case
+        for col in ("lag.y", "gain.y"):
+            assert_close(res[col], cs[col], 1e-6, f"{case}: {col}", cs.time)
