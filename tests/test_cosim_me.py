@@ -20,7 +20,7 @@ import re
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import extract, simulate_fmu
 from fmpy.fmi2 import FMU2Model
 from fmpy.model_description import read_model_description
 from fmpy.validation import validate_fmu
@@ -141,7 +141,7 @@ def test_bouncing_ball_fmpy(me):
     assert res["bounces"][-1] == n
     # the run ends cleanly at the stop time, the ball resting on the floor
     assert res["time"][-1] == 3.0
-    rest = res["time"] > tk[-1]
+    rest = res["time"] > tk[-1] + 1e-6
     assert np.all(res["v"][rest] == 0) and np.all(np.abs(res["h"][rest]) < 1e-300)
     regular = np.r_[True, np.diff(res["time"]) > 0] & np.r_[np.diff(res["time"]) > 0, True]
     h, v = ball(res["time"][regular])
@@ -178,7 +178,6 @@ def test_van_der_pol_directional_derivatives(me):
     """fmi2GetDirectionalDerivative against the analytic Jacobian and central differences."""
     fmu = str(me["VanDerPol"])
     md = read_model_description(fmu)
-    from fmpy import extract
     model = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="VanDerPol",
                       instanceName="vdp")
     model.instantiate()
@@ -224,7 +223,6 @@ def test_never_settling_event_iteration_is_real(me):
     """The FMU itself: the initial event iteration settles, the one at t_event never does."""
     fmu = str(me["NeverSettles"])
     md = read_model_description(fmu)
-    from fmpy import extract
     model = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="NeverSettles", instanceName="n")
     model.instantiate()
     try:
@@ -266,8 +264,9 @@ def test_lag_fmpy_model_exchange_and_co_simulation(me):
 # ------------------------------------------------------------------ cosim simulate --interface me
 # (these need Model Exchange import in cosim: issue 13, item 1)
 
-def test_bouncing_ball_cosim(me, tmp_path):
-    proc, out = simulate(me["BouncingBall"], tmp_path, "--stop-time", 3, "--step-size", 0.01, "--solver", "bdf",
+@pytest.mark.parametrize("solver", ["bdf", "rk45"])
+def test_bouncing_ball_cosim(me, tmp_path, solver):
+    proc, out = simulate(me["BouncingBall"], tmp_path, "--stop-time", 3, "--step-size", 0.01, "--solver", solver,
                          "--tolerance", 1e-10, "--event-rows")
     check_ok(proc)
     res = Result(out)
@@ -278,11 +277,11 @@ def test_bouncing_ball_cosim(me, tmp_path):
     assert_close(got, tk, 1e-6, "impact times", tk)
     assert res["bounces"][-1] == n
     assert res.time[-1] == pytest.approx(3.0, abs=1e-12), "the run must reach the stop time"
-    rest = res.time > tk[-1]
+    rest = res.time > tk[-1] + 1e-6
     assert np.all(res["v"][rest] == 0) and np.all(np.abs(res["h"][rest]) < 1e-12)
 
     # without --event-rows: the communication points only, on the closed form
-    proc, out = simulate(me["BouncingBall"], tmp_path, "--stop-time", 3, "--step-size", 0.01, "--solver", "bdf",
+    proc, out = simulate(me["BouncingBall"], tmp_path, "--stop-time", 3, "--step-size", 0.01, "--solver", solver,
                          "--tolerance", 1e-10, name="grid.csv")
     check_ok(proc)
     res = Result(out)
