@@ -23,6 +23,7 @@ import pytest
 from fmpy import extract, simulate_fmu
 from fmpy.fmi2 import FMU2Model
 from fmpy.model_description import read_model_description
+from fmpy.ssp.ssd import read_ssd
 from fmpy.validation import validate_fmu
 from scipy.integrate import solve_ivp
 
@@ -412,10 +413,12 @@ def lag_system(tmp_path, lag_fmu, as_me: bool, case: str):
     if as_me:
         head, tail = text.split('<ssd:Component name="lag"', 1)
         body, rest = tail.split("</ssd:Component>", 1)
-        text = head + '<ssd:Component name="lag"' + body + ME_ANNOTATION + "      </ssd:Component>" + rest
+        text = head + '<ssd:Component name="lag"' + body.rstrip(" ") + ME_ANNOTATION + "      </ssd:Component>" + rest
     ssp = tmp_path / f"lagged_{case}.ssp"
-    return write_zip(ssp, {"SystemStructure.ssd": text, "resources/Sine.fmu": sine, "resources/Gain.fmu": gain,
-                           f"resources/{lag_fmu.name}": lag_fmu})
+    write_zip(ssp, {"SystemStructure.ssd": text, "resources/Sine.fmu": sine, "resources/Gain.fmu": gain,
+                    f"resources/{lag_fmu.name}": lag_fmu})
+    read_ssd(str(ssp), validate=True)  # SSP 1.0 schema, the annotation included
+    return ssp
 
 
 def me_only(fmu, dest_dir):
