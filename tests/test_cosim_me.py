@@ -356,6 +356,21 @@ def test_terminate_simulation_ends_the_run_cleanly(me, tmp_path):
     assert_close(res["x"], np.exp(-t), 1e-6, "x", t)
 
 
+def test_cosim_info_shows_the_model_exchange_capabilities(me):
+    """`cosim info`: the ME line gives the states, event indicators and optional capabilities
+    (wording as me-import's info.rs draft: "model exchange ...; N continuous states, M event
+    indicators; directional derivatives")."""
+    for name, states, indicators, directional in (("VanDerPol", 2, 0, True), ("BouncingBall", 2, 1, False),
+                                                  ("Lag", 1, 0, False)):
+        proc = check_ok(run_cosim(["info", me[name]]))
+        line = next((ln for ln in proc.stdout.splitlines() if re.search(r"(?i)model exchange.*continuous state", ln)),
+                    None)
+        assert line, f"no Model Exchange line in cosim info {name}:\n{proc.stdout}"
+        m = re.search(r"(\d+) continuous states?, (\d+) event indicators?", line)
+        assert m and (int(m.group(1)), int(m.group(2))) == (states, indicators), line
+        assert ("directional derivative" in line.lower()) == directional, line
+
+
 # ------------------------------------------------------------------ bad input
 
 def test_interface_me_on_a_co_simulation_only_fmu(tmp_path):
