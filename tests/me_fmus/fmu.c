@@ -3,6 +3,7 @@
  * <-> continuous-time mode -> terminated) and the value access. Calls in the wrong mode or
  * for the wrong interface fail with fmi2Error and a logged message, as the standard asks.
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -305,8 +306,10 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean no_se
     (void)no_set_prior;
     if (m->type != fmi2CoSimulation) return fail(m, "fmi2DoStep: not a Co-Simulation instance");
     if (!allowed(m, "fmi2DoStep", 0, M(STEP))) return fmi2Error;
-    if (t != m->time && (t - m->time > 1e-12 || m->time - t > 1e-12))
+    /* the master's communication point and the sum of the steps so far: equal but for rounding */
+    if (fabs(t - m->time) > 1e-9 * (1 + fabs(t)))
         return fail(m, "fmi2DoStep: communication point %.17g, the FMU is at %.17g", t, m->time);
+    m->time = t;
     return model_do_step(m, h);
 }
 
