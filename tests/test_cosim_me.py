@@ -8,7 +8,8 @@ References, all independent of cosim:
   rest at the first impact whose rebound speed e^k v1 is below v_min;
 - the staircase: count = floor(t), x = n(n-1)/2 + n(t - n) with n = floor(t);
 - Van der Pol, mu = 1000: scipy's Radau at rtol 1e-10 (it agrees with rtol 1e-12 to 1e-10);
-- x' = -a x: exp(-a t); the lag: its exact zero-order-hold step, y += (u - y)(1 - exp(-h/T)).
+- x' = -a x: exp(-a t); x' = x^2: 1/(1 - t); the lag: its exact zero-order-hold step,
+  y += (u - y)(1 - exp(-h/T)).
 
 The fmpy-side tests check the FMUs and the closed forms; the `cosim` tests check the master.
 """
@@ -114,7 +115,8 @@ def assert_relative(actual, expected, rtol, label, times):
     assert actual.shape == expected.shape, f"{label}: {actual.shape} vs {expected.shape}"
     rel = np.abs(actual - expected) / np.abs(expected)
     i = int(np.argmax(rel))
-    assert rel[i] <= rtol, f"{label}: relative error {rel[i]:.3e} > {rtol:g} at t={times[i]} ({actual[i]!r} vs {expected[i]!r})"
+    assert rel[i] <= rtol, (f"{label}: relative error {rel[i]:.3e} > {rtol:g} at t={times[i]} "
+                            f"({actual[i]!r} vs {expected[i]!r})")
 
 
 # ------------------------------------------------------------------ the FMUs themselves (fmpy)
@@ -175,11 +177,11 @@ def test_van_der_pol_fmpy_matches_radau(me, van_der_pol):
     assert res["nfev"][-1] > 0 and res["steps"][-1] == len(t) - 1  # fmpy: one call per output step
 
 
-def test_van_der_pol_directional_derivatives(me):
+def test_van_der_pol_directional_derivatives(me, tmp_path):
     """fmi2GetDirectionalDerivative against the analytic Jacobian and central differences."""
     fmu = str(me["VanDerPol"])
     md = read_model_description(fmu)
-    model = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="VanDerPol",
+    model = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu, str(tmp_path / "vdp")), modelIdentifier="VanDerPol",
                       instanceName="vdp")
     model.instantiate()
     try:
@@ -220,11 +222,12 @@ def test_terminator_fmpy(me):
     assert_close(res["x"], np.exp(-t), 1e-8, "x", t)
 
 
-def test_never_settling_event_iteration_is_real(me):
+def test_never_settling_event_iteration_is_real(me, tmp_path):
     """The FMU itself: the initial event iteration settles, the one at t_event never does."""
     fmu = str(me["NeverSettles"])
     md = read_model_description(fmu)
-    model = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="NeverSettles", instanceName="n")
+    model = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu, str(tmp_path / "n")), modelIdentifier="NeverSettles",
+                      instanceName="n")
     model.instantiate()
     try:
         model.setupExperiment(startTime=0)
