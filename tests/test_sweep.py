@@ -432,3 +432,60 @@ def test_interrupted_study_keeps_whole_rows_and_resumes(tmp_path):
     # the rows written before the interruption are the ones kept
     kept = full.set_index("index").loc[rows["index"]]
     assert list(kept["rms"]) == list(rows["rms"])
+
+
+BRAKING = ROOT / "systems" / "exp7_braking_oval.ssp"
+
+
+def test_testrun_summary_quantities_join_the_study(tmp_path):
+    """A study over a TestRun (exp7: braking from 25 m/s on the oval's straight) gets the
+    system's summary quantities as columns without declaring them: each case's stopping
+    distance, mean deceleration and max ay equal those its `cosim run` writes to
+    <output>.summary.csv, and the stopping distance grows as the friction falls."""
+    if not BRAKING.is_file():
+        pytest.fail(f"{BRAKING} missing: build the lab systems with scripts/build.sh", pytrace=False)
+    spec = write_spec(
+        tmp_path,
+        """
+name = "braking"
+[grid]
+"car.surface" = ["DryTarmac", "WetTarmac"]
+[metrics]
+v_top = { of = "car.Car.v", stat = "max" }
+""",
+    )
+    out = tmp_path / "out"
+    p = sweep(BRAKING, "--spec", spec, "--output-dir", out, "--jobs", "2")
+    assert "2 ok" in p.stdout, p.stdout
+    s = pd.read_csv(out / "summary.csv")
+    quantities = ["stopping_distance", "mean_deceleration", "max_ay"]
+    assert list(s.columns) == [
+        "index", "car.surface", "v_top", *quantities, "status", "message", "wall_time"
+    ]
+    assert list(pd.read_parquet(out / "summary.parquet").columns) == list(s.columns)
+    for i, argv in listed(sweep(BRAKING, "--spec", spec, "--output-dir", out, "--list").stdout):
+        alone = tmp_path / f"alone-{i}.csv"
+        argv[argv.index("--output") + 1] = str(alone)
+        r = subprocess.run([str(cosim_path()), *argv[1:]], capture_output=True, text=True, timeout=60)
+        assert r.returncode == 0, r.stderr
+        ref = pd.read_csv(alone.with_suffix(".summary.csv")).set_index("quantity")["value"]
+        for q in quantities:
+            assert s[q][i] == ref[q], (i, q, s[q][i], ref[q])
+    dry, wet = s.iloc[0], s.iloc[1]
+    g = 9.80665
+    # the mean deceleration is bounded by the tyre's peak friction (D = 1 dry, 0.82 wet) and
+    # reaches most of it under full braking; the distance is about v0^2 / (2 a)
+    for row, d in ((dry, 1.0), (wet, 0.82)):
+        assert 0.75 * d * g < row["mean_deceleration"] <= 1.02 * d * g, row
+        assert row["v_top"] == pytest.approx(25.0, rel=0.02)
+        assert row["stopping_distance"] == pytest.approx(
+            row["v_top"] ** 2 / (2 * row["mean_deceleration"]), rel=0.1
+        )
+    assert wet["stopping_distance"] > 1.1 * dry["stopping_distance"]
+    # a spec can leave them out
+    spec2 = write_spec(
+        tmp_path, spec.read_text().replace('name = "braking"', "summary = false"), name="no.toml"
+    )
+    sweep(BRAKING, "--spec", spec2, "--output-dir", tmp_path / "out2", "--jobs", "1")
+    s2 = pd.read_csv(tmp_path / "out2" / "summary.csv")
+    assert "stopping_distance" not in s2.columns and s2["v_top"].equals(s["v_top"])

@@ -60,6 +60,10 @@ pub struct Study {
     metric_columns: Vec<(usize, Option<usize>)>,
     /// The `--record` patterns of the equivalent `cosim run` (empty: the system's default).
     record: Vec<String>,
+    /// The system's summary quantities that join the metrics (after the spec's).
+    quantities: Vec<crate::observer::Quantity>,
+    /// The metric columns of the summary: the spec's metrics, then the quantities.
+    pub metric_names: Vec<String>,
     pools: Vec<Arc<pool::Pooled>>,
 }
 
@@ -97,6 +101,18 @@ fn column_index(sys: &System, columns: &mut Vec<Column>, metric: &str, of: &str)
     }
     columns.push(c);
     Ok(columns.len() - 1)
+}
+
+/// Add the column `of` a summary quantity reads (when not there yet).
+fn quantity_column(sys: &System, columns: &mut Vec<Column>, what: &str, of: &str) -> Result<()> {
+    if columns.iter().any(|c| c.name == of) {
+        return Ok(());
+    }
+    let c = column_named(sys, of).ok_or_else(|| {
+        Error::invalid(format!("{what}: there is no variable {of} in the system"))
+    })?;
+    columns.push(c);
+    Ok(())
 }
 
 /// The recorded column `name` (`instance.variable`), whatever its causality.
@@ -173,6 +189,30 @@ impl Study {
             };
             metric_columns.push((k, w));
         }
+        // a TestRun's summary quantities, as `cosim run` writes them to <output>.summary.csv
+        let quantities = if spec.summary {
+            sys.results.summary.clone()
+        } else {
+            Vec::new()
+        };
+        for q in &quantities {
+            if names.contains(&q.name.as_str()) {
+                return Err(Error::invalid(format!(
+                    "the system's summary quantity \"{}\" has the name of another summary \
+                     column (rename the metric, or set summary = false)",
+                    q.name
+                )));
+            }
+            names.push(&q.name);
+            for c in q.kind.columns() {
+                let what = format!("the system's summary quantity \"{}\"", q.name);
+                quantity_column(&sys, &mut columns, &what, c)?;
+            }
+        }
+        let metric_names = names[FIXED_COLUMNS.len() + cases.names.len()..]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
         let study = Study {
             spec,
             cases,
@@ -183,6 +223,8 @@ impl Study {
             csv_columns,
             metric_columns,
             record: study_record,
+            quantities,
+            metric_names,
             pools,
         };
         study.check_cases()?;
@@ -310,12 +352,16 @@ impl Study {
             inner: w,
             n: self.csv_columns,
         });
+        let mut quantities = crate::observer::QuantitiesObserver::new(&self.quantities);
         let mut observers: Vec<&mut dyn Observer> = vec![&mut keep];
         if let Some(p) = prefix.as_mut() {
             observers.push(p);
         }
+        if !self.quantities.is_empty() {
+            observers.push(&mut quantities);
+        }
         algorithm::run(&sys, &self.opts, &self.columns, &mut observers, None)?;
-        Ok(self
+        let metrics = self
             .spec
             .metrics
             .iter()
@@ -323,8 +369,9 @@ impl Study {
             .map(|(m, &(k, w))| {
                 let w = w.map(|w| keep.values[w].as_slice());
                 m.compute(&keep.time, &keep.values[k], w)
-            })
-            .collect())
+            });
+        let quantities = quantities.values();
+        Ok(metrics.chain(quantities.iter().map(|q| q.value)).collect())
     }
 
     /// (instances made, instances reused) by the pooled FMUs so far.

@@ -79,8 +79,8 @@ impl Summary {
         let mut kinds = vec![Kind::Int];
         header.extend(study.cases.names.iter().cloned());
         kinds.extend(param_kinds(&study.spec.blocks));
-        for m in &study.spec.metrics {
-            header.push(m.name.clone());
+        for m in &study.metric_names {
+            header.push(m.clone());
             kinds.push(Kind::Real);
         }
         for (name, kind) in [
@@ -111,7 +111,7 @@ impl Summary {
                 cells.extend(["ok".to_string(), String::new()]);
             }
             Status::Failed(msg) => {
-                cells.extend(study.spec.metrics.iter().map(|_| String::new()));
+                cells.extend(study.metric_names.iter().map(|_| String::new()));
                 cells.extend(["failed".to_string(), msg.clone()]);
             }
         }

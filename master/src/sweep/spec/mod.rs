@@ -7,6 +7,7 @@
 //! system = "../exp2_vibration.ssp"  # relative to this file (the command line may name it)
 //! keep_csv = false                  # each case's full result CSV in cases/
 //! record = ["msd.*"]                # what a kept CSV records (default: as `cosim run`)
+//! summary = true                    # the system's summary quantities join the metrics
 //!
 //! [run]                             # as `cosim run`'s options (default: the system's)
 //! stop_time = 5.0
@@ -164,6 +165,9 @@ pub struct Spec {
     /// The system, resolved against the spec's directory.
     pub system: Option<PathBuf>,
     pub keep_csv: bool,
+    /// The system's summary quantities (a TestRun's stopping distance, lap time, ...) join
+    /// the metrics (default true).
+    pub summary: bool,
     pub record: Vec<String>,
     pub run: RunSettings,
     pub set: Vec<(String, Param)>,
@@ -195,6 +199,7 @@ impl Spec {
             name: default_name.to_string(),
             system: None,
             keep_csv: false,
+            summary: true,
             record: Vec::new(),
             run: RunSettings::default(),
             set: Vec::new(),
@@ -220,6 +225,11 @@ impl Spec {
                     spec.keep_csv = v
                         .as_bool()
                         .ok_or_else(|| Error::invalid("keep_csv: must be true or false"))?
+                }
+                "summary" => {
+                    spec.summary = v
+                        .as_bool()
+                        .ok_or_else(|| Error::invalid("summary: must be true or false"))?
                 }
                 "record" => {
                     let a = v
@@ -279,7 +289,7 @@ impl Spec {
                 }
                 other => {
                     return Err(Error::invalid(format!(
-                        "unknown key \"{other}\" (expected name, system, keep_csv, record, run, \
+                        "unknown key \"{other}\" (expected name, system, keep_csv, summary, record, run, \
                          set, grid, zip, list, montecarlo, seeds, metrics)"
                     )))
                 }
