@@ -6,7 +6,16 @@ timed on a sample of the cases and given per case (they would take minutes for a
 A second study of 1000 short cases (one 1 ms step each) shows the per-case overhead.
 
 usage: python scripts/bench_sweep.py   (after scripts/build.sh; part of scripts/bench.sh)
+       python scripts/bench_sweep.py --scaling [--against OTHER_COSIM] [--repeat N] [--instructions]
+  --scaling: only the 1 -> 2 worker scaling of the 10 s study, wall time and CPU time per case
+  (the CPU time a case costs does not depend on how busy the machine is, the wall time does);
+  --against: the same, interleaved, for another cosim binary (e.g. a build of main);
+  --instructions: the instructions per case on 1 and on 2 workers, counted by valgrind's
+  callgrind on a 20-case study (for machines whose perf has no instruction counter).
 """
+
+import argparse
+import re
 
 import os
 import pathlib
@@ -39,15 +48,65 @@ peak_zs = {{ of = "car.zs", stat = "max" }}
 """
 
 
-def sweep(tmp, stop, jobs):
-    spec = tmp / f"bench-{stop}.toml"
-    spec.write_text(SPEC.format(stop=stop, n=CASES))
+def sweep(tmp, stop, jobs, cosim=COSIM, cases=CASES, cpu=False):
+    """The wall time of the study (and, with `cpu`, the CPU time, user + system, it took)."""
+    spec = tmp / f"bench-{stop}-{cases}.toml"
+    spec.write_text(SPEC.format(stop=stop, n=cases))
     out = tmp / f"out-{stop}-{jobs}"
     shutil.rmtree(out, ignore_errors=True)
+    before = os.times()
     t0 = time.perf_counter()
-    subprocess.run([COSIM, "sweep", SSP, "--spec", spec, "--output-dir", out, "--jobs", str(jobs), "--quiet"],
+    subprocess.run([cosim, "sweep", SSP, "--spec", spec, "--output-dir", out, "--jobs", str(jobs), "--quiet"],
                    check=True, capture_output=True)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    after = os.times()
+    used = (after.children_user - before.children_user) + (after.children_system - before.children_system)
+    return (wall, used) if cpu else wall
+
+
+def instructions(tmp, jobs, cosim=COSIM, cases=20):
+    """Instructions per case counted by callgrind (a 20-case study of 10 s cases)."""
+    spec = tmp / f"bench-ir-{cases}.toml"
+    spec.write_text(SPEC.format(stop=10.0, n=cases))
+    out = tmp / f"out-ir-{jobs}"
+    shutil.rmtree(out, ignore_errors=True)
+    cg = tmp / f"callgrind-{jobs}.out"
+    p = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", cosim, "sweep", SSP,
+                        "--spec", spec, "--output-dir", out, "--jobs", str(jobs), "--quiet"],
+                       check=True, capture_output=True, text=True)
+    m = re.search(r"Collected : (\d+)", p.stderr)
+    return int(m.group(1)) / cases
+
+
+def scaling(args):
+    tmp = pathlib.Path(tempfile.mkdtemp(prefix="cosim-bench-sweep-"))
+    binaries = [("this build", COSIM)] + ([("against", pathlib.Path(args.against))] if args.against else [])
+    try:
+        print(f"{CASES} quarter-car cases of 10 s at 1 ms, {os.cpu_count()} cores, load average "
+              f"{os.getloadavg()[0]:.1f}; runs interleaved, {args.repeat} of each")
+        got = {(b, j): [] for b, _ in binaries for j in (1, 2)}
+        for _ in range(args.repeat):
+            for b, path in binaries:
+                for j in (1, 2):
+                    got[(b, j)].append(sweep(tmp, 10.0, j, cosim=path, cpu=True))
+        print("| binary | workers | wall ms/case (best, median) | CPU ms/case (median) | speed-up 1 -> 2 (best walls) |")
+        print("|---|---|---|---|---|")
+        for b, _ in binaries:
+            best1 = min(w for w, _ in got[(b, 1)])
+            for j in (1, 2):
+                walls = sorted(w for w, _ in got[(b, j)])
+                cpus = sorted(c for _, c in got[(b, j)])
+                up = f"{best1 / walls[0]:.2f}x" if j == 2 else ""
+                print(f"| {b} | {j} | {walls[0] / CASES * 1e3:.2f}, {walls[len(walls) // 2] / CASES * 1e3:.2f} "
+                      f"| {cpus[len(cpus) // 2] / CASES * 1e3:.2f} | {up} |")
+        print(f"load average after: {os.getloadavg()[0]:.1f}")
+        if args.instructions:
+            print("instructions per case (callgrind, 20 cases of 10 s):")
+            for b, path in binaries:
+                one, two = instructions(tmp, 1, cosim=path), instructions(tmp, 2, cosim=path)
+                print(f"  {b}: 1 worker {one / 1e6:.2f} M, 2 workers {two / 1e6:.2f} M ({two / one:.4f})")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def shell_loop(tmp, stop, n):
@@ -112,4 +171,10 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--scaling", action="store_true")
+    ap.add_argument("--against")
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--instructions", action="store_true")
+    a = ap.parse_args()
+    scaling(a) if a.scaling else main()

@@ -1,7 +1,9 @@
 //! What a front end needs to report a crash inside an FMU, kept where a signal handler or an
 //! exit hook can read it without allocating or locking: the FMI call in progress (instance,
-//! call, time), noted before each call by storing the address of the instance's [`Site`] for
-//! it (one plain move on the step loop's hot path; fmi2DoStep also stores the time), and the
+//! call, time) of each thread, noted before each call by storing the address of the
+//! instance's [`Site`] for it in the thread's own slot (one thread-local store on the step
+//! loop's hot path, to a cache line no other thread writes; fmi2DoStep also stores the
+//! time), and the
 //! result CSV a [`crate::observer::CsvWriter`] registered with
 //! [`crate::observer::CsvWriter::report_on_crash`] (its file descriptor, its partial and
 //! target paths, and its buffered whole rows).
@@ -12,8 +14,9 @@
 //! Also [`request_stop`]: a front end's signal handler asks the running loop to stop after
 //! the current step.
 
+use std::cell::Cell;
 use std::ffi::{c_char, CStr};
-use std::sync::atomic::{AtomicI32, AtomicPtr, AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicI32, AtomicPtr, AtomicU64, AtomicUsize, Ordering};
 
 /// The FMI calls that are tracked (index into [`CALLS`]; 0: none in progress).
 pub const NONE: u8 = 0;
@@ -70,42 +73,172 @@ pub type Sites = [Site; CALL_COUNT];
 
 /// The sites of an instance named `name` (a NUL-terminated string that outlives them).
 pub(crate) fn sites(name: *const c_char) -> Box<Sites> {
+    enter();
     Box::new(std::array::from_fn(|call| Site {
         name,
         call: call as u8,
     }))
 }
 
-/// The call in progress, or the last FMI call of the current macro step (see [`at`]).
-static CURRENT: AtomicPtr<Site> = AtomicPtr::new(std::ptr::null_mut());
-static TIME: AtomicU64 = AtomicU64::new(u64::MAX);
+/// One thread's call in progress, or its last FMI call of the current macro step (see
+/// [`at`]), and the time of its last fmi2DoStep. Each slot has cache lines of its own: the
+/// threads of a parameter study store into theirs on every FMI call, and a shared line would
+/// move between the cores on every store.
+#[repr(align(128))]
+struct Slot {
+    current: AtomicPtr<Site>,
+    time: AtomicU64,
+    /// taken by a live thread (slot 0, the shared one, never is)
+    taken: AtomicBool,
+}
+
+impl Slot {
+    const fn new() -> Slot {
+        Slot {
+            current: AtomicPtr::new(std::ptr::null_mut()),
+            time: AtomicU64::new(u64::MAX),
+            taken: AtomicBool::new(false),
+        }
+    }
+}
+
+/// The slots of the threads that call FMUs. Written only by their own threads; read by a
+/// handler (the crashing thread's own slot, or, from another thread such as the one a signal
+/// lands on, all of them). Slot 0 is shared by the threads that have not taken one ([`enter`])
+/// and those beyond the last slot: still correct, as the one global slot was, only slower.
+const SLOTS: usize = 256;
+static REGISTRY: [Slot; SLOTS] = [const { Slot::new() }; SLOTS];
+
+thread_local! {
+    /// This thread's slot. A plain `Cell` with a constant initialiser: on the hot path one
+    /// thread-local load and one store, no lazy initialisation; readable in a signal handler.
+    static MINE: Cell<&'static Slot> = const { Cell::new(&REGISTRY[0]) };
+    /// Gives the slot back when the thread ends (touched only when one is taken).
+    static RELEASE: Release = const { Release };
+}
+
+struct Release;
+
+impl Drop for Release {
+    fn drop(&mut self) {
+        let Ok(mine) = MINE.try_with(Cell::get) else {
+            return;
+        };
+        // A thread ends between FMI calls. One in a call is in exit() called by its FMU
+        // (glibc runs the thread-local destructors before the exit hooks): its slot stays, so
+        // that the exit hook still sees the call.
+        if !std::ptr::eq(mine, &REGISTRY[0]) && mine.current.load(Ordering::Acquire).is_null() {
+            let _ = MINE.try_with(|m| m.set(&REGISTRY[0]));
+            mine.time.store(u64::MAX, Ordering::Relaxed);
+            mine.taken.store(false, Ordering::Release);
+        }
+    }
+}
+
+/// Give this thread a slot of its own (when it has none and one is free), so that its FMI
+/// calls store to a cache line no other thread writes. Called where a thread starts calling
+/// FMUs: an instantiation ([`sites`]), a study's worker.
+pub fn enter() {
+    if !std::ptr::eq(MINE.with(Cell::get), &REGISTRY[0]) {
+        return;
+    }
+    let free = REGISTRY[1..].iter().find(|s| {
+        s.taken
+            .compare_exchange(false, true, Ordering::AcqRel, Ordering::Relaxed)
+            .is_ok()
+    });
+    if let Some(s) = free {
+        // a thread being torn down cannot register the destructor: the slot stays taken
+        if RELEASE.try_with(|_| ()).is_ok() {
+            MINE.with(|m| m.set(s));
+        }
+    }
+}
+
+/// This thread's slot.
+#[inline(always)]
+fn slot() -> &'static Slot {
+    MINE.with(Cell::get)
+}
+
+/// The index of this thread's slot (taking one), for a writer that registers itself.
+pub(crate) fn this_thread() -> usize {
+    enter();
+    let mine = slot();
+    REGISTRY
+        .iter()
+        .position(|s| std::ptr::eq(s, mine))
+        .unwrap_or(0)
+}
 
 /// An FMI call begins (`site` lives as long as its instance). The hot calls (fmi2DoStep,
 /// fmi2GetReal, fmi2SetReal) do not [`leave`] after themselves: the step loop's Rust code
 /// between them touches no result buffer, and the sampler leaves before handing a row to
-/// the observers, so one store per call is all the tracking costs.
+/// the observers, so one thread-local store per call is all the tracking costs.
 #[inline(always)]
 pub(crate) fn at(site: &Site) {
-    CURRENT.store(site as *const Site as *mut Site, Ordering::Release);
+    slot()
+        .current
+        .store(site as *const Site as *mut Site, Ordering::Release);
 }
 
 /// An FMI call at time `t` begins.
 #[inline(always)]
 pub(crate) fn at_time(site: &Site, t: f64) {
-    TIME.store(t.to_bits(), Ordering::Relaxed);
-    at(site);
+    let s = slot();
+    s.time.store(t.to_bits(), Ordering::Relaxed);
+    s.current
+        .store(site as *const Site as *mut Site, Ordering::Release);
 }
 
-/// No FMI call is in progress.
+/// No FMI call is in progress on this thread.
 #[inline(always)]
 pub(crate) fn leave() {
-    CURRENT.store(std::ptr::null_mut(), Ordering::Release);
+    slot()
+        .current
+        .store(std::ptr::null_mut(), Ordering::Release);
 }
 
-/// Is an FMI call in progress (or, within a macro step, between two)? The result writer is
-/// not touching its buffer then.
+/// The thread that writes the registered CSV (see [`registered_csv`]); 0: none registered.
+pub(crate) static CSV_THREAD: AtomicUsize = AtomicUsize::new(0);
+
+/// Is the thread that writes the registered result CSV in an FMU call (or, within a macro
+/// step, between two)? Its writer is not touching its buffer then. Without a registered CSV:
+/// is any thread? Async-signal-safe; callable from any thread (a signal thread's handler).
 pub fn in_fmu_call() -> bool {
-    !CURRENT.load(Ordering::Acquire).is_null()
+    match CSV_THREAD.load(Ordering::Acquire) {
+        0 => any_site().is_some(),
+        k => !REGISTRY[k.min(SLOTS - 1)]
+            .current
+            .load(Ordering::Acquire)
+            .is_null(),
+    }
+}
+
+/// Is this thread in an FMU call (e.g. exit() called by an FMU)? Or, when this thread has
+/// never called an FMU (a thread of the FMU's own), any thread?
+pub fn this_thread_in_fmu_call() -> bool {
+    site_here().is_some()
+}
+
+/// The first slot with a call in progress.
+fn any_site() -> Option<(*const Site, u64)> {
+    REGISTRY.iter().find_map(|s| {
+        let p = s.current.load(Ordering::Acquire);
+        (!p.is_null()).then(|| (p as *const Site, s.time.load(Ordering::Relaxed)))
+    })
+}
+
+/// The call this thread is in; for a thread without a slot of its own, any thread's.
+fn site_here() -> Option<(*const Site, u64)> {
+    // `try_with`: a handler may run while the thread's locals are being torn down
+    match MINE.try_with(Cell::get) {
+        Ok(s) if !std::ptr::eq(s, &REGISTRY[0]) => {
+            let p = s.current.load(Ordering::Acquire);
+            (!p.is_null()).then(|| (p as *const Site, s.time.load(Ordering::Relaxed)))
+        }
+        _ => any_site(),
+    }
 }
 
 static STOP: AtomicI32 = AtomicI32::new(0);
@@ -160,6 +293,7 @@ pub fn registered_csv() -> Option<CrashCsv> {
 
 /// Forget the registered CSV (its writer finished). Returns whether one was registered.
 pub(crate) fn unregister_csv() -> bool {
+    CSV_THREAD.store(0, Ordering::Release);
     CSV_FD.store(-1, Ordering::Release);
     CSV_BUF.store(std::ptr::null_mut(), Ordering::Release);
     CSV_LEN.store(0, Ordering::Release);
@@ -233,8 +367,7 @@ pub enum Cause<'a> {
 /// (signal 11 SIGSEGV) at t = 10.0; results up to it are in out.csv`. Allocation-free.
 pub fn message(line: &mut Line, cause: &Cause<'_>) {
     line.push(b"error: ");
-    let site = CURRENT.load(Ordering::Acquire);
-    if !site.is_null() {
+    if let Some((site, time)) = site_here() {
         // SAFETY: a site of a live instance (see `at`).
         let site = unsafe { &*site };
         let call = site.call as usize;
@@ -258,7 +391,7 @@ pub fn message(line: &mut Line, cause: &Cause<'_>) {
                 line.push(CALLS[call.min(CALLS.len() - 1)].as_bytes());
             }
         }
-        let t = f64::from_bits(TIME.load(Ordering::Relaxed));
+        let t = f64::from_bits(time);
         if !t.is_nan() {
             line.push(b" at t = ");
             let mut b = ryu::Buffer::new();
@@ -292,4 +425,76 @@ fn cstr_bytes<'a>(p: *const c_char) -> &'a [u8] {
     // (instance names until the instance is dropped, paths until the writer finishes).
     // SAFETY: see above; non-null checked by the callers.
     unsafe { CStr::from_ptr(p).to_bytes() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::{Arc, Barrier};
+
+    fn text(cause: &Cause<'_>) -> String {
+        let mut line = Line::default();
+        message(&mut line, cause);
+        String::from_utf8_lossy(line.bytes()).into_owned()
+    }
+
+    /// Two threads in FMI calls at once: each one's report names its own call and time, and
+    /// another thread (a signal's) sees that one is in progress.
+    #[test]
+    fn each_thread_reports_its_own_call() {
+        let both = Arc::new(Barrier::new(3));
+        let left = Arc::new(Barrier::new(3));
+        let worker = |name: &'static str, call: u8, t: f64| {
+            let (both, left) = (both.clone(), left.clone());
+            std::thread::spawn(move || {
+                let c = std::ffi::CString::new(name).unwrap();
+                let sites = sites(c.as_ptr());
+                at_time(&sites[call as usize], t);
+                both.wait(); // both threads are in their calls
+                let inside = text(&Cause::Signal(11, "SIGSEGV"));
+                assert!(this_thread_in_fmu_call());
+                both.wait();
+                leave();
+                let outside = text(&Cause::Signal(11, "SIGSEGV"));
+                assert!(!this_thread_in_fmu_call());
+                left.wait();
+                (inside, outside)
+            })
+        };
+        let a = worker("alpha", DO_STEP, 1.5);
+        let b = worker("beta", GET_REAL, 0.25);
+        both.wait();
+        assert!(any_site().is_some(), "seen from another thread");
+        both.wait();
+        left.wait();
+        let (a_in, a_out) = a.join().unwrap();
+        let (b_in, b_out) = b.join().unwrap();
+        assert!(
+            a_in.starts_with(
+                "error: alpha: the FMU crashed in fmi2DoStep (signal 11 SIGSEGV) at t = 1.5"
+            ),
+            "{a_in}"
+        );
+        assert!(
+            b_in.starts_with(
+                "error: beta: the FMU crashed in fmi2GetReal (signal 11 SIGSEGV) at t = 0.25"
+            ),
+            "{b_in}"
+        );
+        for out in [a_out, b_out] {
+            assert!(out.contains("outside any FMU call"), "{out}");
+        }
+    }
+
+    /// A thread's slot is given back when it ends, so that threads started one after another
+    /// (study after study) do not run out of slots.
+    #[test]
+    fn slots_are_reused_after_their_threads_end() {
+        let first = std::thread::spawn(this_thread).join().unwrap();
+        assert_ne!(first, 0);
+        for _ in 0..2 * SLOTS {
+            let k = std::thread::spawn(this_thread).join().unwrap();
+            assert_ne!(k, 0, "ran out of slots");
+        }
+    }
 }

@@ -144,7 +144,7 @@ extern "C" fn on_crash_signal(sig: c_int) {
 }
 
 extern "C" fn on_exit_hook(status: c_int, _arg: *mut c_void) {
-    if !crash::in_fmu_call() {
+    if !crash::this_thread_in_fmu_call() {
         return; // an ordinary end of cosim
     }
     let mut line = Line::default();

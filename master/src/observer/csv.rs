@@ -164,6 +164,7 @@ impl CsvWriter {
             CSV_BUF.store(self.buf.as_mut_ptr(), Ordering::Release);
             CSV_LEN.store(self.buf.len(), Ordering::Release);
             CSV_FD.store(self.file.as_raw_fd(), Ordering::Release);
+            CSV_THREAD.store(this_thread(), Ordering::Release);
             self.crash = Some((partial, target));
         }
     }

@@ -36,6 +36,8 @@ pub fn run(
             std::thread::Builder::new()
                 .name(format!("cosim-sweep-{w}"))
                 .spawn_scoped(scope, move || loop {
+                    // this worker's FMI calls are noted in a slot of its own (see crate::crash)
+                    crate::crash::enter();
                     if stop.load(Ordering::Relaxed) {
                         break;
                     }
