@@ -489,3 +489,55 @@ v_top = { of = "car.Car.v", stat = "max" }
     sweep(BRAKING, "--spec", spec2, "--output-dir", tmp_path / "out2", "--jobs", "1")
     s2 = pd.read_csv(tmp_path / "out2" / "summary.csv")
     assert "stopping_distance" not in s2.columns and s2["v_top"].equals(s["v_top"])
+
+
+def test_isolate_a_crashing_fmu_fails_its_case_only(tmp_path):
+    """--isolate: every case's FMUs in server processes. A case whose FMU segfaults or aborts
+    is failed with the crash's line and the study goes on; the other cases equal their `cosim
+    run` lines (which isolate too). Without --isolate the crash ends the study, whole rows
+    kept."""
+    from cosim_helpers import Comp, make_ssp
+    from hostile_fmus import BEHAVIOUR, build_hostile_fmu
+
+    (tmp_path / "fmu").mkdir()
+    hostile = build_hostile_fmu(tmp_path / "fmu")
+    ssp = make_ssp(tmp_path / "hostile.ssp", [Comp("h", hostile, [("y", "output", "Real")],
+                                                  params={"trigger": 0.5})])
+    b = BEHAVIOUR
+    spec = write_spec(
+        tmp_path,
+        f"""
+keep_csv = true
+[run]
+stop_time = 1.0
+step_size = 0.01
+[grid]
+"h.behaviour" = [{b["none"]}, {b["segfault"]}, {b["none"]}, {b["abort"]}, {b["none"]}]
+[metrics]
+yfinal = {{ of = "h.y", stat = "final" }}
+""",
+    )
+    out = tmp_path / "out"
+    p = sweep(ssp, "--spec", spec, "--output-dir", out, "--isolate", "--jobs", "2")
+    assert "3 ok, 2 failed" in p.stdout, p.stdout
+    s = pd.read_csv(out / "summary.csv")
+    assert list(s["status"]) == ["ok", "failed", "ok", "failed", "ok"]
+    assert s["message"][1].startswith("h: the FMU crashed in fmi2DoStep (signal 11 SIGSEGV) at t = 0.5"), s["message"][1]
+    assert "signal 6 SIGABRT" in s["message"][3], s["message"][3]
+    assert list(s["yfinal"][[0, 2, 4]]) == [1.0, 1.0, 1.0]  # y = t
+    assert s["yfinal"][[1, 3]].isna().all()
+    for i, argv in listed(sweep(ssp, "--spec", spec, "--output-dir", out, "--isolate", "--list").stdout):
+        assert "--isolate" in argv
+        if i in (0, 4):
+            alone = tmp_path / f"alone-{i}.csv"
+            argv[argv.index("--output") + 1] = str(alone)
+            subprocess.run([str(cosim_path()), *argv[1:]], check=True, capture_output=True, timeout=60)
+            assert (out / "cases" / f"case-{i}.csv").read_bytes() == alone.read_bytes()
+    # in process, the segfault ends the study with one line; the file keeps whole rows (the
+    # first case's, when it was written before the worker crashed in the second)
+    p = sweep(ssp, "--spec", spec, "--output-dir", tmp_path / "inproc", "--jobs", "1", check=False)
+    assert p.returncode == 1, p
+    errors = [line for line in p.stderr.splitlines() if line.startswith("error:")]
+    assert len(errors) == 1 and "SIGSEGV" in errors[0], p.stderr
+    rows = pd.read_csv(tmp_path / "inproc" / "summary.csv")
+    assert set(rows["index"]) <= {0} and (rows["status"] == "ok").all()

@@ -111,7 +111,7 @@ pub fn server_limits(args: &[std::ffi::OsString]) -> Option<cosim::archive::Limi
 
 impl IsolateArgs {
     /// The isolation asked for; the servers unpack their FMU under the same archive `limits`.
-    fn isolation(&self, limits: &LimitArgs) -> Result<cosim::system::Isolation> {
+    pub(crate) fn isolation(&self, limits: &LimitArgs) -> Result<cosim::system::Isolation> {
         let call_timeout = match self.call_timeout {
             None => None,
             Some(s) if s.is_finite() && s > 0.0 => Some(std::time::Duration::from_secs_f64(s)),
@@ -161,7 +161,7 @@ fn ratio(text: &str) -> std::result::Result<f64, String> {
 
 impl LimitArgs {
     /// Make these the limits of every archive opened from now on.
-    fn apply(&self) {
+    pub(crate) fn apply(&self) {
         cosim::archive::set_limits(cosim::archive::Limits {
             max_unpacked_size: self.max_unpacked_size,
             max_compression_ratio: self.max_compression_ratio,

@@ -57,6 +57,12 @@ pub struct SweepArgs {
     /// No progress bar
     #[arg(long, short)]
     pub quiet: bool,
+    /// (--isolate) every case's FMUs in server processes: a crash or hang of an FMU fails
+    /// its case, the study goes on
+    #[command(flatten)]
+    pub isolate: crate::cli::IsolateArgs,
+    #[command(flatten)]
+    pub limits: crate::cli::LimitArgs,
 }
 
 fn system_path(a: &SweepArgs, spec: &Spec) -> Result<PathBuf> {
@@ -99,7 +105,17 @@ pub fn sweep(a: SweepArgs) -> Result<String> {
     };
     // only a run needs the binaries: listing, emitting and merging read the descriptions
     let load = !a.list && a.emit.is_none() && a.merge.is_none();
-    let study = Study::open(&system, spec, load)?;
+    a.limits.apply();
+    let mut study = Study::open_with(&system, spec, load, &a.isolate.isolation(&a.limits)?)?;
+    // the equivalent `cosim run` isolates as the study does
+    if a.isolate.isolate {
+        study.run_args.push("--isolate".into());
+    }
+    if let Some(t) = a.isolate.call_timeout {
+        study
+            .run_args
+            .extend(["--call-timeout".into(), t.to_string()]);
+    }
     if let Some((k, n)) = shard {
         // a shard past the cases would be empty: say so rather than write nothing
         if k >= study.cases.len() && a.merge.is_none() && a.emit.is_none() {
@@ -128,6 +144,8 @@ pub fn sweep(a: SweepArgs) -> Result<String> {
             output_dir: absolute(&out),
             shards: a.shard_count.unwrap_or(4).min(study.cases.len()),
             cpus: jobs,
+            // the shards isolate their FMUs as asked here
+            extra: study.run_args.clone(),
         };
         return Ok(match kind {
             Emit::Slurm => {

@@ -17,6 +17,8 @@ pub struct Job {
     pub output_dir: String,
     pub shards: usize,
     pub cpus: usize,
+    /// More options of each shard's `cosim sweep` (e.g. `--isolate`).
+    pub extra: Vec<String>,
 }
 
 /// An `sbatch` script: `--array=0-(N-1)`, `--cpus-per-task` the workers of each shard.
@@ -34,7 +36,7 @@ pub fn slurm(job: &Job) -> String {
          #SBATCH --output={out_log}/slurm-%A_%a.out\n\
          set -euo pipefail\n\
          # the shard comes from SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT\n\
-         exec {program} sweep {system} --spec {spec} --output-dir {out} --jobs \"${{SLURM_CPUS_PER_TASK:-{cpus}}}\" --quiet\n",
+         exec {program} sweep {system} --spec {spec} --output-dir {out} --jobs \"${{SLURM_CPUS_PER_TASK:-{cpus}}}\" --quiet{extra}\n",
         name = job.name,
         jobname = q(&job.name),
         shards = job.shards,
@@ -46,6 +48,7 @@ pub fn slurm(job: &Job) -> String {
         out = q(&job.output_dir),
         // sbatch does not unquote #SBATCH lines: the path as it is
         out_log = job.output_dir,
+        extra = job.extra.iter().map(|a| format!(" {}", q(a))).collect::<String>(),
     )
 }
 
@@ -86,7 +89,9 @@ fn yaml_str(s: &str) -> String {
 /// running one shard with `cpus` workers, the study's files on the volume `claim` mounted
 /// at `/study` (the paths of `job` relative to it, or absolute inside the image).
 pub fn k8s(job: &Job, image: &str, claim: &str) -> String {
-    let args = [
+    let cpus = job.cpus.to_string();
+    let shards = job.shards.to_string();
+    let fixed = [
         "sweep",
         &job.system,
         "--spec",
@@ -94,11 +99,14 @@ pub fn k8s(job: &Job, image: &str, claim: &str) -> String {
         "--output-dir",
         &job.output_dir,
         "--shard-count",
-        &job.shards.to_string(),
+        &shards,
         "--jobs",
-        &job.cpus.to_string(),
+        &cpus,
         "--quiet",
     ];
+    let args = fixed
+        .into_iter()
+        .chain(job.extra.iter().map(String::as_str));
     let mut y = String::new();
     y.push_str("apiVersion: batch/v1\nkind: Job\nmetadata:\n");
     y.push_str(&format!("  name: {}\n", dns_label(&job.name)));
@@ -147,6 +155,7 @@ mod tests {
             output_dir: "/out".into(),
             shards: 4,
             cpus: 2,
+            extra: vec!["--isolate".into()],
         }
     }
 
@@ -157,6 +166,7 @@ mod tests {
         assert!(s.contains("#SBATCH --array=0-3\n"), "{s}");
         assert!(s.contains("#SBATCH --cpus-per-task=2\n"));
         assert!(s.contains("'sys dir/x.ssp'"));
+        assert!(s.contains(" --quiet --isolate\n"), "{s}");
     }
 
     #[test]
@@ -165,6 +175,10 @@ mod tests {
         assert!(y.contains("name: cosim-sweep-damping-study\n"), "{y}");
         assert!(y.contains("completionMode: Indexed"));
         assert!(y.contains("completions: 4"));
+        assert!(
+            y.contains("- \"--quiet\"\n            - \"--isolate\"\n"),
+            "{y}"
+        );
         assert_eq!(dns_label("!!!"), "cosim-sweep");
     }
 }

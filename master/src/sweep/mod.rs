@@ -64,6 +64,10 @@ pub struct Study {
     quantities: Vec<crate::observer::Quantity>,
     /// The metric columns of the summary: the spec's metrics, then the quantities.
     pub metric_names: Vec<String>,
+    /// Options of the equivalent `cosim run` line beyond the run settings (`--isolate`).
+    pub run_args: Vec<String>,
+    /// The system's package, unpacked as long as the study runs.
+    package: Option<crate::ssp::SspPackage>,
     pools: Vec<Arc<pool::Pooled>>,
 }
 
@@ -143,9 +147,28 @@ impl Study {
     /// Every case's values are checked against the system here (an unknown variable, a value
     /// of the wrong type), before anything runs.
     pub fn open(system_path: &Path, spec: Spec, load: bool) -> Result<Study> {
+        Study::open_with(
+            system_path,
+            spec,
+            load,
+            &crate::system::Isolation::default(),
+        )
+    }
+
+    /// [`Study::open`] with FMUs in server processes as `isolation` says (see
+    /// [`crate::fmi::isolated`]): a crash or a hang of an isolated FMU fails its case only.
+    pub fn open_with(
+        system_path: &Path,
+        spec: Spec,
+        load: bool,
+        isolation: &crate::system::Isolation,
+    ) -> Result<Study> {
         let pkg = crate::ssp::SspPackage::open(system_path)?;
-        let sys = System::from_ssp(&pkg, load)?;
-        Study::with_system(system_path, spec, sys)
+        let sys = System::from_ssp_with(&pkg, load, isolation)?;
+        let mut study = Study::with_system(system_path, spec, sys)?;
+        // an isolated FMU's server opens the FMU in the unpacked package at each instantiation
+        study.package = Some(pkg);
+        Ok(study)
     }
 
     /// [`Study::open`] over a system already resolved.
@@ -225,6 +248,8 @@ impl Study {
             record: study_record,
             quantities,
             metric_names,
+            run_args: Vec::new(),
+            package: None,
             pools,
         };
         study.check_cases()?;
@@ -302,6 +327,7 @@ impl Study {
         for p in &self.record {
             args.extend(["--record".into(), p.clone()]);
         }
+        args.extend(self.run_args.iter().cloned());
         for a in self.assignments(i) {
             args.extend(["--set".into(), a]);
         }
