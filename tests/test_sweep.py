@@ -541,3 +541,13 @@ yfinal = {{ of = "h.y", stat = "final" }}
     assert len(errors) == 1 and "SIGSEGV" in errors[0], p.stderr
     rows = pd.read_csv(tmp_path / "inproc" / "summary.csv")
     assert set(rows["index"]) <= {0} and (rows["status"] == "ok").all()
+    # a hang: the call times out, its server is killed, the case fails and the next one runs
+    hang = write_spec(tmp_path, spec.read_text().replace(
+        f'[{b["none"]}, {b["segfault"]}, {b["none"]}, {b["abort"]}, {b["none"]}]',
+        f'[{b["hang"]}, {b["none"]}]'), name="hang.toml")
+    p = sweep(ssp, "--spec", hang, "--output-dir", tmp_path / "hang", "--isolate", "--call-timeout", "1",
+              "--jobs", "1")
+    s = pd.read_csv(tmp_path / "hang" / "summary.csv")
+    assert list(s["status"]) == ["failed", "ok"], s
+    assert "fmi2DoStep" in s["message"][0] and "1 s" in s["message"][0], s["message"][0]
+    assert s["yfinal"][1] == 1.0
