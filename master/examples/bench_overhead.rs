@@ -8,7 +8,9 @@
 //! per instance, this executable serving), against in process: the cost of a call round
 //! trip (an isolated Real-only step is one round trip: set inputs, step, get outputs).
 //!
-//! usage: cargo run --release -p cosim --example bench_overhead -- [STEPS]
+//! usage: cargo run --release -p cosim --example bench_overhead -- [STEPS] [--case NAME]
+//! (`--case`: one case, once, no comparison: hand-rare, cosim-rare, hand-rec, cosim-rec,
+//! hand-trivial, cosim-trivial; what scripts/bench_callgrind.sh counts instructions of)
 //! (needs target/fmus/*.fmu and systems/*.ssp: bash scripts/build.sh)
 
 use cosim::algorithm::{self, Algorithm, RunOptions};
@@ -265,10 +267,16 @@ fn main() {
         cosim::fmi::isolated::server::serve().unwrap();
         return;
     }
-    let steps: usize = std::env::args()
-        .nth(1)
-        .map(|s| s.parse().unwrap())
-        .unwrap_or(100_000);
+    let mut steps = 100_000;
+    let mut case = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        if a == "--case" {
+            case = Some(args.next().expect("--case NAME"));
+        } else {
+            steps = a.parse().expect("STEPS: a number of steps");
+        }
+    }
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let road = Raw::load(&root.join("target/fmus/Pulse.fmu"));
     let car = Raw::load(&root.join("target/fmus/QuarterCar.fmu"));
@@ -297,11 +305,25 @@ fn main() {
     .unwrap();
     let pulse_pkg = SspPackage::open(pulse_dir.path()).unwrap();
     let pulse_sys = System::from_ssp(&pulse_pkg, true).unwrap();
+    let ns = |secs: f64, n: f64| secs / n * 1e9;
+    if let Some(case) = case {
+        // one case once, for an instruction count (scripts/bench_callgrind.sh)
+        let t = match case.as_str() {
+            "hand-rare" => hand_loop(&road, &car, steps, None),
+            "cosim-rare" => cosim_run(&sys, steps, false, &csv, &[]),
+            "hand-rec" => hand_loop(&road, &car, steps, Some(&csv)),
+            "cosim-rec" => cosim_run(&sys, steps, true, &csv, &[]),
+            "hand-trivial" => hand_loop_trivial(&road, steps),
+            "cosim-trivial" => cosim_run(&pulse_sys, steps, false, &csv, &["p.y".to_string()]),
+            other => panic!("unknown case {other:?} (hand-rare, cosim-rare, hand-rec, cosim-rec, hand-trivial, cosim-trivial)"),
+        };
+        println!("{case}: {steps} steps, {:.1} ns/step", ns(t, steps as f64));
+        return;
+    }
     let sys_iso = isolated(&pkg);
     let pulse_iso = isolated(&pulse_pkg);
 
     let fmu_steps = (steps * 2) as f64;
-    let ns = |secs: f64, n: f64| secs / n * 1e9;
     let (mut h_rare, mut c_rare, mut h_rec, mut c_rec, mut h_triv, mut c_triv) = (
         f64::INFINITY,
         f64::INFINITY,
@@ -310,26 +332,6 @@ fn main() {
         f64::INFINITY,
         f64::INFINITY,
     );
-    if std::env::var_os("BENCH_TRIVIAL_HAND").is_some() {
-        for _ in 0..REPEAT {
-            h_triv = h_triv.min(hand_loop_trivial(&road, steps));
-        }
-        println!("hand trivial: {:.1} ns/step", ns(h_triv, steps as f64));
-        return;
-    }
-    if std::env::var_os("BENCH_TRIVIAL_ONLY").is_some() {
-        for _ in 0..REPEAT {
-            c_triv = c_triv.min(cosim_run(
-                &pulse_sys,
-                steps,
-                false,
-                &csv,
-                &["p.y".to_string()],
-            ));
-        }
-        println!("cosim trivial: {:.1} ns/step", ns(c_triv, steps as f64));
-        return;
-    }
     for _ in 0..REPEAT {
         // interleaved so that machine noise hits both sides alike
         h_rare = h_rare.min(hand_loop(&road, &car, steps, None));

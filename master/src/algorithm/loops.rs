@@ -11,7 +11,7 @@
 //! instance. Each evaluation is a Gauss-Seidel sweep: an instance's re-read outputs reach
 //! the next instance's inputs in the same sweep.
 
-use super::ports::InstancePorts;
+use super::ports::PortTable;
 use crate::error::{Error, Result};
 use crate::fmi::model_description::VarType;
 use crate::fmi::Instance;
@@ -65,7 +65,7 @@ struct RealLink {
     /// The destination and the input's index in its port table.
     to: usize,
     input: usize,
-    /// Index of the source in its instance's cached outputs.
+    /// Index of the source in the cached Real outputs (the bus).
     index: usize,
     factor: f64,
     offset: f64,
@@ -146,7 +146,7 @@ pub fn loop_name(sys: &System, links: &[usize]) -> String {
 }
 
 impl Loop {
-    pub(super) fn new(sys: &System, links: &[usize], ports: &[InstancePorts]) -> Loop {
+    pub(super) fn new(sys: &System, links: &[usize], ports: &PortTable) -> Loop {
         let mut real = Vec::new();
         let mut dests: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
         let mut sources = Vec::new();
@@ -168,16 +168,16 @@ impl Loop {
                 continue;
             }
             let vr_from = sys.variable(l.from).value_reference;
-            let index = ports[l.from.inst]
-                .real_output_index(vr_from)
+            let index = ports
+                .real_output_index(l.from.inst, vr_from)
                 .expect("a connection's source is a cached output");
             let k = real.len();
             let vr_to = sys.variable(l.to).value_reference;
             real.push(RealLink {
                 from: l.from.inst,
                 to: l.to.inst,
-                input: ports[l.to.inst]
-                    .real_input_index(vr_to)
+                input: ports
+                    .real_input_index(l.to.inst, vr_to)
                     .expect("a connection's destination is a port input"),
                 index,
                 factor: l.factor,
@@ -229,9 +229,9 @@ impl Loop {
 
     /// What the outputs cached in `ports` give the loop's Real inputs.
     #[inline]
-    fn substitute(&self, ports: &[InstancePorts], k: usize) -> f64 {
+    fn substitute(&self, ports: &PortTable, k: usize) -> f64 {
         let l = &self.real[k];
-        l.factor * ports[l.from].real_output(l.index) + l.offset
+        l.factor * ports.real_output(l.index) + l.offset
     }
 
     /// Iterate until the loop's inputs agree with its outputs; the outputs cached in
@@ -245,7 +245,7 @@ impl Loop {
     pub(super) fn solve(
         &mut self,
         instances: &mut [Box<dyn Instance>],
-        ports: &mut [InstancePorts],
+        ports: &mut PortTable,
         t: f64,
         initializing: bool,
         limits: &LoopLimits,
@@ -269,7 +269,7 @@ impl Loop {
                     // initialization, everything)
                     let l = &self.real[k];
                     let unchanged =
-                        !initializing && f.to_bits() == ports[l.to].real_input(l.input).to_bits();
+                        !initializing && f.to_bits() == ports.real_input(l.to, l.input).to_bits();
                     if first {
                         self.x[k] = f;
                         if !unchanged {
@@ -299,7 +299,7 @@ impl Loop {
                     self.x[k] = v;
                     self.buf.push(v);
                     let l = &self.real[k];
-                    ports[l.to].note_real_input(l.input, v);
+                    ports.note_real_input(l.to, l.input, v);
                 }
                 instances[inst].set_real(vrs, &self.buf)?;
                 if self.sources.contains(&inst) {
@@ -307,7 +307,7 @@ impl Loop {
                     for &k in &self.outs[d] {
                         self.buf.push(self.substitute(ports, k));
                     }
-                    ports[inst].read_outputs(instances[inst].as_mut())?;
+                    ports.read_outputs(inst, instances[inst].as_mut())?;
                     let outs = &self.outs[d];
                     self.moved[d] = (0..outs.len()).any(|q| {
                         self.substitute(ports, outs[q]).to_bits() != self.buf[q].to_bits()
@@ -320,7 +320,7 @@ impl Loop {
                     converged = false;
                     v.apply(instances[l.to.0].as_mut(), l.to.1)?;
                     if self.sources.contains(&l.to.0) {
-                        ports[l.to.0].read_outputs(instances[l.to.0].as_mut())?;
+                        ports.read_outputs(l.to.0, instances[l.to.0].as_mut())?;
                     }
                     self.last_discrete[k] = Some(v);
                 }

@@ -144,13 +144,13 @@ pub struct RunSummary {
 /// A running system: the instances with their ports.
 pub struct Run {
     pub instances: Vec<Box<dyn Instance>>,
-    ports: Vec<ports::InstancePorts>,
+    ports: ports::PortTable,
     order: Vec<usize>,
     algorithm: Algorithm,
     /// The first instance that ended the simulation, and when.
     pub ended: Option<(usize, f64)>,
-    /// Single rate and no loop iterated while stepping: the plain (fast) step.
-    plain: bool,
+    /// How a step is taken, decided once.
+    mode: Mode,
     /// The loops iterated while stepping (Gauss-Seidel), and after which position of
     /// `order` each is solved.
     loops: Vec<loops::Loop>,
@@ -162,6 +162,18 @@ pub struct Run {
     /// Base steps taken, and how many the run has (the last window ends with it).
     step_index: usize,
     steps: usize,
+}
+
+/// How a [`Run`] steps: the general step (multi-rate instances or loops iterated while
+/// stepping: [`rates`]) or, for a single-rate system without them, the plain step of the
+/// algorithm, Gauss-Seidel's in one walk over the Real port table when only Reals cross the
+/// connections.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Mode {
+    RealGaussSeidel,
+    GaussSeidel,
+    Jacobi,
+    General,
 }
 
 /// What a run is made of beyond its instances: the dependency order, the loops, the rates;
@@ -272,7 +284,8 @@ impl Run {
         for inst in &mut instances {
             inst.enter_initialization_mode()?;
         }
-        let mut ports = ports::build(sys);
+        let order = step_order_with(sys, &plan.ordering.loops);
+        let mut ports = ports::build(sys, &order);
         let mut lps: Vec<loops::Loop> = plan
             .ordering
             .loops
@@ -285,7 +298,7 @@ impl Run {
                 InitStep::Loop(k) => {
                     let lp = &mut lps[k];
                     for &s in lp.sources() {
-                        ports[s].read_outputs(instances[s].as_mut())?;
+                        ports.read_outputs(s, instances[s].as_mut())?;
                     }
                     match lp.solve(&mut instances, &mut ports, opts.start, true, &plan.limits) {
                         Ok(()) => {}
@@ -301,7 +314,6 @@ impl Run {
         for inst in &mut instances {
             inst.exit_initialization_mode()?;
         }
-        let order = step_order_with(sys, &plan.ordering.loops);
         // the loops Gauss-Seidel iterates, each after the last of its instances has stepped
         let mut solve_after = vec![Vec::new(); order.len()];
         if opts.algorithm == Algorithm::GaussSeidel {
@@ -315,6 +327,15 @@ impl Run {
         } else {
             lps.clear();
         }
+        let mode = if !(lps.is_empty() && plan.factors.iter().all(|&d| d == 1)) {
+            Mode::General
+        } else if opts.algorithm == Algorithm::Jacobi {
+            Mode::Jacobi
+        } else if ports.all_real {
+            Mode::RealGaussSeidel
+        } else {
+            Mode::GaussSeidel
+        };
         let n = instances.len();
         let mut run = Run {
             instances,
@@ -322,7 +343,7 @@ impl Run {
             order,
             algorithm: opts.algorithm,
             ended: None,
-            plain: lps.is_empty() && plan.factors.iter().all(|&d| d == 1),
+            mode,
             loops: lps,
             solve_after,
             limits: plan.limits,
@@ -339,46 +360,48 @@ impl Run {
 
     #[inline]
     fn read_outputs(&mut self, i: usize) -> Result<()> {
-        self.ports[i].read_outputs(self.instances[i].as_mut())
+        self.ports.read_outputs(i, self.instances[i].as_mut())
     }
 
     #[inline]
     fn write_inputs(&mut self, i: usize) -> Result<()> {
-        ports::write_inputs(&mut self.ports, i, self.instances[i].as_mut())
+        self.ports.write_inputs(i, self.instances[i].as_mut())
     }
 
     /// One macro step from `t` to `t + h`. An FMU that ends the simulation is noted in
     /// `ended` (the first one, with its time); the step is still completed by the others.
     #[inline]
     pub fn step(&mut self, t: f64, h: f64) -> Result<()> {
-        if !self.plain {
-            return self.step_general(t, h);
-        }
-        match self.algorithm {
-            Algorithm::GaussSeidel => {
+        match self.mode {
+            Mode::RealGaussSeidel => self
+                .ports
+                .step_real_all(&mut self.instances, t, h, &mut self.ended)
+                .map_err(|e| *e)?,
+            Mode::GaussSeidel => {
                 for k in 0..self.order.len() {
                     let i = self.order[k];
-                    if self.ports[i].real_only {
-                        let r =
-                            ports::step_real(&mut self.ports, i, self.instances[i].as_mut(), t, h)
-                                .map_err(|e| *e)?;
-                        if let StepResult::Terminated(at) = r {
+                    let f = self.ports.flags(i);
+                    if f.real_only {
+                        let inst = self.instances[i].as_mut();
+                        if let StepResult::Terminated(at) =
+                            self.ports.step_real(i, inst, t, h).map_err(|e| *e)?
+                        {
                             self.ended.get_or_insert((i, at));
                         }
                         continue;
                     }
-                    if self.ports[i].has_inputs {
+                    if f.has_inputs {
                         self.write_inputs(i)?;
                     }
                     self.advance(i, t, h)?;
-                    if self.ports[i].has_outputs {
+                    if f.has_outputs {
                         self.read_outputs(i)?;
                     }
                 }
             }
-            Algorithm::Jacobi => {
+            Mode::Jacobi => {
                 for i in 0..self.instances.len() {
-                    if self.ports[i].has_inputs {
+                    if self.ports.flags(i).has_inputs {
                         self.write_inputs(i)?;
                     }
                 }
@@ -386,11 +409,12 @@ impl Run {
                     self.advance(i, t, h)?;
                 }
                 for i in 0..self.instances.len() {
-                    if self.ports[i].has_outputs {
+                    if self.ports.flags(i).has_outputs {
                         self.read_outputs(i)?;
                     }
                 }
             }
+            Mode::General => self.step_general(t, h)?,
         }
         Ok(())
     }
@@ -526,6 +550,9 @@ pub fn run(
     Ok(summary)
 }
 
+/// Steps between two progress reports to the observers.
+const PROGRESS_EVERY: usize = 4096;
+
 fn run_to_end(
     sys: &System,
     opts: &RunOptions,
@@ -541,34 +568,51 @@ fn run_to_end(
     let started = Instant::now();
     let (start, step, stop, n) = (opts.start, opts.step, opts.stop, g.n);
     let mut t = start;
-    // countdowns instead of a division per step: this loop is the master's hot path
+    // this loop is the master's hot path: the steps between two rows or progress reports
+    // run in the inner loop, which only steps and checks for an end or a stop request
     let mut until_row = g.every;
-    let mut until_progress = 4096usize;
+    let mut until_progress = PROGRESS_EVERY;
     let mut terminated_by = None;
     let mut interrupted = 0;
-    for k in 0..n {
-        // (i64 -> f64 is one instruction; usize -> f64 is a dozen)
-        let next = if k + 1 == n {
-            stop
-        } else {
-            start + (k as i64 + 1) as f64 * step
-        };
-        if let Some(m) = manipulator.as_deref_mut() {
-            m.apply(t, &mut run.instances)?;
-        }
-        run.step(t, next - t)?;
-        if let Some((i, at)) = run.ended {
-            // a last row only for a step the FMU completed: it may have stopped at t already
-            if at > t + 1e-12 * t.abs().max(1.0) {
-                t = at.min(next);
-                sampler.sample(t, &mut run.instances, observers)?;
+    let mut k = 0;
+    'run: while k < n {
+        let chunk = until_row.min(until_progress).min(n - k);
+        let until = k + chunk;
+        loop {
+            // (i64 -> f64 is one instruction; usize -> f64 is a dozen)
+            let next = if k + 1 == n {
+                stop
+            } else {
+                start + (k as i64 + 1) as f64 * step
+            };
+            if let Some(m) = manipulator.as_deref_mut() {
+                m.apply(t, &mut run.instances)?;
             }
-            terminated_by = Some((sys.instances[i].name.clone(), at));
-            break;
+            run.step(t, next - t)?;
+            if let Some((i, at)) = run.ended {
+                // a last row only for a step the FMU completed: it may have stopped at t
+                // already
+                if at > t + 1e-12 * t.abs().max(1.0) {
+                    t = at.min(next);
+                    sampler.sample(t, &mut run.instances, observers)?;
+                }
+                terminated_by = Some((sys.instances[i].name.clone(), at));
+                break 'run;
+            }
+            t = next;
+            k += 1;
+            if k == until {
+                break;
+            }
+            // (after the chunk's last step, once its row is written)
+            let code = crate::crash::stop_requested();
+            if code != 0 {
+                interrupted = code;
+                break 'run;
+            }
         }
-        t = next;
-        until_row -= 1;
-        if until_row == 0 || k + 1 == n {
+        until_row -= chunk;
+        if until_row == 0 || k == n {
             sampler.sample(t, &mut run.instances, observers)?;
             until_row = g.every;
         }
@@ -577,11 +621,11 @@ fn run_to_end(
             interrupted = code;
             break;
         }
-        until_progress -= 1;
+        until_progress -= chunk;
         if until_progress == 0 {
-            until_progress = 4096;
+            until_progress = PROGRESS_EVERY;
             for o in observers.iter_mut() {
-                o.progress(k + 1, n);
+                o.progress(k, n);
             }
         }
     }

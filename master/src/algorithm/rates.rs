@@ -66,11 +66,11 @@ impl Run {
                     let i = self.order[p];
                     let d = self.factors[i];
                     if d == 1 {
-                        if self.ports[i].has_inputs {
+                        if self.ports.flags(i).has_inputs {
                             self.write_inputs(i)?;
                         }
                         self.advance(i, t, h)?;
-                        if self.ports[i].has_outputs {
+                        if self.ports.flags(i).has_outputs {
                             self.read_outputs(i)?;
                         }
                     } else if (j + 1).is_multiple_of(d) || last {
@@ -99,7 +99,7 @@ impl Run {
             Algorithm::Jacobi => {
                 let n = self.instances.len();
                 for i in 0..n {
-                    if self.factors[i] == 1 && self.ports[i].has_inputs {
+                    if self.factors[i] == 1 && self.ports.flags(i).has_inputs {
                         self.write_inputs(i)?;
                     }
                 }
@@ -117,7 +117,7 @@ impl Run {
                 }
                 let stepped = |d: usize| d == 1 || (j + 1).is_multiple_of(d) || last;
                 for i in 0..n {
-                    if stepped(self.factors[i]) && self.ports[i].has_outputs {
+                    if stepped(self.factors[i]) && self.ports.flags(i).has_outputs {
                         self.read_outputs(i)?;
                     }
                 }
@@ -139,10 +139,10 @@ impl Run {
     /// (An instance that `ended` the simulation only has its outputs read.)
     fn next_window(&mut self, i: usize, end: f64, ended: bool) -> Result<()> {
         self.window_start[i] = end;
-        if !ended && self.ports[i].has_inputs {
+        if !ended && self.ports.flags(i).has_inputs {
             self.write_inputs(i)?;
         }
-        if self.ports[i].has_outputs {
+        if self.ports.flags(i).has_outputs {
             self.read_outputs(i)?;
         }
         Ok(())

@@ -4,7 +4,7 @@
 //! pointers.
 
 use crate::error::{Error, Result};
-use crate::fmi::instance::{Instance, StepOutcome, StepResult};
+use crate::fmi::instance::{Exchange, Instance, StepOutcome, StepResult};
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::platform;
 use fmi_standard::fmi2::ffi::{
@@ -565,6 +565,53 @@ impl Fmi2Instance {
     }
 }
 
+impl Fmi2Instance {
+    /// A master's whole step of this instance (see [`Instance::step_real`]): fmi2SetReal,
+    /// fmi2DoStep and fmi2GetReal with nothing between them but the status checks; every
+    /// status other than fmi2OK is handled out of line.
+    #[inline(always)]
+    fn real_step(
+        &mut self,
+        in_vr: &[u32],
+        inputs: &[f64],
+        t: f64,
+        h: f64,
+        out_vr: &[u32],
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        assert!(in_vr.len() == inputs.len() && out_vr.len() == outputs.len());
+        if !in_vr.is_empty() {
+            crate::crash::at(&self.sites[crate::crash::SET_REAL as usize]);
+            // SAFETY: both arrays hold in_vr.len() elements.
+            let s = unsafe {
+                (self.api.f.set_real)(self.c, in_vr.as_ptr(), in_vr.len(), inputs.as_ptr())
+            };
+            if s != OK {
+                self.check("fmi2SetReal", s).map_err(Box::new)?;
+            }
+        }
+        crate::crash::at_time(&self.sites[crate::crash::DO_STEP as usize], t);
+        // SAFETY: valid instance; plain values.
+        let status = unsafe { (self.api.f.do_step)(self.c, t, h, 1) };
+        let result = if status == OK {
+            StepResult::Completed
+        } else {
+            self.step_outcome(status, t, h).map_err(Box::new)?
+        };
+        if !out_vr.is_empty() {
+            crate::crash::at(&self.sites[crate::crash::GET_REAL as usize]);
+            // SAFETY: both arrays hold out_vr.len() elements.
+            let s = unsafe {
+                (self.api.f.get_real)(self.c, out_vr.as_ptr(), out_vr.len(), outputs.as_mut_ptr())
+            };
+            if s != OK {
+                self.check("fmi2GetReal", s).map_err(Box::new)?;
+            }
+        }
+        Ok(result)
+    }
+}
+
 impl Instance for Fmi2Instance {
     fn name(&self) -> &str {
         &self.name
@@ -735,6 +782,30 @@ impl Instance for Fmi2Instance {
         let s = unsafe { (self.api.f.set_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
         crate::crash::leave();
         self.check("fmi2SetString", s).map(drop)
+    }
+
+    #[inline]
+    fn step_real(
+        &mut self,
+        in_vr: &[u32],
+        inputs: &[f64],
+        t: f64,
+        h: f64,
+        out_vr: &[u32],
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        self.real_step(in_vr, inputs, t, h, out_vr, outputs)
+    }
+
+    #[inline]
+    fn step_exchange(
+        &mut self,
+        x: &Exchange<f64>,
+        t: f64,
+        h: f64,
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
     }
 
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.

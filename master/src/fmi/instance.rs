@@ -19,6 +19,16 @@ pub enum StepResult {
     Terminated(f64),
 }
 
+/// The values of one kind a master exchanges with an instance at each step: the inputs it
+/// sets before the step (value references and values) and the outputs it reads after it
+/// (value references; the values go where the master keeps them).
+#[derive(Debug, Clone, Default)]
+pub struct Exchange<V> {
+    pub in_vr: Vec<u32>,
+    pub inputs: Vec<V>,
+    pub out_vr: Vec<u32>,
+}
+
 /// A running model instance. Errors name the instance and the call.
 pub trait Instance: Send {
     /// The instance name (as in the system).
@@ -76,5 +86,20 @@ pub trait Instance: Send {
             self.get_real(out_vr, outputs).map_err(Box::new)?;
         }
         Ok(result)
+    }
+
+    /// [`Instance::step_real`] with what the master exchanges with this instance in one
+    /// place: the step loop's call, one pointer where three slices would be six arguments
+    /// (and, past the sixth, stack pushes at every step). `outputs` has `x.out_vr.len()`
+    /// elements.
+    #[inline]
+    fn step_exchange(
+        &mut self,
+        x: &Exchange<f64>,
+        t: f64,
+        h: f64,
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        self.step_real(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
     }
 }

@@ -13,6 +13,6 @@ pub mod model_description;
 pub mod platform;
 
 pub use fmi2::Fmu;
-pub use instance::{Instance, StepOutcome, StepResult};
+pub use instance::{Exchange, Instance, StepOutcome, StepResult};
 pub use isolated::IsolateOptions;
 pub use model::{open, open_with, Model};
