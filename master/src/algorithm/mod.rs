@@ -550,6 +550,77 @@ pub fn run(
     Ok(summary)
 }
 
+/// The communication points of a run: `n` steps of `step` from `start`, the last ending at
+/// `stop`.
+#[derive(Debug, Clone, Copy)]
+struct Clock {
+    start: f64,
+    step: f64,
+    stop: f64,
+    n: usize,
+}
+
+impl Clock {
+    /// The end of step `k`.
+    #[inline(always)]
+    fn end_of(&self, k: usize) -> f64 {
+        if k + 1 == self.n {
+            self.stop
+        } else {
+            // (i64 -> f64 is one instruction; usize -> f64 is a dozen)
+            self.start + (k as i64 + 1) as f64 * self.step
+        }
+    }
+}
+
+/// How a chunk of steps ended.
+enum ChunkEnd {
+    /// All taken.
+    Done,
+    /// An instance ended the simulation `at` in the step that was to end at `next`.
+    Ended { instance: usize, at: f64, next: f64 },
+    /// A stop was requested (the code given).
+    Stopped(i32),
+}
+
+impl Run {
+    /// Steps `k..until` from time `t` (`until` > `k`): what the run loop does between two
+    /// rows or progress reports, and its hot path, so kept in a function of its own (its
+    /// registers are its own). A stop request is looked at after every step but the last
+    /// (the caller looks after writing that one's row). Returns how it ended, the steps
+    /// done and the time reached.
+    #[inline(never)]
+    fn chunk<'m>(
+        &mut self,
+        clock: &Clock,
+        mut k: usize,
+        until: usize,
+        mut t: f64,
+        mut manipulator: Option<&mut (dyn Manipulator + 'm)>,
+    ) -> Result<(ChunkEnd, usize, f64)> {
+        let clock = *clock;
+        loop {
+            let next = clock.end_of(k);
+            if let Some(m) = manipulator.as_deref_mut() {
+                m.apply(t, &mut self.instances)?;
+            }
+            self.step(t, next - t)?;
+            if let Some((instance, at)) = self.ended {
+                return Ok((ChunkEnd::Ended { instance, at, next }, k, t));
+            }
+            t = next;
+            k += 1;
+            if k == until {
+                return Ok((ChunkEnd::Done, k, t));
+            }
+            let code = crate::crash::stop_requested();
+            if code != 0 {
+                return Ok((ChunkEnd::Stopped(code), k, t));
+            }
+        }
+    }
+}
+
 /// Steps between two progress reports to the observers.
 const PROGRESS_EVERY: usize = 4096;
 
@@ -566,8 +637,14 @@ fn run_to_end(
     run.steps = g.n;
     sampler.sample(opts.start, &mut run.instances, observers)?;
     let started = Instant::now();
-    let (start, step, stop, n) = (opts.start, opts.step, opts.stop, g.n);
-    let mut t = start;
+    let n = g.n;
+    let clock = Clock {
+        start: opts.start,
+        step: opts.step,
+        stop: opts.stop,
+        n,
+    };
+    let mut t = opts.start;
     // this loop is the master's hot path: the steps between two rows or progress reports
     // run in the inner loop, which only steps and checks for an end or a stop request
     let mut until_row = g.every;
@@ -577,36 +654,21 @@ fn run_to_end(
     let mut k = 0;
     'run: while k < n {
         let chunk = until_row.min(until_progress).min(n - k);
-        let until = k + chunk;
-        loop {
-            // (i64 -> f64 is one instruction; usize -> f64 is a dozen)
-            let next = if k + 1 == n {
-                stop
-            } else {
-                start + (k as i64 + 1) as f64 * step
-            };
-            if let Some(m) = manipulator.as_deref_mut() {
-                m.apply(t, &mut run.instances)?;
-            }
-            run.step(t, next - t)?;
-            if let Some((i, at)) = run.ended {
+        let (end, k1, t1) = run.chunk(&clock, k, k + chunk, t, manipulator.as_deref_mut())?;
+        (k, t) = (k1, t1);
+        match end {
+            ChunkEnd::Done => {}
+            ChunkEnd::Ended { instance, at, next } => {
                 // a last row only for a step the FMU completed: it may have stopped at t
                 // already
                 if at > t + 1e-12 * t.abs().max(1.0) {
                     t = at.min(next);
                     sampler.sample(t, &mut run.instances, observers)?;
                 }
-                terminated_by = Some((sys.instances[i].name.clone(), at));
+                terminated_by = Some((sys.instances[instance].name.clone(), at));
                 break 'run;
             }
-            t = next;
-            k += 1;
-            if k == until {
-                break;
-            }
-            // (after the chunk's last step, once its row is written)
-            let code = crate::crash::stop_requested();
-            if code != 0 {
+            ChunkEnd::Stopped(code) => {
                 interrupted = code;
                 break 'run;
             }
