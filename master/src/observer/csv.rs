@@ -74,6 +74,8 @@ pub struct CsvWriter {
     crash: Option<(std::ffi::CString, std::ffi::CString)>,
     finished: bool,
     kinds: Vec<CellKind>,
+    /// Every column is Real.
+    all_real: bool,
     line: Vec<u8>,
     ryu: ryu::Buffer,
 }
@@ -121,7 +123,7 @@ impl CsvWriter {
         }
         header.push(b'\n');
         out.extend_from_slice(&header);
-        let kinds = columns
+        let kinds: Vec<CellKind> = columns
             .iter()
             .map(|c| match c.ty {
                 VarType::Real => CellKind::Real,
@@ -140,6 +142,7 @@ impl CsvWriter {
             rows: 0,
             crash: None,
             finished: false,
+            all_real: kinds.iter().all(|k| matches!(k, CellKind::Real)),
             kinds,
             line: Vec::with_capacity(256),
             ryu: ryu::Buffer::new(),
@@ -214,18 +217,25 @@ impl Observer for CsvWriter {
         let line = &mut self.line;
         line.clear();
         line.extend_from_slice(crate::values::format_real(row.time, &mut self.ryu).as_bytes());
-        for (col, kind) in self.kinds.iter().enumerate() {
-            line.push(b',');
-            let x = row.numbers[col];
-            match kind {
-                CellKind::Real => {
-                    line.extend_from_slice(crate::values::format_real(x, &mut self.ryu).as_bytes())
+        if self.all_real {
+            // the usual row: numbers only, no kind to look at per cell
+            for &x in &row.numbers[..self.kinds.len()] {
+                line.push(b',');
+                line.extend_from_slice(crate::values::format_real(x, &mut self.ryu).as_bytes());
+            }
+        } else {
+            for (col, kind) in self.kinds.iter().enumerate() {
+                line.push(b',');
+                let x = row.numbers[col];
+                match kind {
+                    CellKind::Real => line
+                        .extend_from_slice(crate::values::format_real(x, &mut self.ryu).as_bytes()),
+                    CellKind::Integer => {
+                        let _ = write!(line, "{}", x as i32);
+                    }
+                    CellKind::Boolean => line.push(if x != 0.0 { b'1' } else { b'0' }),
+                    CellKind::Text => push_quoted(line, &row.texts[col]),
                 }
-                CellKind::Integer => {
-                    let _ = write!(line, "{}", x as i32);
-                }
-                CellKind::Boolean => line.push(if x != 0.0 { b'1' } else { b'0' }),
-                CellKind::Text => push_quoted(line, &row.texts[col]),
             }
         }
         line.push(b'\n');

@@ -101,6 +101,9 @@ impl<K: ValueKind> Batch<K> {
 #[derive(Default)]
 struct InstanceBatches {
     real: Batch<RealKind>,
+    /// The columns of `real` when they are consecutive in the row (as [`select::columns`]
+    /// gives them): read into the row directly.
+    real_columns: Option<std::ops::Range<usize>>,
     integer: Batch<IntegerKind>,
     boolean: Batch<BooleanKind>,
     string: Batch<StringKind>,
@@ -127,6 +130,12 @@ impl Sampler {
                 VarType::String => b.string.add(c.vr, col),
             }
         }
+        for b in &mut batches {
+            let col = &b.real.col;
+            if !col.is_empty() && col.windows(2).all(|w| w[1] == w[0] + 1) {
+                b.real_columns = Some(col[0]..col[0] + col.len());
+            }
+        }
         Sampler {
             batches,
             numbers: vec![f64::NAN; columns.len()],
@@ -151,7 +160,11 @@ impl Sampler {
         let (numbers, texts) = (&mut self.numbers, &mut self.texts);
         for (b, inst) in self.batches.iter_mut().zip(instances.iter_mut()) {
             let inst = inst.as_mut();
-            b.real.read(inst, |col, v| numbers[col] = *v)?;
+            match b.real_columns.clone() {
+                // the usual case: straight into the row
+                Some(cols) => inst.get_real(&b.real.vr, &mut numbers[cols])?,
+                None => b.real.read(inst, |col, v| numbers[col] = *v)?,
+            }
             b.integer.read(inst, |col, v| numbers[col] = *v as f64)?;
             b.boolean
                 .read(inst, |col, v| numbers[col] = if *v { 1.0 } else { 0.0 })?;
