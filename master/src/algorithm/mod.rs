@@ -593,18 +593,41 @@ impl Run {
     fn chunk<'m>(
         &mut self,
         clock: &Clock,
+        k: usize,
+        until: usize,
+        t: f64,
+        manipulator: Option<&mut (dyn Manipulator + 'm)>,
+    ) -> Result<(ChunkEnd, usize, f64)> {
+        // the kind of step chosen once per chunk, not per step: the walk over the Real ports
+        // then has its table at hand (in registers) for the whole chunk
+        match (self.mode, manipulator) {
+            (Mode::RealGaussSeidel, None) => self.chunk_with(clock, k, until, t, |run, t, h| {
+                run.ports
+                    .step_real_all(&mut run.instances, t, h, &mut run.ended)
+                    .map_err(|e| *e)
+            }),
+            (_, None) => self.chunk_with(clock, k, until, t, |run, t, h| run.step(t, h)),
+            (_, Some(m)) => self.chunk_with(clock, k, until, t, |run, t, h| {
+                m.apply(t, &mut run.instances)?;
+                run.step(t, h)
+            }),
+        }
+    }
+
+    /// [`Run::chunk`] with `step` taking each step.
+    #[inline(always)]
+    fn chunk_with(
+        &mut self,
+        clock: &Clock,
         mut k: usize,
         until: usize,
         mut t: f64,
-        mut manipulator: Option<&mut (dyn Manipulator + 'm)>,
+        mut step: impl FnMut(&mut Run, f64, f64) -> Result<()>,
     ) -> Result<(ChunkEnd, usize, f64)> {
         let clock = *clock;
         loop {
             let next = clock.end_of(k);
-            if let Some(m) = manipulator.as_deref_mut() {
-                m.apply(t, &mut self.instances)?;
-            }
-            self.step(t, next - t)?;
+            step(self, t, next - t)?;
             if let Some((instance, at)) = self.ended {
                 return Ok((ChunkEnd::Ended { instance, at, next }, k, t));
             }

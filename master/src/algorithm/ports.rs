@@ -267,7 +267,7 @@ impl PortTable {
     /// ([`PortTable::all_real`]): every instance in order, as [`PortTable::step_real`]. The
     /// first instance that ends the simulation is noted in `ended`. This is the master's
     /// hot path: one walk over the positions, nothing looked up.
-    #[inline]
+    #[inline(always)]
     pub fn step_real_all(
         &mut self,
         instances: &mut [Box<dyn Instance>],
