@@ -8,11 +8,17 @@
 #  6. the braking TestRun with undeclared dependencies (an iterated loop) and with a 100 Hz Driver.
 #  7. cosim sweep: a 1000-case quarter-car study on 1 and 2 workers against a shell loop of
 #     cosim run --set and an fmpy loop.
+#  8. with valgrind installed: 1.'s two loops in instructions per step (scripts/bench_callgrind.sh),
+#     repeatable where the wall times of a loaded machine are not.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
 cargo run --release --locked --quiet -p cosim --example bench_overhead
 echo
+if command -v valgrind >/dev/null; then
+    bash scripts/bench_callgrind.sh
+    echo
+fi
 PY="$(bash scripts/python-env.sh)"
 "$PY" scripts/bench.py
 echo
