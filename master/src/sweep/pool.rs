@@ -6,7 +6,7 @@
 
 use crate::error::Result;
 use crate::fmi::model_description::ModelDescription;
-use crate::fmi::{Instance, Model, StepOutcome};
+use crate::fmi::{Exchange, Instance, Model, StepOutcome};
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
@@ -191,6 +191,20 @@ impl Instance for Lent {
         outputs: &mut [f64],
     ) -> StepOutcome {
         let r = self.i().step_real(in_vr, inputs, t, h, out_vr, outputs);
+        if r.is_err() {
+            self.failed = true;
+        }
+        r
+    }
+    #[inline]
+    fn step_exchange(
+        &mut self,
+        x: &Exchange<f64>,
+        t: f64,
+        h: f64,
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        let r = self.i().step_exchange(x, t, h, outputs);
         if r.is_err() {
             self.failed = true;
         }
