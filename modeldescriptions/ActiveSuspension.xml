@@ -2,12 +2,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ActiveSuspension"
-  guid="{76236f30-476d-0c26-4493-c3e863dad364}"
+  guid="{f7ad572f-01de-f7d9-0549-b54208cb340a}"
   description="Active suspension plant (lab experiment 10, Quanser ASE-like): sprung and unsprung mass, suspension and tyre spring-dampers, actuator force Fc between body and tyre; states x1..x4, A and B as calculated parameters"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+  <ModelExchange
+    modelIdentifier="ActiveSuspension"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="ActiveSuspension"
     needsExecutionTool="false"
@@ -109,7 +118,7 @@
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="x2" valueReference="15" description="State x2 = d zs/dt: body (sprung-mass) velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="18"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="x3" valueReference="16" description="State x3 = zus - zr: tyre deflection (negative: compression beyond static)" causality="output" variability="continuous" initial="calculated">
@@ -117,7 +126,7 @@
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="x4" valueReference="17" description="State x4 = d zus/dt: tyre (unsprung-mass) velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="19"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="zs" valueReference="18" description="Body (sprung-mass, top plate) position from static equilibrium" causality="output" variability="continuous" initial="calculated">
@@ -129,115 +138,125 @@
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="acc_s" valueReference="20" description="Body (sprung-mass) acceleration (-Ks x1 - Bs (x2 - x4) + Fc) / Ms" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="15"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="A11" valueReference="21" description="State matrix entry A(row 1, column 1) = 0 (1/s): d x1/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real/>
+    <ScalarVariable name="acc_us" valueReference="21" description="Tyre (unsprung-mass) acceleration (Ks x1 + Bs (x2 - x4) - Kus x3 - Bus (x4 - zr_dot) - Fc) / Mus: the derivative of x4 for Model Exchange" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="17"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="A12" valueReference="22" description="State matrix entry A(row 1, column 2) = 1 (1): d x1/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A11" valueReference="22" description="State matrix entry A(row 1, column 1) = 0 (1/s): d x1/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="A13" valueReference="23" description="State matrix entry A(row 1, column 3) = 0 (1/s): d x1/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A12" valueReference="23" description="State matrix entry A(row 1, column 2) = 1 (1): d x1/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="A14" valueReference="24" description="State matrix entry A(row 1, column 4) = -1 (1): d x1/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A13" valueReference="24" description="State matrix entry A(row 1, column 3) = 0 (1/s): d x1/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="A21" valueReference="25" description="State matrix entry A(row 2, column 1) = -Ks/Ms (1/s2): d x2/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A14" valueReference="25" description="State matrix entry A(row 1, column 4) = -1 (1): d x1/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="A22" valueReference="26" description="State matrix entry A(row 2, column 2) = -Bs/Ms (1/s): d x2/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A21" valueReference="26" description="State matrix entry A(row 2, column 1) = -Ks/Ms (1/s2): d x2/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="A23" valueReference="27" description="State matrix entry A(row 2, column 3) = 0 (1/s2): d x2/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A22" valueReference="27" description="State matrix entry A(row 2, column 2) = -Bs/Ms (1/s): d x2/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="A24" valueReference="28" description="State matrix entry A(row 2, column 4) = Bs/Ms (1/s): d x2/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A23" valueReference="28" description="State matrix entry A(row 2, column 3) = 0 (1/s2): d x2/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="A31" valueReference="29" description="State matrix entry A(row 3, column 1) = 0 (1/s): d x3/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A24" valueReference="29" description="State matrix entry A(row 2, column 4) = Bs/Ms (1/s): d x2/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="A32" valueReference="30" description="State matrix entry A(row 3, column 2) = 0 (1): d x3/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A31" valueReference="30" description="State matrix entry A(row 3, column 1) = 0 (1/s): d x3/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="A33" valueReference="31" description="State matrix entry A(row 3, column 3) = 0 (1/s): d x3/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A32" valueReference="31" description="State matrix entry A(row 3, column 2) = 0 (1): d x3/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="A34" valueReference="32" description="State matrix entry A(row 3, column 4) = 1 (1): d x3/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A33" valueReference="32" description="State matrix entry A(row 3, column 3) = 0 (1/s): d x3/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="A41" valueReference="33" description="State matrix entry A(row 4, column 1) = Ks/Mus (1/s2): d x4/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A34" valueReference="33" description="State matrix entry A(row 3, column 4) = 1 (1): d x3/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="A42" valueReference="34" description="State matrix entry A(row 4, column 2) = Bs/Mus (1/s): d x4/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A41" valueReference="34" description="State matrix entry A(row 4, column 1) = Ks/Mus (1/s2): d x4/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="A43" valueReference="35" description="State matrix entry A(row 4, column 3) = -Kus/Mus (1/s2): d x4/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A42" valueReference="35" description="State matrix entry A(row 4, column 2) = Bs/Mus (1/s): d x4/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="A44" valueReference="36" description="State matrix entry A(row 4, column 4) = -(Bs+Bus)/Mus (1/s): d x4/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A43" valueReference="36" description="State matrix entry A(row 4, column 3) = -Kus/Mus (1/s2): d x4/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="B11" valueReference="37" description="Input matrix entry B(row 1, column 1) = 0 (1): d x1/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="A44" valueReference="37" description="State matrix entry A(row 4, column 4) = -(Bs+Bus)/Mus (1/s): d x4/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="B12" valueReference="38" description="Input matrix entry B(row 1, column 2) = 0 (m/(N.s)): d x1/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="B11" valueReference="38" description="Input matrix entry B(row 1, column 1) = 0 (1): d x1/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="B21" valueReference="39" description="Input matrix entry B(row 2, column 1) = 0 (1/s): d x2/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="B12" valueReference="39" description="Input matrix entry B(row 1, column 2) = 0 (m/(N.s)): d x1/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="B22" valueReference="40" description="Input matrix entry B(row 2, column 2) = 1/Ms (1/kg): d x2/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="B21" valueReference="40" description="Input matrix entry B(row 2, column 1) = 0 (1/s): d x2/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="B31" valueReference="41" description="Input matrix entry B(row 3, column 1) = -1 (1): d x3/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="B22" valueReference="41" description="Input matrix entry B(row 2, column 2) = 1/Ms (1/kg): d x2/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="B32" valueReference="42" description="Input matrix entry B(row 3, column 2) = 0 (m/(N.s)): d x3/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="B31" valueReference="42" description="Input matrix entry B(row 3, column 1) = -1 (1): d x3/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="B41" valueReference="43" description="Input matrix entry B(row 4, column 1) = Bus/Mus (1/s): d x4/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="B32" valueReference="43" description="Input matrix entry B(row 3, column 2) = 0 (m/(N.s)): d x3/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="B42" valueReference="44" description="Input matrix entry B(row 4, column 2) = -1/Mus (1/kg): d x4/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="B41" valueReference="44" description="Input matrix entry B(row 4, column 1) = Bus/Mus (1/s): d x4/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="B42" valueReference="45" description="Input matrix entry B(row 4, column 2) = -1/Mus (1/kg): d x4/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies="11"/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies="13"/>
+      <Unknown index="14" dependencies="15 17 18 19"/>
+      <Unknown index="15" dependencies="15"/>
+      <Unknown index="16" dependencies="11 15 17 18 19"/>
+      <Unknown index="17" dependencies="17"/>
+      <Unknown index="18" dependencies="18"/>
+      <Unknown index="19" dependencies="19"/>
+      <Unknown index="20" dependencies="13 15 17 18 19"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="15"/>
+      <Unknown index="17"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="14"/>
       <Unknown index="15"/>
@@ -270,6 +289,7 @@
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
+      <Unknown index="45"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,12 +2,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Derivative"
-  guid="{2eb5539c-f0d3-6afd-998e-7da61a637bb6}"
+  guid="{0b7f9973-ea95-d9d1-4713-d27942783c2a}"
   description="Approximate derivative as Modelica.Blocks.Continuous.Derivative: y = k s/(T s + 1) u, integrated exactly for an input held over each step"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+  <ModelExchange
+    modelIdentifier="Derivative"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="Derivative"
     needsExecutionTool="false"
@@ -78,13 +87,22 @@
     <ScalarVariable name="x" valueReference="8" description="State of the block: der(x) = (u - x)/T" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="der(x)" valueReference="9" description="Time derivative of the state, (u - x)/T (for Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="8"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="7" dependencies="6"/>
+      <Unknown index="7" dependencies="6 8"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="9"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

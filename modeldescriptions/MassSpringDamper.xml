@@ -2,12 +2,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MassSpringDamper"
-  guid="{e03eaaf6-c79b-4262-cf87-de38f3680f42}"
+  guid="{6952f652-a5d0-f3fe-ff7e-0b710e140258}"
   description="Single-DOF mass-spring-damper on a moving base (lab experiment 2): m x&apos;&apos; = -k (x - x_base) - c (v - v_base)"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+  <ModelExchange
+    modelIdentifier="MassSpringDamper"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="MassSpringDamper"
     needsExecutionTool="false"
@@ -85,11 +94,11 @@
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="v" valueReference="9" description="Velocity of the mass" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="8"/>
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="a" valueReference="10" description="Acceleration of the mass" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="9"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="c_critical" valueReference="11" description="Critical damping 2 sqrt(k m)" causality="calculatedParameter" variability="fixed" initial="calculated">
@@ -102,10 +111,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies="6 7"/>
+      <Unknown index="8" dependencies="8"/>
+      <Unknown index="9" dependencies="9"/>
+      <Unknown index="10" dependencies="6 7 8 9"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="8"/>
       <Unknown index="9"/>

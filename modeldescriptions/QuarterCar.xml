@@ -2,12 +2,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="QuarterCar"
-  guid="{4ece4c61-3f45-278f-c4a5-cfd9dc1cb628}"
+  guid="{911930ee-cc54-acd3-f691-648add0cdda5}"
   description="Quarter car (lab experiment 3): sprung and unsprung mass on suspension and tyre spring-dampers, driven by the road height"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+  <ModelExchange
+    modelIdentifier="QuarterCar"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="QuarterCar"
     needsExecutionTool="false"
@@ -113,19 +122,19 @@
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="vs" valueReference="16" description="Sprung-mass velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="14"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="vu" valueReference="17" description="Unsprung-mass velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="15"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="acc_s" valueReference="18" description="Sprung-mass (body) acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="16"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="acc_u" valueReference="19" description="Unsprung-mass (wheel) acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="17"/>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="susp_travel" valueReference="20" description="Suspension travel zs - zu (positive: extension)" causality="output" variability="continuous" initial="calculated">
@@ -142,16 +151,22 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies="12 13"/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies="12"/>
-      <Unknown index="22" dependencies="12 13"/>
+      <Unknown index="14" dependencies="14"/>
+      <Unknown index="15" dependencies="15"/>
+      <Unknown index="16" dependencies="16"/>
+      <Unknown index="17" dependencies="17"/>
+      <Unknown index="18" dependencies="14 15 16 17"/>
+      <Unknown index="19" dependencies="12 13 14 15 16 17"/>
+      <Unknown index="20" dependencies="14 15 16 17"/>
+      <Unknown index="21" dependencies="12 14 15 16 17"/>
+      <Unknown index="22" dependencies="12 13 14 15 16 17"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="14"/>
       <Unknown index="15"/>

@@ -52,13 +52,13 @@ pub struct ActiveSuspension {
     #[fmi(output, unit = "m", depends_on = "")]
     pub x1: f64,
     /// State x2 = d zs/dt: body (sprung-mass) velocity
-    #[fmi(output, unit = "m/s", depends_on = "")]
+    #[fmi(output, unit = "m/s", depends_on = "", derivative_of = "zs")]
     pub x2: f64,
     /// State x3 = zus - zr: tyre deflection (negative: compression beyond static)
     #[fmi(output, unit = "m", depends_on = "zr")]
     pub x3: f64,
     /// State x4 = d zus/dt: tyre (unsprung-mass) velocity
-    #[fmi(output, unit = "m/s", depends_on = "")]
+    #[fmi(output, unit = "m/s", depends_on = "", derivative_of = "zus")]
     pub x4: f64,
     /// Body (sprung-mass, top plate) position from static equilibrium
     #[fmi(output, unit = "m", depends_on = "")]
@@ -67,8 +67,11 @@ pub struct ActiveSuspension {
     #[fmi(output, unit = "m", depends_on = "")]
     pub zus: f64,
     /// Body (sprung-mass) acceleration (-Ks x1 - Bs (x2 - x4) + Fc) / Ms
-    #[fmi(output, unit = "m/s2", depends_on = "Fc")]
+    #[fmi(output, unit = "m/s2", depends_on = "Fc", derivative_of = "x2")]
     pub acc_s: f64,
+    /// Tyre (unsprung-mass) acceleration (Ks x1 + Bs (x2 - x4) - Kus x3 - Bus (x4 - zr_dot) - Fc) / Mus: the derivative of x4 for Model Exchange
+    #[fmi(local, unit = "m/s2", derivative_of = "x4")]
+    pub acc_us: f64,
     /// State matrix entry A(row 1, column 1) = 0 (1/s): d x1/dt per unit of x1
     #[fmi(calculated_parameter, fixed, name = "A11")]
     pub a11: f64,
@@ -253,9 +256,9 @@ impl Model for ActiveSuspension {
     fn update_outputs(&mut self, _time: f64) {
         self.x1 = self.zs - self.zus;
         self.x3 = self.zus - self.zr;
-        self.acc_s = self
-            .plant()
-            .acc_s(&[self.x1, self.x2, self.x3, self.x4], self.fc);
+        let x = [self.x1, self.x2, self.x3, self.x4];
+        self.acc_s = self.plant().acc_s(&x, self.fc);
+        self.acc_us = self.plant().acc_us(&x, self.zr_dot, self.fc);
     }
 
     fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {

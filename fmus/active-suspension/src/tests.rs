@@ -224,3 +224,28 @@ fn physically_invalid_parameters_are_refused_by_name() {
         assert!(e.contains(&format!("{name} = {value}")), "{e}");
     }
 }
+
+#[test]
+fn the_model_exchange_interface_is_the_plants_absolute_form() {
+    // fmi2GetDerivatives of the states (zs, zus, x2, x4) against y' = Aa y + Ba u
+    let f = Harness::<ActiveSuspension>::new_me("ase");
+    f.init();
+    f.enter_continuous_time();
+    let (zr, zr_dot, fc) = (0.004, -0.3, 1.5);
+    for (name, v) in [("zr", zr), ("zr_dot", zr_dot), ("Fc", fc)] {
+        assert_eq!(f.set_real(name, v), Status::Ok);
+    }
+    let (zs, zus, vs, vus) = (0.01, -0.002, 0.2, -0.5);
+    // the order of ModelStructure/Derivatives: x2 (der zs), x4 (der zus), acc_s, acc_us
+    assert_eq!(f.set_states(&[zs, zus, vs, vus]), Status::Ok);
+    let (s, dx) = f.derivatives(4);
+    assert_eq!(s, Status::Ok, "{:?}", f.messages());
+    let (aa, ba) = P.absolute();
+    let dy = aa * Vector4::new(zs, vs, zus, vus) + ba * nalgebra::Vector3::new(zr, zr_dot, fc);
+    let want = [dy[0], dy[2], dy[1], dy[3]];
+    for k in 0..4 {
+        assert!((dx[k] - want[k]).abs() < 1e-12, "{k}: {dx:?} vs {want:?}");
+    }
+    assert!((f.real("x1") - (zs - zus)).abs() < 1e-15);
+    assert!((f.real("x3") - (zus - zr)).abs() < 1e-15);
+}

@@ -41,6 +41,9 @@ pub struct Derivative {
     /// State of the block: der(x) = (u - x)/T
     #[fmi(local)]
     pub x: f64,
+    /// Time derivative of the state, (u - x)/T (for Model Exchange)
+    #[fmi(local, name = "der(x)", derivative_of = "x")]
+    pub der_x: f64,
 }
 
 impl Derivative {
@@ -80,6 +83,7 @@ impl Model for Derivative {
 
     fn update_outputs(&mut self, _time: f64) {
         self.y = self.filter().output(self.x, self.u);
+        self.der_x = (self.u - self.x) / self.time_constant;
     }
 
     fn do_step(&mut self, _ctx: &Context, time: f64, step: f64) -> Result<StepOutcome, String> {
@@ -130,6 +134,22 @@ mod tests {
                 "t = {t}"
             );
         }
+    }
+
+    #[test]
+    fn model_exchange_state_and_derivative_are_the_filters() {
+        // der(x) = (u - x)/T, y = k (u - x)/T, from the state the importer sets
+        let f = Harness::<Derivative>::new_me("der");
+        f.set_real("k", 2.0);
+        f.init();
+        f.enter_continuous_time();
+        assert_eq!(f.set_real("u", 0.7), Status::Ok);
+        assert_eq!(f.set_states(&[0.2]), Status::Ok);
+        let (s, dx) = f.derivatives(1);
+        assert_eq!(s, Status::Ok);
+        assert!((dx[0] - 0.5 / 0.01).abs() < 1e-12, "{dx:?}");
+        assert!((f.real("y") - 2.0 * 0.5 / 0.01).abs() < 1e-12);
+        assert_eq!(f.states(1), (Status::Ok, vec![0.2]));
     }
 
     #[test]

@@ -17,6 +17,11 @@
 //!     a: f64,
 //! }
 //! ```
+//!
+//! `derivative_of = "x"` makes a Real variable the time derivative of the continuous state
+//! `x`: a model whose variables declare derivatives exports Model Exchange as well
+//! (`ModelStructure/Derivatives`, the `derivative` attribute), with its states and their
+//! derivatives in the order of the derivative variables.
 
 use fmi_standard::fmi2::{Causality, Initial, Variability};
 use proc_macro::TokenStream;
@@ -58,6 +63,9 @@ struct Var {
     nominal: Option<Expr>,
     start: Option<Expr>,
     depends_on: Option<(Vec<String>, proc_macro2::Span)>,
+    /// This variable is the time derivative of the continuous state named here (Model
+    /// Exchange: `derivative="..."` in the modelDescription).
+    derivative_of: Option<(String, proc_macro2::Span)>,
 }
 
 /// The causality a key of `#[fmi(...)]` names: its modelDescription spelling in snake_case
@@ -142,6 +150,7 @@ fn parse_var(field: &syn::Field) -> syn::Result<Option<Var>> {
         nominal: None,
         start: None,
         depends_on: None,
+        derivative_of: None,
     };
     attr.parse_nested_meta(|meta| {
         let key = meta
@@ -190,6 +199,10 @@ fn parse_var(field: &syn::Field) -> syn::Result<Option<Var>> {
                     .map(str::to_string)
                     .collect();
                 v.depends_on = Some((names, s.span()));
+            }
+            "derivative_of" => {
+                let s: LitStr = meta.value()?.parse()?;
+                v.derivative_of = Some((s.value(), s.span()));
             }
             _ => return Err(meta.error(format!("unknown fmi attribute `{key}`"))),
         }
@@ -257,6 +270,29 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 }
             }
         }
+        if let Some((state, span)) = &v.derivative_of {
+            let Some(w) = vars.iter().find(|w| &w.name == state) else {
+                return Err(syn::Error::new(
+                    *span,
+                    format!("derivative_of names `{state}`, which is not a variable"),
+                ));
+            };
+            if v.kind != Kind::Real || w.kind != Kind::Real {
+                return Err(syn::Error::new(
+                    *span,
+                    "a state and its derivative must both be Real (f64) variables",
+                ));
+            }
+            if vars[..i]
+                .iter()
+                .any(|u| u.derivative_of.as_ref().is_some_and(|d| &d.0 == state))
+            {
+                return Err(syn::Error::new(
+                    *span,
+                    format!("state `{state}` has two derivatives"),
+                ));
+            }
+        }
     }
 
     let krate = quote!(::fmi2_export);
@@ -317,6 +353,10 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             Some((d, _)) => quote!(::core::option::Option::Some(&[#(#d),*])),
             None => quote!(::core::option::Option::None),
         };
+        let derivative_of = match &v.derivative_of {
+            Some((d, _)) => quote!(::core::option::Option::Some(#d)),
+            None => quote!(::core::option::Option::None),
+        };
         quote! {
             #krate::VariableInfo {
                 name: #name,
@@ -332,6 +372,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 nominal: #nominal,
                 start: #start,
                 depends_on: #deps,
+                derivative_of: #derivative_of,
             }
         }
     });

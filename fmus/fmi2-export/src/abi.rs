@@ -4,10 +4,13 @@
 
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+pub mod me;
+
 use crate::ffi::*;
 use crate::instance::{allowed, Instance, Snapshot, StateBox};
 use crate::logger::Logger;
 use crate::model::Model;
+use crate::variables::continuous_states;
 use crate::xml;
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int};
@@ -120,15 +123,26 @@ pub unsafe fn instantiate<M: Model>(
             logger.instance_name = CString::new(M::MODEL_IDENTIFIER).unwrap_or_default();
             return refuse(&logger, "instanceName must be a non-empty string".into());
         };
-        if fmu_type != fmi2CoSimulation {
-            return refuse(
-                &logger,
-                format!(
-                    "{} is a Co-Simulation FMU only (fmuType = {fmu_type} requested)",
-                    M::MODEL_IDENTIFIER
-                ),
-            );
-        }
+        // Model Exchange for the models whose variables declare their states' derivatives
+        let model_exchange = match FmuType::from_raw(fmu_type) {
+            Some(FmuType::CoSimulation) => false,
+            Some(FmuType::ModelExchange) if !continuous_states::<M>().is_empty() => true,
+            Some(FmuType::ModelExchange) => {
+                return refuse(
+                    &logger,
+                    format!(
+                        "{} is a Co-Simulation FMU only: it has no <ModelExchange> interface (fmuType = fmi2ModelExchange requested)",
+                        M::MODEL_IDENTIFIER
+                    ),
+                )
+            }
+            None => {
+                return refuse(
+                    &logger,
+                    format!("fmuType = {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
+                )
+            }
+        };
         let expected = xml::guid::<M>();
         match unsafe { c_str(guid) } {
             Some(g) if g == expected => {}
@@ -143,7 +157,7 @@ pub unsafe fn instantiate<M: Model>(
             }
         }
         logger.call(|| format!("fmi2Instantiate(instanceName=\"{name}\")"));
-        let inst = Box::new(Instance::<M>::new(logger, expected));
+        let inst = Box::new(Instance::<M>::new(logger, expected, model_exchange));
         Box::into_raw(inst) as fmi2Component
     });
     result.unwrap_or(std::ptr::null_mut())

@@ -1,17 +1,20 @@
 //! One FMU instance: the FMI 2.0 Co-Simulation state machine and argument checks, in safe
 //! Rust. The C ABI layer (`abi.rs`) only turns pointers into slices and calls in here.
+//! The Model Exchange part (its modes and functions) is in `instance/me.rs`.
+
+mod me;
 
 use crate::ffi::Status;
 use crate::logger::Logger;
 use crate::model::{Context, Model, StepOutcome};
-use crate::variables::{Causality, VarType, VariableInfo};
+use crate::variables::{continuous_states, Causality, ContinuousState, VarType, VariableInfo};
 use fmi_standard::fmi2::Phase;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::ffi::CString;
 
-/// The states of FMI 2.0 CS (section 4.2.4). `StepInProgress`/`StepCanceled` never occur:
-/// these FMUs step synchronously.
+/// The states of FMI 2.0 CS (section 4.2.4) and ME (section 3.2.3). `StepInProgress`/
+/// `StepCanceled` never occur: these FMUs step synchronously.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum State {
     Instantiated,
@@ -20,11 +23,15 @@ pub enum State {
     StepFailed,
     Terminated,
     Error,
+    /// Model Exchange: after initialization and `fmi2EnterEventMode`.
+    EventMode,
+    /// Model Exchange: between `fmi2EnterContinuousTimeMode` and the next event.
+    ContinuousTimeMode,
 }
 
 use State::*;
 
-/// Where each call is allowed (the Reference FMUs' masks, CS part).
+/// Where each call is allowed (the Reference FMUs' masks; the ME-only ones in `instance/me.rs`).
 pub(crate) mod allowed {
     use super::State::{self, *};
     pub const FREE_RESET_STATE: &[State] = &[
@@ -34,20 +41,30 @@ pub(crate) mod allowed {
         StepFailed,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ];
     pub const SET_DEBUG_LOGGING: &[State] = FREE_RESET_STATE;
     pub const SETUP_EXPERIMENT: &[State] = &[Instantiated];
     pub const ENTER_INIT: &[State] = &[Instantiated];
     pub const EXIT_INIT: &[State] = &[InitializationMode];
-    pub const TERMINATE: &[State] = &[StepComplete, StepFailed];
+    pub const TERMINATE: &[State] = &[StepComplete, StepFailed, EventMode, ContinuousTimeMode];
     pub const GET: &[State] = &[
         InitializationMode,
         StepComplete,
         StepFailed,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ];
-    pub const SET: &[State] = &[Instantiated, InitializationMode, StepComplete];
+    pub const SET: &[State] = &[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        EventMode,
+        ContinuousTimeMode,
+    ];
     pub const INPUT_DERIVATIVES: &[State] = &[Instantiated, InitializationMode, StepComplete];
     pub const OUTPUT_DERIVATIVES: &[State] = &[StepComplete, StepFailed, Terminated, Error];
     pub const DO_STEP: &[State] = &[StepComplete];
@@ -147,6 +164,10 @@ pub struct Instance<M: Model> {
     /// The addresses of the live FMU states this instance created (`fmi2GetFMUstate`,
     /// `fmi2DeSerializeFMUstate`): any other pointer is refused before it is touched.
     pub(crate) states: HashSet<usize>,
+    /// Instantiated as `fmi2ModelExchange`: initialization ends in Event Mode, no `fmi2DoStep`.
+    model_exchange: bool,
+    /// The continuous states (Model Exchange), from the declaration.
+    continuous: Vec<ContinuousState>,
 }
 
 /// Where a value reference points: its index in the table and its declaration.
@@ -156,12 +177,17 @@ fn lookup<M: Model>(vr: u32) -> Option<(usize, &'static VariableInfo)> {
 }
 
 #[inline]
+fn family_is_real(ty: &VarType) -> bool {
+    matches!(ty, VarType::Real)
+}
+
+#[inline]
 fn same_family(a: &VarType, b: &VarType) -> bool {
     a.family() == b.family()
 }
 
 impl<M: Model> Instance<M> {
-    pub(crate) fn new(logger: Logger, guid: String) -> Self {
+    pub(crate) fn new(logger: Logger, guid: String, model_exchange: bool) -> Self {
         Instance {
             logger,
             guid,
@@ -175,6 +201,8 @@ impl<M: Model> Instance<M> {
             terminated: false,
             strings: Vec::new(),
             states: HashSet::new(),
+            model_exchange,
+            continuous: continuous_states::<M>(),
         }
     }
 
@@ -247,7 +275,7 @@ impl<M: Model> Instance<M> {
                     return Err(self.fail(function, e));
                 }
             }
-            StepComplete => {
+            StepComplete | EventMode | ContinuousTimeMode => {
                 let t = self.time;
                 self.model.update_outputs(t);
             }
@@ -326,7 +354,11 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.refresh(F) {
             return s;
         }
-        self.state = StepComplete;
+        self.state = if self.model_exchange {
+            EventMode
+        } else {
+            StepComplete
+        };
         self.logger
             .event(&format!("initialized at t = {}", self.time));
         Status::Ok
@@ -403,6 +435,18 @@ impl<M: Model> Instance<M> {
                     ),
                 ));
             }
+            // FMI 2.0 ME: in Continuous-Time Mode only continuous inputs change
+            if self.state == ContinuousTimeMode
+                && !(info.causality == Causality::Input && family_is_real(&info.ty))
+            {
+                return Err(self.refuse(
+                    function,
+                    format!(
+                        "\"{}\" ({:?}) cannot be set in ContinuousTimeMode (only continuous inputs; enter Event Mode first)",
+                        info.name, info.causality
+                    ),
+                ));
+            }
             parameters |= info.causality == Causality::Parameter;
         }
         Ok(parameters)
@@ -421,7 +465,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn backup_if(&self, parameters: bool) -> Option<M> {
-        (parameters && self.state == StepComplete).then(|| self.model.clone())
+        (parameters && matches!(self.state, StepComplete | EventMode)).then(|| self.model.clone())
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {

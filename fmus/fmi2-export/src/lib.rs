@@ -1,9 +1,11 @@
-//! The FMI 2.0 Co-Simulation export core.
+//! The FMI 2.0 Co-Simulation and Model Exchange export core.
 //!
 //! A model is a struct with `#[derive(ModelVariables)]` and an `impl Model`; the FMU crate
 //! then says `export_fmu!(TheModel);` and gets every `fmi2*` C function, the state machine,
 //! argument checks, logging, panic barrier, FMU state, and a generated `modelDescription.xml`
-//! (checked against the committed copy by a test the macro adds).
+//! (checked against the committed copy by a test the macro adds). A model whose variables
+//! declare their states' derivatives (`derivative_of`, see `fmi2_export_derive`) exports
+//! Model Exchange as well: `abi::me`, `instance/me.rs`, `<ModelExchange>` in `xml`.
 //!
 //! Layout: `variables` (the declaration), `model` (what a model implements), `checks`
 //! (parameter checks, one message style), `ode_model`
@@ -33,8 +35,8 @@ pub use logger::LOG_CATEGORIES;
 pub use model::{Context, DefaultExperiment, Model, StepOutcome};
 pub use ode_model::{Integrator, OdeModel};
 pub use variables::{
-    Causality, EnumType, Enumeration, Initial, ModelVariables, StartValue, VarType, Variability,
-    VariableInfo,
+    continuous_states, Causality, ContinuousState, EnumType, Enumeration, Initial, ModelVariables,
+    StartValue, VarType, Variability, VariableInfo,
 };
 
 /// Declare a Rust enum usable as an FMI Enumeration variable: `#[repr(i32)]`, the
@@ -381,5 +383,7 @@ macro_rules! export_fmu {
                 }
             }
         }
+        // Model Exchange (refused at fmi2Instantiate for a model without continuous states)
+        $crate::__export_fmi2_model_exchange!($model);
     };
 }

@@ -4,7 +4,8 @@
 
 use crate::abi;
 use crate::ffi::*;
-use crate::{xml, Model};
+use crate::instance::Instance;
+use crate::{xml, Model, OdeModel};
 use std::ffi::{c_void, CStr, CString};
 use std::marker::PhantomData;
 use std::os::raw::{c_char, c_int};
@@ -153,6 +154,79 @@ impl<M: Model> Harness<M> {
     }
     pub fn step(&self, t: f64, h: f64) -> Status {
         unsafe { abi::do_step::<M>(self.c, t, h, 0) }
+    }
+
+    /// An instance made as `fmi2ModelExchange`.
+    pub fn new_me(name: &str) -> Self {
+        Self::try_new(name, &xml::guid::<M>(), fmi2ModelExchange).expect("fmi2Instantiate")
+    }
+    /// Model Exchange: the event iteration after initialization, then Continuous-Time Mode.
+    pub fn enter_continuous_time(&self) {
+        let mut info = fmi2EventInfo::default();
+        let s = unsafe { abi::me::new_discrete_states::<M>(self.c, &mut info) };
+        assert_eq!(s, Status::Ok, "{:?}", self.messages());
+        assert_eq!(info.newDiscreteStatesNeeded, fmi2False);
+        let s = unsafe { abi::me::enter_continuous_time_mode::<M>(self.c) };
+        assert_eq!(s, Status::Ok, "{:?}", self.messages());
+    }
+    pub fn set_time(&self, t: f64) -> Status {
+        unsafe { abi::me::set_time::<M>(self.c, t) }
+    }
+    pub fn set_states(&self, x: &[f64]) -> Status {
+        unsafe { abi::me::set_continuous_states::<M>(self.c, x.as_ptr(), x.len()) }
+    }
+    /// `fmi2GetContinuousStates` with `nx` elements.
+    pub fn states(&self, nx: usize) -> (Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; nx];
+        let s = unsafe { abi::me::get_continuous_states::<M>(self.c, x.as_mut_ptr(), nx) };
+        (s, x)
+    }
+    /// `fmi2GetDerivatives` with `nx` elements.
+    pub fn derivatives(&self, nx: usize) -> (Status, Vec<f64>) {
+        let mut dx = vec![f64::NAN; nx];
+        let s = unsafe { abi::me::get_derivatives::<M>(self.c, dx.as_mut_ptr(), nx) };
+        (s, dx)
+    }
+    /// The instance behind the C handle (for checks against the model's own equations).
+    pub fn instance(&self) -> &Instance<M> {
+        // SAFETY: `c` is this harness's live instance, made by abi::instantiate.
+        unsafe { &*(self.c as *const Instance<M>) }
+    }
+}
+
+/// Check that the Model Exchange interface of `M` (the states and derivatives its
+/// declaration names) is the ODE that `M`'s `OdeModel` integrates in `fmi2DoStep`: for
+/// states set through `fmi2SetContinuousStates` (distinct values) and the `inputs` given,
+/// each `fmi2GetDerivatives` element equals `OdeModel::derivatives` of the same state.
+pub fn check_model_exchange<M: OdeModel<N>, const N: usize>(inputs: &[(&str, f64)]) {
+    let f = Harness::<M>::new_me("me-check");
+    for (name, v) in inputs {
+        assert_eq!(f.set_real(name, *v), Status::Ok, "{:?}", f.messages());
+    }
+    f.init();
+    f.enter_continuous_time();
+    assert_eq!(f.set_time(0.25), Status::Ok);
+    let x: Vec<f64> = (0..N).map(|k| 0.01 * (k as f64 + 1.0) - 0.013).collect();
+    assert_eq!(f.set_states(&x), Status::Ok, "{:?}", f.messages());
+    let (s, got_x) = f.states(N);
+    assert_eq!(s, Status::Ok);
+    assert_eq!(got_x, x, "fmi2GetContinuousStates returns what was set");
+    let (s, dx) = f.derivatives(N);
+    assert_eq!(s, Status::Ok, "{:?}", f.messages());
+    let model = f.instance().model();
+    let ode_x = model.states();
+    let ode_dx = model.derivatives(0.25, &ode_x);
+    for (k, (xk, dk)) in ode_x.iter().zip(ode_dx).enumerate() {
+        let j = x
+            .iter()
+            .position(|v| v == xk)
+            .unwrap_or_else(|| panic!("OdeModel state {k} = {xk} is not a declared state"));
+        let scale = dk.abs().max(1.0);
+        assert!(
+            (dx[j] - dk).abs() <= 1e-12 * scale,
+            "state {k}: fmi2GetDerivatives {} vs OdeModel {dk}",
+            dx[j]
+        );
     }
 }
 

@@ -90,6 +90,9 @@ pub struct VariableInfo {
     pub start: Option<StartValue>,
     /// For outputs: the variables (names) it depends on directly. `None`: on every input.
     pub depends_on: Option<&'static [&'static str]>,
+    /// Model Exchange: this variable is the time derivative of the continuous state named
+    /// here (`derivative_of = "x"` in the derive).
+    pub derivative_of: Option<&'static str>,
 }
 
 impl VariableInfo {
@@ -161,4 +164,26 @@ pub trait ModelVariables: Sized {
     fn index_of(name: &str) -> Option<usize> {
         Self::variables().iter().position(|v| v.name == name)
     }
+}
+
+/// A continuous state of a Model Exchange export: the indices (value reference - 1) of the
+/// state variable and of its derivative.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ContinuousState {
+    pub state: usize,
+    pub derivative: usize,
+}
+
+/// The continuous states the declaration names, in the order of their derivative variables
+/// (the order of `ModelStructure/Derivatives`, of `fmi2GetContinuousStates` and
+/// `fmi2GetDerivatives`). Empty for a model without `derivative_of`: Co-Simulation only.
+pub fn continuous_states<M: ModelVariables>() -> Vec<ContinuousState> {
+    let vars = M::variables();
+    vars.iter()
+        .enumerate()
+        .filter_map(|(derivative, v)| {
+            let state = M::index_of(v.derivative_of?).expect("checked by the derive");
+            Some(ContinuousState { state, derivative })
+        })
+        .collect()
 }

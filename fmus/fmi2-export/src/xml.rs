@@ -2,7 +2,7 @@
 
 use crate::logger::LOG_CATEGORIES;
 use crate::model::Model;
-use crate::variables::{Causality, EnumType, StartValue, VarType};
+use crate::variables::{continuous_states, Causality, EnumType, StartValue, VarType};
 use fmi_standard::fmi2::rules::{self, StartRule};
 use std::fmt::Write;
 
@@ -86,6 +86,9 @@ fn unit_definition(name: &str) -> String {
 /// The XML without the GUID (the GUID is a hash of this text).
 fn body<M: Model>(guid: &str) -> String {
     let vars = M::variables();
+    let states = continuous_states::<M>();
+    let is_state_or_derivative =
+        |i: usize| states.iter().any(|s| s.state == i || s.derivative == i);
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
@@ -95,6 +98,14 @@ fn body<M: Model>(guid: &str) -> String {
         desc = escape(M::DESCRIPTION),
         ver = env!("CARGO_PKG_VERSION"),
     );
+    // The models whose variables declare derivatives are ODEs the importer may integrate.
+    if !states.is_empty() {
+        let _ = writeln!(
+            x,
+            "  <ModelExchange\n    modelIdentifier=\"{}\"\n    needsExecutionTool=\"false\"\n    completedIntegratorStepNotNeeded=\"true\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>",
+            M::MODEL_IDENTIFIER
+        );
+    }
     let _ = writeln!(
         x,
         "  <CoSimulation\n    modelIdentifier=\"{}\"\n    needsExecutionTool=\"false\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>",
@@ -231,6 +242,10 @@ fn body<M: Model>(guid: &str) -> String {
                 None => {}
             }
         }
+        if let Some(state) = v.derivative_of {
+            let j = M::index_of(state).expect("checked by derive");
+            let _ = write!(attrs, " derivative=\"{}\"", j + 1);
+        }
         let tag = v.ty.scalar_type();
         let _ = writeln!(x, "      <{tag}{attrs}/>\n    </ScalarVariable>");
     }
@@ -245,7 +260,7 @@ fn body<M: Model>(guid: &str) -> String {
         for &i in &outputs {
             let _ = write!(x, "      <Unknown index=\"{}\"", i + 1);
             if let Some(deps) = vars[i].depends_on {
-                let idx: Vec<String> = deps
+                let mut idx: Vec<usize> = deps
                     .iter()
                     .map(|d| {
                         let j = vars
@@ -258,17 +273,42 @@ fn body<M: Model>(guid: &str) -> String {
                             M::MODEL_IDENTIFIER,
                             vars[i].name
                         );
-                        (j + 1).to_string()
+                        j + 1
                     })
                     .collect();
+                // Model Exchange: an output is also a function of the continuous states: a
+                // state output of itself alone, any other (conservatively) of all of them.
+                // A Co-Simulation importer skips them.
+                if states.iter().any(|s| s.state == i) {
+                    idx.push(i + 1);
+                } else {
+                    idx.extend(states.iter().map(|s| s.state + 1));
+                }
+                idx.sort_unstable();
+                idx.dedup();
+                let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
                 let _ = write!(x, " dependencies=\"{}\"", idx.join(" "));
             }
             x.push_str("/>\n");
         }
         x.push_str("    </Outputs>\n");
     }
+    if !states.is_empty() {
+        // No `dependencies`: each derivative may depend on every state and input.
+        x.push_str("    <Derivatives>\n");
+        for s in &states {
+            let _ = writeln!(x, "      <Unknown index=\"{}\"/>", s.derivative + 1);
+        }
+        x.push_str("    </Derivatives>\n");
+    }
     let initial_unknowns: Vec<usize> = (0..vars.len())
-        .filter(|&i| rules::is_initial_unknown(vars[i].causality, vars[i].initial(), false))
+        .filter(|&i| {
+            rules::is_initial_unknown(
+                vars[i].causality,
+                vars[i].initial(),
+                is_state_or_derivative(i),
+            )
+        })
         .collect();
     if !initial_unknowns.is_empty() {
         // No `dependencies`: each may depend on every parameter and input (FMI 2.0 default).

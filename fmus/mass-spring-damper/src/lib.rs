@@ -36,10 +36,15 @@ pub struct MassSpringDamper {
     #[fmi(output, unit = "m", depends_on = "")]
     pub x: f64,
     /// Velocity of the mass
-    #[fmi(output, unit = "m/s", depends_on = "")]
+    #[fmi(output, unit = "m/s", depends_on = "", derivative_of = "x")]
     pub v: f64,
     /// Acceleration of the mass
-    #[fmi(output, unit = "m/s2", depends_on = "x_base v_base")]
+    #[fmi(
+        output,
+        unit = "m/s2",
+        depends_on = "x_base v_base",
+        derivative_of = "v"
+    )]
     pub a: f64,
     /// Critical damping 2 sqrt(k m)
     #[fmi(calculated_parameter, fixed, unit = "N.s/m")]
@@ -157,6 +162,14 @@ mod tests {
                 assert!(e < 1e-8, "c = {c}, h = {h}: error {e}");
             }
         }
+    }
+
+    #[test]
+    fn the_model_exchange_interface_is_the_ode_the_fmu_integrates() {
+        fmi2_export::testing::check_model_exchange::<MassSpringDamper, 2>(&[
+            ("x_base", 0.02),
+            ("v_base", 0.1),
+        ]);
     }
 
     #[test]

@@ -57,16 +57,16 @@ pub struct QuarterCar {
     #[fmi(output, unit = "m", depends_on = "")]
     pub zu: f64,
     /// Sprung-mass velocity
-    #[fmi(output, unit = "m/s", depends_on = "")]
+    #[fmi(output, unit = "m/s", depends_on = "", derivative_of = "zs")]
     pub vs: f64,
     /// Unsprung-mass velocity
-    #[fmi(output, unit = "m/s", depends_on = "")]
+    #[fmi(output, unit = "m/s", depends_on = "", derivative_of = "zu")]
     pub vu: f64,
     /// Sprung-mass (body) acceleration
-    #[fmi(output, unit = "m/s2", depends_on = "")]
+    #[fmi(output, unit = "m/s2", depends_on = "", derivative_of = "vs")]
     pub acc_s: f64,
     /// Unsprung-mass (wheel) acceleration
-    #[fmi(output, unit = "m/s2", depends_on = "zr zr_dot")]
+    #[fmi(output, unit = "m/s2", depends_on = "zr zr_dot", derivative_of = "vu")]
     pub acc_u: f64,
     /// Suspension travel zs - zu (positive: extension)
     #[fmi(output, unit = "m", depends_on = "")]
@@ -172,6 +172,14 @@ mod tests {
     use fmi2_export::ffi::Status;
     use fmi2_export::testing::Harness;
     use nalgebra::{SMatrix, Vector4};
+
+    #[test]
+    fn the_model_exchange_interface_is_the_ode_the_fmu_integrates() {
+        fmi2_export::testing::check_model_exchange::<QuarterCar, 4>(&[
+            ("zr", 0.01),
+            ("zr_dot", 0.2),
+        ]);
+    }
 
     /// Exact step response of the linear model: zr held at `zr`, zr_dot at `zr_dot`, from rest,
     /// by the matrix exponential of the augmented system [[A, B u], [0, 0]].

@@ -167,6 +167,16 @@ impl Ase {
     pub fn acc_s(&self, x: &[f64; 4], fc: f64) -> f64 {
         (-self.ks * x[0] - self.bs * (x[1] - x[3]) + fc) / self.ms
     }
+
+    /// Unsprung-mass acceleration zus'' from the states, the road height rate and the
+    /// control force (the last row of [`Ase::absolute`]).
+    pub fn acc_us(&self, x: &[f64; 4], zr_dot: f64, fc: f64) -> f64 {
+        (self.ks * x[0] + self.bs * (x[1] - x[3])
+            - self.kus * x[2]
+            - self.bus * (x[3] - zr_dot)
+            - fc)
+            / self.mus
+    }
 }
 
 #[cfg(test)]
@@ -204,6 +214,8 @@ mod tests {
             let want_x = Vector4::new(vs - vus, acc_s, vus - zr_dot, acc_us);
             assert!((dx - want_x).amax() < 1e-12, "{dx} vs {want_x}");
             assert!((p.acc_s(&[x[0], x[1], x[2], x[3]], fc) - acc_s).abs() < 1e-12);
+            let x = [x[0], x[1], x[2], x[3]];
+            assert!((p.acc_us(&x, zr_dot, fc) - acc_us).abs() < 1e-12);
         }
         assert_eq!(
             Ase::QUANSER.b_fc(1.0),
