@@ -2,7 +2,8 @@
 # The whole test suite: formatting and lints, a release build of everything (FMUs, cosim,
 # lab systems) shared by the tests, the Rust tests, then the cross-tool pytest suite
 # (fmpy, pythonfmu) against the built artefacts. After the Rust tests, a smoke run of
-# the fuzz targets (fuzz/, scripts/fuzz.sh --smoke).
+# the fuzz targets (fuzz/, scripts/fuzz.sh --smoke). Before pytest, rust-fmi's fmi-sim is
+# installed from crates.io into .tools/ when missing (scripts/fmi-sim-env.sh, once per clone).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,5 +19,8 @@ echo "== smoke fuzz (a few seconds per reader; scripts/fuzz.sh runs the long one
 bash scripts/fuzz.sh --smoke "${FUZZ_SMOKE_SECONDS:-5}"
 echo "== python environment"
 PY="$(bash scripts/python-env.sh)"
+echo "== fmi-sim (rust-fmi's simulator for tests/test_fmi_sim.py; installed once into .tools/)"
+FMI_SIM="$(bash scripts/fmi-sim-env.sh)"
+export FMI_SIM
 echo "== pytest"
 "$PY" -m pytest tests -q -p no:cacheprovider

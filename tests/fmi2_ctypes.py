@@ -46,6 +46,17 @@ fmi2Status = c_int
 fmi2CallbackLogger = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p)
 
 
+class fmi2EventInfo(Structure):
+    _fields_ = [
+        ("newDiscreteStatesNeeded", fmi2Boolean),
+        ("terminateSimulation", fmi2Boolean),
+        ("nominalsOfContinuousStatesChanged", fmi2Boolean),
+        ("valuesOfContinuousStatesChanged", fmi2Boolean),
+        ("nextEventTimeDefined", fmi2Boolean),
+        ("nextEventTime", fmi2Real),
+    ]
+
+
 class fmi2CallbackFunctions(Structure):
     _fields_ = [
         ("logger", fmi2CallbackLogger),
@@ -107,6 +118,17 @@ SIGNATURES = {
     "fmi2GetIntegerStatus": (fmi2Status, [_C, c_int, POINTER(fmi2Integer)]),
     "fmi2GetBooleanStatus": (fmi2Status, [_C, c_int, POINTER(fmi2Boolean)]),
     "fmi2GetStringStatus": (fmi2Status, [_C, c_int, POINTER(c_char_p)]),
+    # model exchange (exported by every FMU of the project; refused unless it declares ME)
+    "fmi2EnterEventMode": (fmi2Status, [_C]),
+    "fmi2NewDiscreteStates": (fmi2Status, [_C, POINTER(fmi2EventInfo)]),
+    "fmi2EnterContinuousTimeMode": (fmi2Status, [_C]),
+    "fmi2CompletedIntegratorStep": (fmi2Status, [_C, fmi2Boolean, POINTER(fmi2Boolean), POINTER(fmi2Boolean)]),
+    "fmi2SetTime": (fmi2Status, [_C, fmi2Real]),
+    "fmi2SetContinuousStates": (fmi2Status, [_C, POINTER(fmi2Real), c_size_t]),
+    "fmi2GetDerivatives": (fmi2Status, [_C, POINTER(fmi2Real), c_size_t]),
+    "fmi2GetEventIndicators": (fmi2Status, [_C, POINTER(fmi2Real), c_size_t]),
+    "fmi2GetContinuousStates": (fmi2Status, [_C, POINTER(fmi2Real), c_size_t]),
+    "fmi2GetNominalsOfContinuousStates": (fmi2Status, [_C, POINTER(fmi2Real), c_size_t]),
 }
 
 

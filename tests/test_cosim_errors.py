@@ -176,7 +176,9 @@ def _without_linux64(tmp_path):
 def _model_exchange_only(tmp_path):
     def edit(xml: bytes) -> bytes:
         text = xml.decode()
-        new, n = re.subn(r"<CoSimulation\b.*?/>", '<ModelExchange modelIdentifier="QuarterCar"/>', text, flags=re.S)
+        # QuarterCar declares both interfaces: drop <CoSimulation>, keep (or add) <ModelExchange>
+        me = "" if "<ModelExchange" in text else '<ModelExchange modelIdentifier="QuarterCar"/>'
+        new, n = re.subn(r"<CoSimulation\b.*?/>", me, text, flags=re.S)
         assert n == 1
         return new.encode()
     return repack_fmu(fmu_path(QC), tmp_path / "QuarterCar.fmu", replace={"modelDescription.xml": edit})

@@ -113,8 +113,12 @@ def test_instantiate_wrong_guid_returns_null_and_logs(raw):
     assert any(r.status >= ERROR for r in cb.log), f"wrong GUID: nothing logged ({cb.messages()})"
 
 
-def test_instantiate_model_exchange_returns_null(raw):
+def test_instantiate_model_exchange_where_declared(raw, raw_factory):
+    # MSD and QC declare <ModelExchange>; a CS-only FMU (Tyre) refuses it with a message
+    assert raw.md.modelExchange is not None
     c, cb = _instantiate(raw, fmu_type=fmi2.MODEL_EXCHANGE)
+    assert c, f"fmi2Instantiate(fmi2ModelExchange) failed:\n{cb.messages()}"
+    c, cb = _instantiate(raw_factory("Tyre"), fmu_type=fmi2.MODEL_EXCHANGE)
     assert not c, "fmi2Instantiate(fmi2ModelExchange) returned an instance of a CS-only FMU"
     assert any(r.status >= ERROR for r in cb.log), f"ModelExchange request: nothing logged ({cb.messages()})"
 

@@ -108,7 +108,10 @@ def test_generic_structure(any_fmu):
     assert md.guid, "empty guid"
     cs = md.coSimulation
     assert cs is not None, "no <CoSimulation> element"
-    assert md.modelExchange is None, "declares ModelExchange, but the FMUs are Co-Simulation only"
+    # the continuous models export Model Exchange too (tests/test_model_exchange_export.py)
+    if md.modelExchange is not None:
+        assert md.modelExchange.modelIdentifier == cs.modelIdentifier
+        assert md.derivatives, "declares ModelExchange without ModelStructure/Derivatives"
     assert cs.canHandleVariableCommunicationStepSize
     assert cs.canGetAndSetFMUstate
     assert cs.canSerializeFMUstate
