@@ -166,9 +166,12 @@ def test_interface():
     var = {v.name: v for v in md.modelVariables}
     for n in ["zr", "zr_dot", "Fc"]:
         assert var[n].causality == "input"
-    outputs = {o.variable.name: {d.name for d in o.dependencies} for o in md.outputs}
+    # direct feedthrough: the input dependencies (the continuous states are listed too, for ME)
+    outputs = {o.variable.name: {d.name for d in o.dependencies if d.causality == "input"} for o in md.outputs}
     assert outputs == {"x1": set(), "x2": set(), "x3": {"zr"}, "x4": set(), "zs": set(), "zus": set(),
                        "acc_s": {"Fc"}}
+    states = {d.variable.derivative.name for d in md.derivatives}
+    assert states == {"zs", "zus", "x2", "x4"}
     for n, v in QUANSER.items():
         assert var[n].causality == "parameter" and float(var[n].start) == v
     names = [f"A{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"B{i}{j}" for i in range(1, 5) for j in (1, 2)]
