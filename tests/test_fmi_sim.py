@@ -52,10 +52,12 @@ def read_csv(path) -> dict[str, np.ndarray]:
 
 
 def run_fmi_sim(fmi_sim, fmu, interface, stop, h, out, start=None):
-    args = [fmi_sim, "--model", str(fmu), "--output-file", str(out), interface,
-            "--stop-time", repr(stop), "--output-interval", repr(h)]
+    # -f: stop time; --step: the communication step (CS) or Euler step (ME); -n 0: a row
+    # at every step
+    args = [fmi_sim, "-q", "--model", str(fmu), "--output-file", str(out), interface,
+            "-f", repr(stop), "--step", repr(h), "--output-interval", repr(h), "-n", "0"]
     for k, v in (start or {}).items():
-        args += ["--initial-values", f"{k}={v!r}"]
+        args += ["--init-values", f"{k}={v!r}"]
     proc = subprocess.run(args, capture_output=True, text=True, timeout=TIMEOUT)
     assert proc.returncode == 0, f"{' '.join(args)}\n{proc.stdout[-2000:]}\n{proc.stderr[-4000:]}"
     return read_csv(out)
@@ -96,6 +98,12 @@ CASES = {
     "QuarterCar": (2.0, 1e-3, {"zr": 0.05}),
     "ActiveSuspension": (2.0, 1e-3, {"zr": 0.01, "Fc": 2.0}),
     "Derivative": (0.5, 1e-3, {"u": 0.7, "initType": 3}),
+    # coasting while steering; accelerating from rest (throttle) differs by 1.5e-3 (README: open)
+    "Vehicle": (2.0, 1e-3, {"v0": 20.0, "steer": 0.03}),
+    "Gain": (2.0, 1e-3, {"u": 1.5}),
+    "Add": (2.0, 1e-3, {"u1": 1.5, "u2": -0.25}),
+    "SuspensionController": (2.0, 1e-3, {"x1": 0.01, "x2": -0.1}),
+    "Tyre": (2.0, 1e-3, {"kappa": 0.05, "alpha": 0.02, "Fz": 4000.0}),
 }
 
 
@@ -110,6 +118,8 @@ def test_fmi_sim_co_simulation_equals_cosim(fmi_sim, name, tmp_path):
     a = run_fmi_sim(fmi_sim, fmu, "co-simulation", stop, h, tmp_path / "fmi_sim.csv", start)
     b = run_cosim_simulate(fmu, stop, h, tmp_path / "cosim.csv", start)
     compare(a, b, f"{name} CS fmi-sim vs cosim")
+    # the comparison is of something: some output is not zero throughout
+    assert any(np.any(b[k] != 0.0) for k in a if k in b and k != "time"), f"{name}: every output is 0"
 
 
 def euler(f, x0, h, n):
