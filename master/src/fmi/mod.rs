@@ -1,11 +1,11 @@
 //! FMI import: the model description, the model and instance abstractions the system and the
 //! algorithm drive ([`Model`], [`Instance`]), and one implementation per FMI version and
-//! interface, chosen by [`open`] (today FMI 2.0 Co-Simulation, loaded in
-//! process, or in a child process of its own: [`isolated`]; Model Exchange and FMI 3.0 plug in
-//! beside them).
+//! interface, chosen by [`open`] (FMI 2.0 and FMI 3.0 Co-Simulation, loaded in process, or in
+//! a child process of its own: [`isolated`]; Model Exchange plugs in beside them).
 
 pub mod elf;
 pub mod fmi2;
+pub mod fmi3;
 pub mod instance;
 pub mod isolated;
 pub mod model;

@@ -55,9 +55,26 @@ pub fn open_with(
     if let (true, Some(options)) = (load, isolate) {
         return Ok(Arc::new(IsolatedModel::open(path, label, options)?));
     }
+    if is_fmi3(path, label)? {
+        let mut fmu = crate::fmi::fmi3::Fmi3Fmu::open_unloaded_as(path, label)?;
+        if load {
+            fmu.load()?;
+        }
+        return Ok(Arc::new(fmu));
+    }
     let mut fmu = Fmu::open_unloaded_as(path, label)?;
     if load {
         fmu.load()?;
     }
     Ok(Arc::new(fmu))
+}
+
+/// Whether the FMU at `path` says `fmiVersion="3.x"` (read from its description alone, so
+/// that each version's importer unpacks what it needs).
+fn is_fmi3(path: &Path, label: &str) -> Result<bool> {
+    if !path.exists() {
+        return Ok(false); // the importer says so
+    }
+    let xml = crate::archive::read_entry_text(path, label, "an FMU", "modelDescription.xml")?;
+    Ok(xml.is_some_and(|x| crate::fmi::model_description::fmi3::declares_fmi3(&x)))
 }

@@ -143,6 +143,8 @@ pub struct ModelDescription {
     pub outputs: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
     pub log_categories: Vec<String>,
+    /// FMI 3.0 only: the exact types, array elements and capabilities ([`fmi3`]).
+    pub fmi3: Option<std::sync::Arc<fmi3::Fmi3Extra>>,
 }
 
 /// A `<SimpleType>` of `<TypeDefinitions>`.
@@ -173,13 +175,16 @@ impl ModelDescription {
         }
         let what = "<fmiModelDescription>";
         let fmi_version = cx.required(&root, "fmiVersion", what)?.trim().to_string();
+        if fmi_version.starts_with("3.") {
+            return fmi3::parse(&root, &cx, file, fmi_version);
+        }
         if !fmi_version.starts_with("2.") {
             let model = match root.attr("modelName") {
                 Some(name) => format!(" (model \"{name}\")"),
                 None => String::new(),
             };
             return Err(Error::invalid(format!(
-                "{file}{model} is an FMI {fmi_version} FMU; cosim runs FMI 2.0 Co-Simulation FMUs"
+                "{file}{model} is an FMI {fmi_version} FMU; cosim runs FMI 2.0 and 3.0 Co-Simulation FMUs"
             )));
         }
         let model_name = cx.required(&root, "modelName", what)?.to_string();
@@ -307,6 +312,7 @@ impl ModelDescription {
             outputs,
             initial_unknowns,
             log_categories,
+            fmi3: None,
         })
     }
 
@@ -668,6 +674,8 @@ fn parse_unknown(cx: &Ctx, el: &Element, n: usize, list: &str) -> Result<Unknown
         dependencies,
     })
 }
+
+pub mod fmi3;
 
 #[cfg(test)]
 mod tests;

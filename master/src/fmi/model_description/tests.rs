@@ -652,12 +652,12 @@ fn root_attributes_and_fmi_version() {
         assert_eq!(md.co_simulation.unwrap().model_identifier, id);
     }
 
-    for version in ["3.0", "1.0"] {
+    for version in ["1.0", "4.0"] {
         let xml = format!("<fmiModelDescription fmiVersion=\"{version}\" modelName=\"Old\" instantiationToken=\"x\"/>");
         match ModelDescription::parse(&xml, "Old.fmu/modelDescription.xml") {
                 Err(Error::Invalid(m)) => assert_eq!(
                     m,
-                    format!("Old.fmu/modelDescription.xml (model \"Old\") is an FMI {version} FMU; cosim runs FMI 2.0 Co-Simulation FMUs")
+                    format!("Old.fmu/modelDescription.xml (model \"Old\") is an FMI {version} FMU; cosim runs FMI 2.0 and 3.0 Co-Simulation FMUs")
                 ),
                 other => panic!("{other:?}"),
             }

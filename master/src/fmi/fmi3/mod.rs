@@ -1,0 +1,283 @@
+//! FMI 3.0 Co-Simulation import: unpack a `.fmu`, read its FMI 3.0 description
+//! ([`crate::fmi::model_description::fmi3`]), load the binary from `binaries/<arch>-<os>/` and
+//! drive instances through the `fmi3*` C API ([`Fmi3Instance`]).
+//!
+//! Instances are made with `fmi3InstantiateCoSimulation(eventModeUsed = false,
+//! earlyReturnAllowed = false, intermediateUpdate = NULL)`: the FMU steps from communication
+//! point to communication point, as an FMI 2.0 one does. Clocks, Scheduled Execution and event
+//! mode are refused where the description is read.
+
+mod ffi;
+mod instance;
+
+pub use instance::Fmi3Instance;
+
+use crate::error::{Error, Result};
+use crate::fmi::model_description::ModelDescription;
+use crate::fmi::{platform, Instance, Model};
+use libloading::Library;
+use std::ffi::{CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+macro_rules! fmi3_api {
+    ($($field:ident : $sym:literal : $ty:ty;)*) => {
+        /// The FMI 3.0 Co-Simulation functions of one loaded binary.
+        pub(crate) struct Functions {
+            $(pub(crate) $field: $ty,)*
+        }
+        impl Functions {
+            /// Resolve every function; a missing one is named in the error.
+            fn load(lib: &Library, file: &str) -> Result<Functions> {
+                // SAFETY: the symbols are FMI 3.0 functions with exactly these signatures
+                // (fmi3FunctionTypes.h, spelled in `ffi`); the library outlives the pointers
+                // (see `Api`).
+                unsafe {
+                    Ok(Functions {
+                        $($field: *lib.get::<$ty>($sym)
+                            .map_err(|_| Error::Fmu(format!(
+                                "{}: the binary does not export {}",
+                                file,
+                                std::str::from_utf8(&$sym[..$sym.len() - 1]).unwrap_or("?")
+                            )))?,)*
+                    })
+                }
+            }
+        }
+    };
+}
+
+fmi3_api! {
+    get_version: b"fmi3GetVersion\0": ffi::GetVersion;
+    instantiate: b"fmi3InstantiateCoSimulation\0": ffi::InstantiateCoSimulation;
+    free_instance: b"fmi3FreeInstance\0": ffi::FreeInstance;
+    enter_initialization_mode: b"fmi3EnterInitializationMode\0": ffi::EnterInitializationMode;
+    exit_initialization_mode: b"fmi3ExitInitializationMode\0": ffi::Plain;
+    terminate: b"fmi3Terminate\0": ffi::Plain;
+    reset: b"fmi3Reset\0": ffi::Plain;
+    do_step: b"fmi3DoStep\0": ffi::DoStep;
+    get_float32: b"fmi3GetFloat32\0": ffi::Get<f32>;
+    get_float64: b"fmi3GetFloat64\0": ffi::Get<f64>;
+    get_int8: b"fmi3GetInt8\0": ffi::Get<i8>;
+    get_uint8: b"fmi3GetUInt8\0": ffi::Get<u8>;
+    get_int16: b"fmi3GetInt16\0": ffi::Get<i16>;
+    get_uint16: b"fmi3GetUInt16\0": ffi::Get<u16>;
+    get_int32: b"fmi3GetInt32\0": ffi::Get<i32>;
+    get_uint32: b"fmi3GetUInt32\0": ffi::Get<u32>;
+    get_int64: b"fmi3GetInt64\0": ffi::Get<i64>;
+    get_uint64: b"fmi3GetUInt64\0": ffi::Get<u64>;
+    get_boolean: b"fmi3GetBoolean\0": ffi::Get<u8>;
+    get_string: b"fmi3GetString\0": ffi::Get<*const std::ffi::c_char>;
+    get_binary: b"fmi3GetBinary\0": ffi::GetBinary;
+    set_float32: b"fmi3SetFloat32\0": ffi::Set<f32>;
+    set_float64: b"fmi3SetFloat64\0": ffi::Set<f64>;
+    set_int8: b"fmi3SetInt8\0": ffi::Set<i8>;
+    set_uint8: b"fmi3SetUInt8\0": ffi::Set<u8>;
+    set_int16: b"fmi3SetInt16\0": ffi::Set<i16>;
+    set_uint16: b"fmi3SetUInt16\0": ffi::Set<u16>;
+    set_int32: b"fmi3SetInt32\0": ffi::Set<i32>;
+    set_uint32: b"fmi3SetUInt32\0": ffi::Set<u32>;
+    set_int64: b"fmi3SetInt64\0": ffi::Set<i64>;
+    set_uint64: b"fmi3SetUInt64\0": ffi::Set<u64>;
+    set_boolean: b"fmi3SetBoolean\0": ffi::Set<u8>;
+    set_string: b"fmi3SetString\0": ffi::Set<*const std::ffi::c_char>;
+    set_binary: b"fmi3SetBinary\0": ffi::SetBinary;
+}
+
+/// A loaded binary. Field order matters: the library is unloaded before the unpacked
+/// directory is removed.
+pub(crate) struct Api {
+    pub(crate) f: Functions,
+    /// Set when an instance returned fmi3Fatal: nothing of this FMU is called again.
+    pub(crate) fatal: std::sync::atomic::AtomicBool,
+    lib: std::mem::ManuallyDrop<Library>,
+    _dir: tempfile::TempDir,
+}
+
+impl Drop for Api {
+    fn drop(&mut self) {
+        if !self.fatal.load(std::sync::atomic::Ordering::Relaxed) {
+            // SAFETY: dropped once, after every instance (they hold the Arc).
+            unsafe { std::mem::ManuallyDrop::drop(&mut self.lib) };
+        }
+    }
+}
+
+/// An imported FMI 3.0 Co-Simulation FMU.
+pub struct Fmi3Fmu {
+    md: Arc<ModelDescription>,
+    path: PathBuf,
+    label: String,
+    model_identifier: String,
+    /// The resources folder as FMI 3.0 passes it: an absolute path ending in `/`.
+    resource_path: String,
+    platforms: Vec<String>,
+    dir: Option<tempfile::TempDir>,
+    api: Option<Arc<Api>>,
+}
+
+impl Fmi3Fmu {
+    /// Unpack an FMI 3.0 FMU and read its description, without loading the binary.
+    pub fn open_unloaded_as(path: &Path, label: &str) -> Result<Fmi3Fmu> {
+        if !path.exists() {
+            return Err(Error::invalid(format!("{label}: no such file")));
+        }
+        let dir = tempfile::Builder::new()
+            .prefix("cosim-fmu3-")
+            .tempdir()
+            .map_err(|e| Error::io(std::env::temp_dir(), e))?;
+        let this_platform = format!("binaries/{}/", platform::PLATFORM3);
+        let used = |name: &str| {
+            name == "modelDescription.xml"
+                || name.starts_with(&this_platform)
+                || name.starts_with("resources/")
+        };
+        let names = crate::archive::extract_zip(path, label, dir.path(), "an FMU", &used)?;
+        let mut platforms: Vec<String> = names
+            .iter()
+            .filter_map(|n| n.strip_prefix("binaries/")?.split_once('/'))
+            .map(|(p, _)| p.to_string())
+            .filter(|p| !p.is_empty())
+            .collect();
+        platforms.sort();
+        platforms.dedup();
+        let xml =
+            std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|_| {
+                Error::invalid(format!(
+                    "{label} is not an FMU: it has no modelDescription.xml"
+                ))
+            })?;
+        let md = ModelDescription::parse(&xml, &format!("{label}/modelDescription.xml"))?;
+        let Some(cs) = &md.co_simulation else {
+            return Err(Error::invalid(format!(
+                "{label} has no FMI 3.0 Co-Simulation interface"
+            )));
+        };
+        let model_identifier = cs.model_identifier.clone();
+        let resources = dir.path().join("resources");
+        let resource_path = format!("{}/", resources.display());
+        Ok(Fmi3Fmu {
+            md: Arc::new(md),
+            path: path.to_path_buf(),
+            label: label.to_string(),
+            model_identifier,
+            resource_path,
+            platforms,
+            dir: Some(dir),
+            api: None,
+        })
+    }
+
+    /// Load the binary for this platform (once).
+    pub fn load(&mut self) -> Result<()> {
+        if self.api.is_some() {
+            return Ok(());
+        }
+        let Some(dir) = self.dir.as_ref().map(|d| d.path().to_path_buf()) else {
+            return Err(Error::invalid(format!(
+                "{}: unpacked files gone",
+                self.label
+            )));
+        };
+        let (label, id) = (&self.label, &self.model_identifier);
+        let binary = platform::binary_path3(id);
+        let so = dir.join(&binary);
+        if !so.is_file() {
+            let has = if self.platforms.is_empty() {
+                "it has no binaries".to_string()
+            } else {
+                format!("it has binaries for: {}", self.platforms.join(", "))
+            };
+            let hint = if self.platforms.iter().any(|p| p == platform::PLATFORM) {
+                format!(
+                    " ({} is the FMI 2.0 name of the folder; FMI 3.0 names it {})",
+                    platform::PLATFORM,
+                    platform::PLATFORM3
+                )
+            } else {
+                String::new()
+            };
+            return Err(Error::invalid(format!(
+                "{label} (FMI 3.0) has no binary for {} ({binary}); {has}{hint}",
+                platform::PLATFORM3
+            )));
+        }
+        let so = so
+            .canonicalize()
+            .ok()
+            .zip(dir.canonicalize().ok())
+            .filter(|(so, dir)| so.starts_with(dir))
+            .map(|(so, _)| so)
+            .ok_or_else(|| {
+                Error::invalid(format!(
+                    "{label}: {binary} resolves outside the FMU; refusing to load it"
+                ))
+            })?;
+        #[cfg(target_os = "linux")]
+        crate::fmi::elf::check(&so, &format!("{label}: {binary}")).map_err(Error::Fmu)?;
+        // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
+        let lib = unsafe { Library::new(&so) }.map_err(|e| {
+            Error::Fmu(format!(
+                "{label}: cannot load {id}{}: {e}",
+                platform::LIBRARY_SUFFIX
+            ))
+        })?;
+        let f = Functions::load(&lib, label)?;
+        // SAFETY: an FMI 3.0 function without arguments.
+        let version = unsafe { (f.get_version)() };
+        if version.is_null() {
+            return Err(Error::invalid(format!(
+                "{label}: fmi3GetVersion returned NULL, not a version"
+            )));
+        }
+        // SAFETY: checked non-null; fmi3GetVersion returns a static NUL-terminated string.
+        let version = unsafe { CStr::from_ptr(version) }
+            .to_string_lossy()
+            .into_owned();
+        if !version.starts_with("3.") {
+            return Err(Error::invalid(format!(
+                "{label}: the binary implements FMI {version}, not 3.0"
+            )));
+        }
+        self.api = Some(Arc::new(Api {
+            f,
+            fatal: std::sync::atomic::AtomicBool::new(false),
+            lib: std::mem::ManuallyDrop::new(lib),
+            _dir: self.dir.take().expect("checked above"),
+        }));
+        Ok(())
+    }
+}
+
+impl Model for Fmi3Fmu {
+    fn description(&self) -> &ModelDescription {
+        &self.md
+    }
+    fn path(&self) -> &Path {
+        &self.path
+    }
+    fn label(&self) -> &str {
+        &self.label
+    }
+    fn instantiate(&self, name: &str, logging_on: bool) -> Result<Box<dyn Instance>> {
+        let Some(api) = &self.api else {
+            return Err(Error::invalid(format!(
+                "{}: the binary is not loaded",
+                self.path.display()
+            )));
+        };
+        let c_name = CString::new(name)
+            .map_err(|_| Error::invalid(format!("instance name {name:?} contains NUL")))?;
+        let token = CString::new(self.md.guid.as_str()).unwrap_or_default();
+        let resources = CString::new(self.resource_path.as_str()).unwrap_or_default();
+        Fmi3Instance::new(
+            api.clone(),
+            self.md.clone(),
+            c_name,
+            &token,
+            &resources,
+            logging_on,
+        )
+        .map(|i| Box::new(i) as Box<dyn Instance>)
+    }
+}

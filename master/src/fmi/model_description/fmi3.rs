@@ -1,0 +1,776 @@
+//! FMI 3.0 `modelDescription.xml`, read into the same [`ModelDescription`] as FMI 2.0.
+//!
+//! The master moves values in four kinds (Real, Integer, Boolean, String: [`VarType`]); every
+//! FMI 3.0 type travels in the one that holds all its values exactly ([`Fmi3Type::carrier`]):
+//! Float32/Float64 as Real, Int8..Int32, UInt8, UInt16 and Enumeration as Integer, UInt32, Int64
+//! and UInt64 as their decimal text and Binary as hexadecimal text (both String). The exact type
+//! of each variable is kept in [`Fmi3Extra`], so that the FMI 3.0 instance calls the right
+//! `fmi3Get*`/`fmi3Set*` and checks ranges. An array with fixed dimensions becomes one variable
+//! per element, `name[i]` (1-based, row-major, `name[i,j]` for two dimensions). The master's
+//! value reference of an FMI 3.0 variable is its position in [`ModelDescription::variables`];
+//! the FMU's own is in [`Fmi3Var::vr`].
+//!
+//! Refused, each with one line naming the feature: clocks, Scheduled Execution, an FMU without
+//! Co-Simulation (FMI 3.0 Model Exchange), dimensions that are not fixed.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use super::{
+    parse_base_unit, Causality, CoSimulation, DefaultExperiment, Initial, ModelDescription,
+    ScalarVariable, StartValue, Unit, Unknown, VarType, Variability,
+};
+use crate::error::{Error, Result};
+use crate::xml::{Ctx, Element};
+use strum::VariantNames;
+
+/// The value types of FMI 3.0 (section 2.4.7), as the XML spells them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Fmi3Type {
+    Float32,
+    Float64,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Int64,
+    UInt64,
+    Boolean,
+    String,
+    Binary,
+    Enumeration,
+}
+
+impl Fmi3Type {
+    pub const ALL: [Fmi3Type; 14] = [
+        Fmi3Type::Float32,
+        Fmi3Type::Float64,
+        Fmi3Type::Int8,
+        Fmi3Type::UInt8,
+        Fmi3Type::Int16,
+        Fmi3Type::UInt16,
+        Fmi3Type::Int32,
+        Fmi3Type::UInt32,
+        Fmi3Type::Int64,
+        Fmi3Type::UInt64,
+        Fmi3Type::Boolean,
+        Fmi3Type::String,
+        Fmi3Type::Binary,
+        Fmi3Type::Enumeration,
+    ];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Fmi3Type::Float32 => "Float32",
+            Fmi3Type::Float64 => "Float64",
+            Fmi3Type::Int8 => "Int8",
+            Fmi3Type::UInt8 => "UInt8",
+            Fmi3Type::Int16 => "Int16",
+            Fmi3Type::UInt16 => "UInt16",
+            Fmi3Type::Int32 => "Int32",
+            Fmi3Type::UInt32 => "UInt32",
+            Fmi3Type::Int64 => "Int64",
+            Fmi3Type::UInt64 => "UInt64",
+            Fmi3Type::Boolean => "Boolean",
+            Fmi3Type::String => "String",
+            Fmi3Type::Binary => "Binary",
+            Fmi3Type::Enumeration => "Enumeration",
+        }
+    }
+
+    fn from_name(name: &str) -> Option<Fmi3Type> {
+        Fmi3Type::ALL.into_iter().find(|t| t.as_str() == name)
+    }
+
+    /// The master's kind that holds every value of this type exactly.
+    pub fn carrier(self) -> VarType {
+        match self {
+            Fmi3Type::Float32 | Fmi3Type::Float64 => VarType::Real,
+            Fmi3Type::Int8
+            | Fmi3Type::UInt8
+            | Fmi3Type::Int16
+            | Fmi3Type::UInt16
+            | Fmi3Type::Int32 => VarType::Integer,
+            Fmi3Type::Enumeration => VarType::Enumeration,
+            Fmi3Type::UInt32 | Fmi3Type::Int64 | Fmi3Type::UInt64 => VarType::String,
+            Fmi3Type::Boolean => VarType::Boolean,
+            Fmi3Type::String | Fmi3Type::Binary => VarType::String,
+        }
+    }
+
+    /// The range of an integer type (Enumeration: FMI 3.0's Int64 base, narrowed to the
+    /// master's Integer), else None.
+    pub fn int_range(self) -> Option<(i128, i128)> {
+        Some(match self {
+            Fmi3Type::Int8 => (i8::MIN as i128, i8::MAX as i128),
+            Fmi3Type::UInt8 => (0, u8::MAX as i128),
+            Fmi3Type::Int16 => (i16::MIN as i128, i16::MAX as i128),
+            Fmi3Type::UInt16 => (0, u16::MAX as i128),
+            Fmi3Type::Int32 | Fmi3Type::Enumeration => (i32::MIN as i128, i32::MAX as i128),
+            Fmi3Type::UInt32 => (0, u32::MAX as i128),
+            Fmi3Type::Int64 => (i64::MIN as i128, i64::MAX as i128),
+            Fmi3Type::UInt64 => (0, u64::MAX as i128),
+            _ => return None,
+        })
+    }
+
+    /// Whether values travel as decimal text (the integers wider than the master's Integer).
+    pub fn is_wide_integer(self) -> bool {
+        matches!(self, Fmi3Type::UInt32 | Fmi3Type::Int64 | Fmi3Type::UInt64)
+    }
+}
+
+impl std::fmt::Display for Fmi3Type {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// One master variable of an FMI 3.0 FMU: a scalar, or one element of an array.
+#[derive(Debug, Clone)]
+pub struct Fmi3Var {
+    pub ty: Fmi3Type,
+    /// The FMU's value reference.
+    pub vr: u32,
+    /// 0-based element and the number of elements of its array (None: a scalar).
+    pub element: Option<(usize, usize)>,
+    /// `causality="structuralParameter"` (mapped to `Parameter` in the variable).
+    pub structural: bool,
+    /// For a structural parameter: the arrays whose dimension it gives.
+    pub sizes: Vec<String>,
+}
+
+/// The `<CoSimulation>` capabilities of FMI 3.0 that FMI 2.0 has no word for.
+#[derive(Debug, Clone, Default)]
+pub struct Fmi3Capabilities {
+    pub has_event_mode: bool,
+    pub provides_intermediate_update: bool,
+    pub might_return_early_from_do_step: bool,
+    pub can_return_early_after_intermediate_update: bool,
+    pub provides_evaluate_discrete_states: bool,
+    pub fixed_internal_step_size: Option<f64>,
+    pub recommended_intermediate_input_smoothness: i32,
+    pub provides_adjoint_derivatives: bool,
+    pub has_model_exchange: bool,
+}
+
+/// What an FMI 3.0 description says beyond FMI 2.0's vocabulary.
+#[derive(Debug, Clone, Default)]
+pub struct Fmi3Extra {
+    /// Parallel to [`ModelDescription::variables`].
+    pub vars: Vec<Fmi3Var>,
+    pub capabilities: Fmi3Capabilities,
+    /// The number of arrays (variables with dimensions) among the FMU's variables.
+    pub arrays: usize,
+}
+
+/// The type definitions (`<Float64Type>`, `<EnumerationType>`, ...) a variable may declare.
+struct TypeDef {
+    ty: Fmi3Type,
+    unit: Option<String>,
+    display_unit: Option<String>,
+    min: Option<f64>,
+    max: Option<f64>,
+    nominal: Option<f64>,
+    items: Vec<(String, i32)>,
+}
+
+fn refuse(file: &str, model: &str, what: String) -> Error {
+    Error::invalid(format!("{file} (model \"{model}\"): {what}"))
+}
+
+/// Read an FMI 3.0 description whose root element is `root`.
+pub(super) fn parse(
+    root: &Element,
+    cx: &Ctx,
+    file: &str,
+    version: String,
+) -> Result<ModelDescription> {
+    let what = "<fmiModelDescription>";
+    let model_name = cx.required(root, "modelName", what)?.to_string();
+    let guid = cx.required(root, "instantiationToken", what)?.to_string();
+    let description = root.attr("description").map(str::to_string);
+    let generation_tool = root.attr("generationTool").map(str::to_string);
+
+    let mut capabilities = Fmi3Capabilities {
+        has_model_exchange: root.child("ModelExchange").is_some(),
+        ..Default::default()
+    };
+    let co_simulation = match root.child("CoSimulation") {
+        Some(el) => Some(parse_co_simulation(cx, el, &mut capabilities)?),
+        None => {
+            let offered = if root.child("ScheduledExecution").is_some() {
+                "Scheduled Execution only"
+            } else if capabilities.has_model_exchange {
+                "Model Exchange only"
+            } else {
+                "no interface"
+            };
+            return Err(refuse(
+                file,
+                &model_name,
+                format!("an FMI 3.0 FMU with {offered}; cosim imports FMI 3.0 Co-Simulation (Scheduled Execution and FMI 3.0 Model Exchange are not supported)"),
+            ));
+        }
+    };
+    let model_exchange = match root.child("ModelExchange") {
+        Some(el) => Some(model_identifier(cx, el, "<ModelExchange>")?),
+        None => None,
+    };
+
+    let mut units = Vec::new();
+    for defs in root.children_named("UnitDefinitions") {
+        for el in defs.children_named("Unit") {
+            units.push(parse_unit(cx, el)?);
+        }
+    }
+
+    let mut types: HashMap<String, TypeDef> = HashMap::new();
+    for defs in root.children_named("TypeDefinitions") {
+        for el in &defs.children {
+            let Some(base) = el.name.strip_suffix("Type") else {
+                continue;
+            };
+            let name = cx
+                .required(el, "name", &format!("<{}>", el.name))?
+                .to_string();
+            if base == "Clock" {
+                return Err(refuse(
+                    file,
+                    &model_name,
+                    format!("cosim does not support FMI 3.0 clocks (type definition \"{name}\")"),
+                ));
+            }
+            let Some(ty) = Fmi3Type::from_name(base) else {
+                return Err(cx.error(
+                    el,
+                    format!("<{}> is not an FMI 3.0 type definition", el.name),
+                ));
+            };
+            let twhat = format!("type definition \"{name}\"");
+            let mut def = TypeDef {
+                ty,
+                unit: el.attr("unit").map(str::to_string),
+                display_unit: el.attr("displayUnit").map(str::to_string),
+                min: number_attr(cx, el, "min", &twhat)?,
+                max: number_attr(cx, el, "max", &twhat)?,
+                nominal: cx.real(el, "nominal", &twhat)?,
+                items: Vec::new(),
+            };
+            for item in el.children_named("Item") {
+                let iname = cx.required(item, "name", &twhat)?.to_string();
+                let value = cx.required_number::<i32>(item, "value", &twhat, "a 32-bit integer")?;
+                def.items.push((iname, value));
+            }
+            types.insert(name, def);
+        }
+    }
+
+    let mut log_categories = Vec::new();
+    for cats in root.children_named("LogCategories") {
+        for el in cats.children_named("Category") {
+            log_categories.push(cx.required(el, "name", "<Category>")?.to_string());
+        }
+    }
+
+    let default_experiment = match root.child("DefaultExperiment") {
+        Some(el) => {
+            let what = "<DefaultExperiment>";
+            DefaultExperiment {
+                start_time: cx.real(el, "startTime", what)?,
+                stop_time: cx.real(el, "stopTime", what)?,
+                tolerance: cx.real(el, "tolerance", what)?,
+                step_size: cx.real(el, "stepSize", what)?,
+            }
+        }
+        None => DefaultExperiment::default(),
+    };
+
+    // First pass: every FMU variable with its type and vr (dimensions may name any of them).
+    let decls: Vec<&Element> = root
+        .children_named("ModelVariables")
+        .flat_map(|v| v.children.iter())
+        .collect();
+    let mut by_vr: HashMap<u32, usize> = HashMap::new();
+    for (k, el) in decls.iter().enumerate() {
+        let name = cx.required(el, "name", &format!("<{}>", el.name))?;
+        if el.name == "Clock" {
+            return Err(refuse(
+                file,
+                &model_name,
+                format!("cosim does not support FMI 3.0 clocks (variable \"{name}\")"),
+            ));
+        }
+        if Fmi3Type::from_name(&el.name).is_none() {
+            return Err(cx.error(
+                el,
+                format!(
+                    "variable \"{name}\" has the unknown type <{}> (FMI 3.0 types: {}, Clock)",
+                    el.name,
+                    Fmi3Type::ALL.map(|t| t.as_str()).join(", ")
+                ),
+            ));
+        }
+        if el.attr("clocks").is_some() {
+            return Err(refuse(
+                file,
+                &model_name,
+                format!("cosim does not support FMI 3.0 clocks (variable \"{name}\" is clocked)"),
+            ));
+        }
+        let vr =
+            cx.required_number::<u32>(el, "valueReference", name, "an unsigned 32-bit integer")?;
+        if let Some(first) = by_vr.insert(vr, k) {
+            let other = decls[first].attr("name").unwrap_or("?");
+            return Err(cx.error(
+                el,
+                format!("variable \"{name}\": valueReference {vr} is also \"{other}\"'s"),
+            ));
+        }
+    }
+
+    let mut variables = Vec::new();
+    let mut vars = Vec::new();
+    let mut first_of: HashMap<u32, (usize, usize)> = HashMap::new(); // FMU vr -> master range
+    let mut arrays = 0;
+    let mut names: HashMap<String, usize> = HashMap::new();
+    for el in &decls {
+        let ty = Fmi3Type::from_name(&el.name).expect("checked above");
+        let name = el.attr("name").expect("checked above").to_string();
+        let what = format!("variable \"{name}\"");
+        let vr =
+            cx.required_number::<u32>(el, "valueReference", &what, "an unsigned 32-bit integer")?;
+        let structural = el.attr("causality") == Some("structuralParameter");
+        let causality = match el.attr("causality") {
+            None => Causality::Local,
+            Some("structuralParameter") => Causality::Parameter,
+            Some(s) => s.trim().parse::<Causality>().map_err(|_| {
+                cx.error(
+                    el,
+                    format!(
+                        "{what}: causality=\"{s}\" is not one of {}, structuralParameter",
+                        Causality::VARIANTS.join(", ")
+                    ),
+                )
+            })?,
+        };
+        let variability = match el.attr("variability") {
+            // FMI 3.0: continuous is the default of Float32/Float64 only
+            None if matches!(ty, Fmi3Type::Float32 | Fmi3Type::Float64) => Variability::Continuous,
+            None => Variability::Discrete,
+            Some(s) => s.trim().parse::<Variability>().map_err(|_| {
+                cx.error(
+                    el,
+                    format!(
+                        "{what}: variability=\"{s}\" is not one of {}",
+                        Variability::VARIANTS.join(", ")
+                    ),
+                )
+            })?,
+        };
+        let initial = match el.attr("initial") {
+            None => None,
+            Some(s) => Some(s.trim().parse::<Initial>().map_err(|_| {
+                cx.error(
+                    el,
+                    format!(
+                        "{what}: initial=\"{s}\" is not one of {}",
+                        Initial::VARIANTS.join(", ")
+                    ),
+                )
+            })?),
+        };
+        let declared_type = el.attr("declaredType").map(str::to_string);
+        let declared = match &declared_type {
+            Some(dt) => {
+                let def = types.get(dt).ok_or_else(|| {
+                    cx.error(
+                        el,
+                        format!(
+                            "{what}: declaredType=\"{dt}\" is not defined in <TypeDefinitions>"
+                        ),
+                    )
+                })?;
+                if def.ty != ty {
+                    return Err(cx.error(
+                        el,
+                        format!(
+                            "{what}: declaredType=\"{dt}\" is a {} type, not {ty}",
+                            def.ty
+                        ),
+                    ));
+                }
+                Some(def)
+            }
+            None if ty == Fmi3Type::Enumeration => {
+                return Err(cx.error(
+                    el,
+                    format!("{what} is missing the required attribute \"declaredType\""),
+                ))
+            }
+            None => None,
+        };
+
+        // dimensions: fixed sizes, or the start value of a structural parameter
+        let mut dims: Vec<usize> = Vec::new();
+        for d in el.children_named("Dimension") {
+            let dwhat = format!("{what} <Dimension>");
+            let size = if let Some(start) =
+                cx.number::<u64>(d, "start", &dwhat, "an unsigned integer")?
+            {
+                start
+            } else if let Some(dvr) =
+                cx.number::<u32>(d, "valueReference", &dwhat, "a value reference")?
+            {
+                let sp = by_vr.get(&dvr).map(|&k| decls[k]).ok_or_else(|| {
+                    cx.error(d, format!("{dwhat}: valueReference {dvr} is no variable's"))
+                })?;
+                let sp_name = sp.attr("name").unwrap_or("?").to_string();
+                let fixed = sp.attr("causality") == Some("structuralParameter")
+                    || sp.attr("variability") == Some("constant");
+                let start = sp.attr("start").and_then(|s| s.trim().parse::<u64>().ok());
+                match (fixed, start) {
+                    (true, Some(n)) => n,
+                    _ => {
+                        return Err(cx.error(
+                            d,
+                            format!("{dwhat}: the size is \"{sp_name}\", which is not a structural parameter or constant with a start value; cosim supports arrays with fixed dimensions only"),
+                        ))
+                    }
+                }
+            } else {
+                return Err(cx.error(d, format!("{dwhat} has neither start nor valueReference")));
+            };
+            dims.push(size as usize);
+        }
+        let count: usize = if dims.is_empty() {
+            1
+        } else {
+            dims.iter().product()
+        };
+        if !dims.is_empty() {
+            arrays += 1;
+        }
+        if count > 1_000_000 {
+            return Err(cx.error(
+                el,
+                format!("{what} has {count} elements; cosim takes arrays up to 1000000"),
+            ));
+        }
+
+        // start values: one per element (space separated for arrays; String and Binary (hex) in <Start> children)
+        let starts: Vec<String> = if matches!(ty, Fmi3Type::String | Fmi3Type::Binary) {
+            el.children_named("Start")
+                .filter_map(|s| s.attr("value").map(str::to_string))
+                .collect()
+        } else if let Some(s) = el.attr("start") {
+            if dims.is_empty() {
+                vec![s.trim().to_string()]
+            } else {
+                s.split_ascii_whitespace().map(str::to_string).collect()
+            }
+        } else {
+            Vec::new()
+        };
+        if !starts.is_empty() && starts.len() != count && !(starts.len() == 1 && count >= 1) {
+            return Err(cx.error(
+                el,
+                format!("{what}: {} start values for {count} elements", starts.len()),
+            ));
+        }
+
+        let line = el.line;
+        let unit = el
+            .attr("unit")
+            .map(str::to_string)
+            .or_else(|| declared.and_then(|d| d.unit.clone()));
+        let display_unit = el
+            .attr("displayUnit")
+            .map(str::to_string)
+            .or_else(|| declared.and_then(|d| d.display_unit.clone()));
+        let min = number_attr(cx, el, "min", &what)?.or(declared.and_then(|d| d.min));
+        let max = number_attr(cx, el, "max", &what)?.or(declared.and_then(|d| d.max));
+        let nominal = cx
+            .real(el, "nominal", &what)?
+            .or(declared.and_then(|d| d.nominal));
+        let enum_items = declared.map(|d| d.items.clone()).unwrap_or_default();
+        first_of.insert(vr, (variables.len(), count));
+        for k in 0..count {
+            let element_name = if dims.is_empty() {
+                name.clone()
+            } else {
+                let mut rest = k;
+                let mut idx = vec![0; dims.len()];
+                for (j, &n) in dims.iter().enumerate().rev() {
+                    idx[j] = rest % n.max(1) + 1;
+                    rest /= n.max(1);
+                }
+                let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+                format!("{name}[{}]", idx.join(","))
+            };
+            if let Some(&first) = names.get(&element_name) {
+                return Err(cx.error(
+                    el,
+                    format!("duplicate variable name \"{element_name}\" (first declared on line {first})"),
+                ));
+            }
+            names.insert(element_name.clone(), line);
+            let start_text = starts.get(k).or(if starts.len() == 1 {
+                starts.first()
+            } else {
+                None
+            });
+            let start = match start_text {
+                Some(s) => Some(start_value(cx, el, ty, s, &what)?),
+                None => None,
+            };
+            variables.push(ScalarVariable {
+                name: element_name,
+                value_reference: variables.len() as u32,
+                description: el.attr("description").map(str::to_string),
+                causality,
+                variability,
+                initial,
+                ty: ty.carrier(),
+                declared_type: declared_type.clone(),
+                unit: unit.clone(),
+                display_unit: display_unit.clone(),
+                start,
+                min,
+                max,
+                nominal,
+                derivative: None,
+                line,
+                enum_items: enum_items.clone(),
+            });
+            vars.push(Fmi3Var {
+                ty,
+                vr,
+                element: (!dims.is_empty()).then_some((k, count)),
+                structural,
+                sizes: Vec::new(),
+            });
+        }
+    }
+    // which arrays each structural parameter sizes (declared before or after them)
+    for el in &decls {
+        let name = el.attr("name").unwrap_or("?").to_string();
+        for d in el.children_named("Dimension") {
+            if let Some(dvr) = d
+                .attr("valueReference")
+                .and_then(|v| v.trim().parse::<u32>().ok())
+            {
+                if let Some(&(m, _)) = first_of.get(&dvr) {
+                    if !vars[m].sizes.contains(&name) {
+                        vars[m].sizes.push(name.clone());
+                    }
+                }
+            }
+        }
+    }
+
+    // <ModelStructure>: value references, mapped to the elements' 1-based indices
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    if let Some(structure) = root.child("ModelStructure") {
+        for (tag, list) in [
+            ("Output", &mut outputs),
+            ("InitialUnknown", &mut initial_unknowns),
+        ] {
+            for el in structure.children_named(tag) {
+                let uwhat = format!("<{tag}>");
+                let vr =
+                    cx.required_number::<u32>(el, "valueReference", &uwhat, "a value reference")?;
+                let &(first, count) = first_of.get(&vr).ok_or_else(|| {
+                    cx.error(el, format!("{uwhat}: valueReference {vr} is no variable's"))
+                })?;
+                let dependencies = match el.attr("dependencies") {
+                    None => None,
+                    Some(text) => {
+                        let mut deps = Vec::new();
+                        for word in text.split_ascii_whitespace() {
+                            let (f, c) = word
+                                .parse::<u32>()
+                                .ok()
+                                .and_then(|d| first_of.get(&d).copied())
+                                .ok_or_else(|| {
+                                    cx.error(el, format!("{uwhat} valueReference {vr}: dependencies has \"{word}\", which is no variable's value reference"))
+                                })?;
+                            deps.extend((f..f + c).map(|i| i + 1));
+                        }
+                        Some(deps)
+                    }
+                };
+                for i in first..first + count {
+                    list.push(Unknown {
+                        index: i + 1,
+                        dependencies: dependencies.clone(),
+                    });
+                }
+            }
+        }
+    }
+
+    let md = ModelDescription {
+        fmi_version: version,
+        model_name,
+        guid,
+        description,
+        generation_tool,
+        co_simulation,
+        model_exchange,
+        default_experiment,
+        units,
+        variables,
+        outputs,
+        initial_unknowns,
+        log_categories,
+        fmi3: Some(Arc::new(Fmi3Extra {
+            vars,
+            capabilities,
+            arrays,
+        })),
+    };
+    Ok(md)
+}
+
+/// min/max of any numeric type as f64 (integers: exact up to 2^53).
+fn number_attr(cx: &Ctx, el: &Element, key: &str, what: &str) -> Result<Option<f64>> {
+    match el.attr(key) {
+        None => Ok(None),
+        Some(v) => {
+            let t = v.trim();
+            t.parse::<f64>()
+                .map(Some)
+                .map_err(|_| cx.error(el, format!("{what}: {key}=\"{v}\" is not a number")))
+        }
+    }
+}
+
+/// A start value in the variable's carrier.
+fn start_value(cx: &Ctx, el: &Element, ty: Fmi3Type, s: &str, what: &str) -> Result<StartValue> {
+    let bad = |kind: &str| cx.error(el, format!("{what}: start=\"{s}\" is not {kind}"));
+    Ok(match ty {
+        Fmi3Type::Float32 | Fmi3Type::Float64 => {
+            StartValue::Real(s.parse::<f64>().map_err(|_| bad("a number"))?)
+        }
+        Fmi3Type::Boolean => StartValue::Boolean(match s {
+            "true" | "1" => true,
+            "false" | "0" => false,
+            _ => return Err(bad("a boolean")),
+        }),
+        Fmi3Type::String => StartValue::String(s.to_string()),
+        Fmi3Type::Binary => {
+            let hex = s.strip_prefix("0x").unwrap_or(s);
+            if hex.len() % 2 != 0 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
+                return Err(bad("hexadecimal bytes"));
+            }
+            StartValue::String(hex.to_ascii_lowercase())
+        }
+        _ => {
+            let (lo, hi) = ty.int_range().expect("an integer type");
+            let v = s.parse::<i128>().ok().filter(|v| (lo..=hi).contains(v));
+            let v = v.ok_or_else(|| bad(&format!("an {ty} ({lo}..={hi})")))?;
+            if ty.is_wide_integer() {
+                StartValue::String(v.to_string())
+            } else {
+                StartValue::Integer(v as i32)
+            }
+        }
+    })
+}
+
+fn model_identifier(cx: &Ctx, el: &Element, what: &str) -> Result<String> {
+    let id = cx.required(el, "modelIdentifier", what)?;
+    let mut chars = id.chars();
+    let valid = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !valid {
+        return Err(cx.error(
+            el,
+            format!("{what} modelIdentifier \"{id}\" is not a C identifier (letters, digits and _, not starting with a digit), as FMI 3.0 requires"),
+        ));
+    }
+    Ok(id.to_string())
+}
+
+fn parse_co_simulation(
+    cx: &Ctx,
+    el: &Element,
+    caps: &mut Fmi3Capabilities,
+) -> Result<CoSimulation> {
+    let what = "<CoSimulation>";
+    let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
+    caps.has_event_mode = flag("hasEventMode")?;
+    caps.provides_intermediate_update = flag("providesIntermediateUpdate")?;
+    caps.might_return_early_from_do_step = flag("mightReturnEarlyFromDoStep")?;
+    caps.can_return_early_after_intermediate_update =
+        flag("canReturnEarlyAfterIntermediateUpdate")?;
+    caps.provides_evaluate_discrete_states = flag("providesEvaluateDiscreteStates")?;
+    caps.fixed_internal_step_size = cx.real(el, "fixedInternalStepSize", what)?;
+    caps.recommended_intermediate_input_smoothness = cx
+        .number::<i32>(
+            el,
+            "recommendedIntermediateInputSmoothness",
+            what,
+            "an integer",
+        )?
+        .unwrap_or(0);
+    caps.provides_adjoint_derivatives = flag("providesAdjointDerivatives")?;
+    Ok(CoSimulation {
+        model_identifier: model_identifier(cx, el, what)?,
+        needs_execution_tool: flag("needsExecutionTool")?,
+        can_handle_variable_communication_step_size: flag(
+            "canHandleVariableCommunicationStepSize",
+        )?,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: cx
+            .number::<u32>(el, "maxOutputDerivativeOrder", what, "an unsigned integer")?
+            .unwrap_or(0),
+        can_run_asynchronuously: false,
+        can_be_instantiated_only_once_per_process: flag("canBeInstantiatedOnlyOncePerProcess")?,
+        can_not_use_memory_management_functions: false,
+        can_get_and_set_fmu_state: flag("canGetAndSetFMUState")?,
+        can_serialize_fmu_state: flag("canSerializeFMUState")?,
+        provides_directional_derivative: flag("providesDirectionalDerivatives")?,
+    })
+}
+
+fn parse_unit(cx: &Ctx, el: &Element) -> Result<Unit> {
+    let name = cx.required(el, "name", "<Unit>")?.to_string();
+    let what = format!("unit \"{name}\"");
+    let base_unit = match el.child("BaseUnit") {
+        Some(b) => Some(parse_base_unit(cx, b, &format!("{what} <BaseUnit>"))?),
+        None => None,
+    };
+    let mut display_units = Vec::new();
+    for d in el.children_named("DisplayUnit") {
+        let dwhat = format!("{what} <DisplayUnit>");
+        let dname = cx.required(d, "name", &dwhat)?.to_string();
+        let factor = cx.real(d, "factor", &dwhat)?.unwrap_or(1.0);
+        let offset = cx.real(d, "offset", &dwhat)?.unwrap_or(0.0);
+        display_units.push((dname, factor, offset));
+    }
+    Ok(Unit {
+        name,
+        base_unit,
+        display_units,
+    })
+}
+
+/// Whether a modelDescription.xml's root element declares FMI 3 (a cheap look, no parse).
+pub fn declares_fmi3(xml: &str) -> bool {
+    let Some(start) = xml.find("<fmiModelDescription") else {
+        return false;
+    };
+    let head = &xml[start..];
+    let head = &head[..head.find('>').unwrap_or(head.len())];
+    ["fmiVersion=\"3.", "fmiVersion='3."]
+        .iter()
+        .any(|p| head.contains(p))
+        || head.contains("fmiVersion = \"3.")
+}
