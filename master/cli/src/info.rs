@@ -63,6 +63,9 @@ pub fn describe_fmu(path: &str, md: &ModelDescription) -> String {
             let _ = writeln!(s, "  co-simulation: NOT SUPPORTED (Model Exchange only)");
         }
     }
+    if let Some(x) = &md.fmi3 {
+        fmi3_capabilities(&mut s, x);
+    }
     let de = &md.default_experiment;
     let _ = writeln!(
         s,
@@ -76,7 +79,8 @@ pub fn describe_fmu(path: &str, md: &ModelDescription) -> String {
     let rows: Vec<[String; 7]> = md
         .variables
         .iter()
-        .map(|v| {
+        .enumerate()
+        .map(|(i, v)| {
             let start = match &v.start {
                 Some(StartValue::Real(x)) => x.to_string(),
                 Some(StartValue::Integer(x)) => x.to_string(),
@@ -88,7 +92,12 @@ pub fn describe_fmu(path: &str, md: &ModelDescription) -> String {
                 v.name.clone(),
                 v.causality.to_string(),
                 v.variability.to_string(),
-                v.ty.to_string(),
+                // FMI 3.0: the exact type (Int8, Float32, ...), not the kind it travels in
+                md.fmi3
+                    .as_ref()
+                    .and_then(|x| x.vars.get(i))
+                    .map(|x| x.ty.to_string())
+                    .unwrap_or_else(|| v.ty.to_string()),
                 v.unit.clone().unwrap_or_default(),
                 start,
                 v.description.clone().unwrap_or_default(),
@@ -223,4 +232,34 @@ pub fn describe_variants(pkg: &cosim::ssp::SspPackage) -> String {
         }
     }
     s
+}
+
+/// The FMI 3.0 Co-Simulation capabilities, and what cosim does with them.
+fn fmi3_capabilities(s: &mut String, x: &cosim::fmi::model_description::fmi3::Fmi3Extra) {
+    let c = &x.capabilities;
+    let yes_no = |b: bool| if b { "yes" } else { "no" };
+    let _ = writeln!(
+        s,
+        "  FMI 3.0: event mode {} (not used: instantiated with eventModeUsed = false), early return {} (not allowed), intermediate update {} (not used), evaluate discrete states {}, adjoint derivatives {}",
+        yes_no(c.has_event_mode),
+        yes_no(c.might_return_early_from_do_step),
+        yes_no(c.provides_intermediate_update),
+        yes_no(c.provides_evaluate_discrete_states),
+        yes_no(c.provides_adjoint_derivatives),
+    );
+    let step = c
+        .fixed_internal_step_size
+        .map(|h| format!("fixed internal step {h}"))
+        .unwrap_or_else(|| "no fixed internal step".to_string());
+    let structural = x.vars.iter().filter(|v| v.structural).count();
+    let _ = writeln!(
+        s,
+        "  FMI 3.0: {step}; {} arrays (one column per element, name[i]); {structural} structural parameter values; model exchange {}",
+        x.arrays,
+        if c.has_model_exchange {
+            "also offered (cosim runs the Co-Simulation interface)"
+        } else {
+            "no"
+        }
+    );
 }

@@ -412,6 +412,27 @@ impl System {
                     with_article(tv.causality)
                 )));
             }
+            // FMI 3.0 types (and their mix with FMI 2.0): what connects, what may not fit
+            match crate::fmi::model_description::fmi3::connectable(
+                self.md(from.inst),
+                from.var,
+                self.md(to.inst),
+                to.var,
+            ) {
+                Err(why) => {
+                    return Err(Error::invalid(format!(
+                        "{ctx}: {} cannot drive {}: {why}",
+                        self.qualified(from),
+                        self.qualified(to)
+                    )))
+                }
+                Ok(Some(warning)) => log::warn!(
+                    "{ctx}: {} -> {}: {warning}",
+                    self.qualified(from),
+                    self.qualified(to)
+                ),
+                Ok(None) => {}
+            }
             if fv.ty != tv.ty {
                 return Err(Error::invalid(format!(
                     "{ctx}: types differ: {} is {}, {} is {}",
