@@ -830,3 +830,6 @@ pub fn connectable(
         _ => None,
     })
 }
+
+#[cfg(test)]
+mod tests;

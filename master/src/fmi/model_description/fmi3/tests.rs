@@ -1,0 +1,194 @@
+use super::*;
+
+const HEAD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t}">
+  <CoSimulation modelIdentifier="M" hasEventMode="true" fixedInternalStepSize="0.001"/>"#;
+
+fn parse(body: &str) -> Result<ModelDescription> {
+    ModelDescription::parse(&format!("{HEAD}{body}</fmiModelDescription>"), "m.xml")
+}
+
+fn message(r: Result<ModelDescription>) -> String {
+    match r {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("expected an error"),
+    }
+}
+
+#[test]
+fn every_type_travels_in_the_kind_that_holds_it_exactly() {
+    let mut vars = String::new();
+    for (k, t) in Fmi3Type::ALL.iter().enumerate() {
+        let decl = if *t == Fmi3Type::Enumeration {
+            r#" declaredType="E""#
+        } else {
+            ""
+        };
+        vars.push_str(&format!(
+            r#"<{t} name="v{k}" valueReference="{}" causality="output"{decl}/>"#,
+            100 + k
+        ));
+    }
+    let md = parse(&format!(
+        r#"<TypeDefinitions><EnumerationType name="E"><Item name="a" value="1"/></EnumerationType></TypeDefinitions>
+        <ModelVariables>{vars}</ModelVariables>"#
+    ))
+    .unwrap();
+    let x = md.fmi3.as_ref().unwrap();
+    assert!(x.capabilities.has_event_mode);
+    assert_eq!(x.capabilities.fixed_internal_step_size, Some(0.001));
+    let kinds: Vec<VarType> = md.variables.iter().map(|v| v.ty).collect();
+    use VarType as K;
+    assert_eq!(
+        kinds,
+        [
+            K::Real,
+            K::Real,
+            K::Integer,
+            K::Integer,
+            K::Integer,
+            K::Integer,
+            K::Integer,
+            K::String,
+            K::String,
+            K::String,
+            K::Boolean,
+            K::String,
+            K::String,
+            K::Enumeration
+        ]
+    );
+    // the master's value reference is the position; the FMU's is kept
+    assert_eq!(md.variables[3].value_reference, 3);
+    assert_eq!(x.vars[3].vr, 103);
+    assert_eq!(x.vars[13].ty, Fmi3Type::Enumeration);
+    assert_eq!(md.variables[13].enum_items, [("a".to_string(), 1)]);
+    // FMI 3.0 default variability: continuous for floats only
+    assert_eq!(md.variables[0].variability, Variability::Continuous);
+    assert_eq!(md.variables[2].variability, Variability::Discrete);
+}
+
+#[test]
+fn start_values_at_the_limits_of_their_type() {
+    let md = parse(
+        r#"<ModelVariables>
+        <Int64 name="a" valueReference="1" causality="parameter" variability="fixed" start="-9223372036854775808"/>
+        <UInt64 name="b" valueReference="2" causality="parameter" variability="fixed" start="18446744073709551615"/>
+        <Int8 name="c" valueReference="3" causality="parameter" variability="fixed" start="-128"/>
+        <Binary name="d" valueReference="4" causality="parameter" variability="fixed"><Start value="00FF"/></Binary>
+        <Float32 name="e" valueReference="5" causality="parameter" variability="fixed" start="0.1"/>
+        </ModelVariables>"#,
+    )
+    .unwrap();
+    let starts: Vec<_> = md
+        .variables
+        .iter()
+        .map(|v| v.start.clone().unwrap())
+        .collect();
+    assert_eq!(starts[0], StartValue::String("-9223372036854775808".into()));
+    assert_eq!(starts[1], StartValue::String("18446744073709551615".into()));
+    assert_eq!(starts[2], StartValue::Integer(-128));
+    assert_eq!(starts[3], StartValue::String("00ff".into()));
+    assert_eq!(starts[4], StartValue::Real(0.1));
+    let m = message(parse(
+        r#"<ModelVariables><Int8 name="c" valueReference="3" causality="parameter" variability="fixed" start="128"/></ModelVariables>"#,
+    ));
+    assert!(
+        m.contains("start=\"128\" is not an Int8 (-128..=127)"),
+        "{m}"
+    );
+}
+
+#[test]
+fn arrays_become_one_variable_per_element_row_major() {
+    let md = parse(
+        r#"<ModelVariables>
+        <Float64 name="m" valueReference="7" causality="output" start="1 2 3 4 5 6"><Dimension start="2"/><Dimension valueReference="9"/></Float64>
+        <UInt64 name="n" valueReference="9" causality="structuralParameter" variability="fixed" start="3"/>
+        </ModelVariables>
+        <ModelStructure><Output valueReference="7" dependencies="9"/></ModelStructure>"#,
+    )
+    .unwrap();
+    let names: Vec<&str> = md.variables.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["m[1,1]", "m[1,2]", "m[1,3]", "m[2,1]", "m[2,2]", "m[2,3]", "n"]
+    );
+    assert_eq!(md.variables[4].start, Some(StartValue::Real(5.0)));
+    let x = md.fmi3.as_ref().unwrap();
+    assert_eq!(x.vars[4].element, Some((4, 6)));
+    assert_eq!(x.vars[4].vr, 7);
+    assert!(x.vars[6].structural);
+    assert_eq!(x.vars[6].sizes, ["m"]);
+    assert_eq!(md.variables[6].causality, Causality::Parameter);
+    assert_eq!(x.arrays, 1);
+    // every element is an output depending on n (index 7)
+    assert_eq!(md.outputs.len(), 6);
+    assert!(md
+        .outputs
+        .iter()
+        .all(|u| u.dependencies.as_deref() == Some(&[7][..])));
+}
+
+#[test]
+fn refused_features_name_themselves() {
+    let m = message(parse(
+        r#"<ModelVariables><Clock name="tick" valueReference="1" causality="input"/></ModelVariables>"#,
+    ));
+    assert!(m.contains("clocks") && m.contains("tick"), "{m}");
+    let m = message(parse(
+        r#"<ModelVariables><Float64 name="x" valueReference="1" clocks="5"/></ModelVariables>"#,
+    ));
+    assert!(
+        m.contains("clocks") && m.contains("\"x\" is clocked"),
+        "{m}"
+    );
+    let m = message(ModelDescription::parse(
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="S" instantiationToken="t"><ScheduledExecution modelIdentifier="S"/></fmiModelDescription>"#,
+        "s.xml",
+    ));
+    assert!(m.contains("Scheduled Execution"), "{m}");
+    let m = message(parse(
+        r#"<ModelVariables><Float128 name="q" valueReference="1"/></ModelVariables>"#,
+    ));
+    assert!(m.contains("unknown type <Float128>"), "{m}");
+    let m = message(parse(
+        r#"<ModelVariables><Float64 name="a" valueReference="1"><Dimension valueReference="2"/></Float64>
+        <UInt64 name="len" valueReference="2" causality="input"/></ModelVariables>"#,
+    ));
+    assert!(m.contains("fixed dimensions only"), "{m}");
+}
+
+#[test]
+fn connections_by_exact_type() {
+    let md = parse(
+        r#"<ModelVariables>
+        <Float32 name="f" valueReference="1"/><Float64 name="d" valueReference="2"/>
+        <Int8 name="i8" valueReference="3"/><Int32 name="i32" valueReference="4"/>
+        <Int64 name="i64" valueReference="5"/><UInt64 name="u64" valueReference="6"/>
+        <Binary name="bin" valueReference="7"/><String name="s" valueReference="8"/>
+        </ModelVariables>"#,
+    )
+    .unwrap();
+    let i = |n: &str| md.variable_index(n).unwrap();
+    let c = |a: &str, b: &str| connectable(&md, i(a), &md, i(b));
+    assert_eq!(c("d", "d"), Ok(None));
+    assert_eq!(c("f", "d"), Ok(None));
+    assert!(c("d", "f").unwrap().unwrap().contains("rounded"));
+    assert_eq!(c("i8", "i32"), Ok(None));
+    assert!(c("i32", "i8").unwrap().unwrap().contains("-128..=127"));
+    assert!(c("u64", "i64").unwrap().is_some());
+    assert!(c("i64", "i32").unwrap_err().contains("as text"));
+    assert_eq!(c("bin", "s").unwrap_err(), "Binary to String");
+    assert_eq!(c("d", "i32").unwrap_err(), "Float64 to Int32");
+}
+
+#[test]
+fn declares_fmi3_looks_at_the_root_only() {
+    assert!(declares_fmi3(
+        r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="3.0" x="y">"#
+    ));
+    assert!(!declares_fmi3(
+        r#"<fmiModelDescription fmiVersion="2.0"><!-- fmiVersion="3.0" -->"#
+    ));
+}
