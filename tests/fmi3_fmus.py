@@ -45,6 +45,7 @@ def _variables(extra: str = "") -> str:
         '<Float64 name="u" valueReference="60" causality="input" start="0" unit="m"/>',
         '<Float64 name="k" valueReference="61" causality="parameter" variability="fixed" start="2"/>',
         '<Float64 name="y" valueReference="62" causality="output" unit="m"/>',
+        '<Float64 name="t_end" valueReference="63" causality="parameter" variability="fixed" start="1e300"/>',
         '<Boolean name="b_in" valueReference="70" causality="input" start="false"/>',
         '<Boolean name="b_out" valueReference="71" causality="output"/>',
         '<String name="s_in" valueReference="80" causality="input"><Start value="abc"/></String>',

@@ -105,6 +105,16 @@ def test_array_output_as_columns(fmus, tmp_path):
     assert set(ours["y"]) == {0.5}
 
 
+def test_terminate_simulation_ends_the_run(fmus, tmp_path):
+    """fmi3DoStep's terminateSimulation (the step past t_end = 0.25): the run ends at the last
+    completed communication point (lastSuccessfulTime = 0.2). fmpy stops there too, but also
+    records the row of the step that asked to terminate (0.3)."""
+    ours = simulate(fmus["types"], tmp_path, {"t_end": 0.25})
+    ref = fmpy_run(fmus["types"], {"t_end": 0.25})
+    np.testing.assert_allclose(ours.time, [0.0, 0.1, 0.2], atol=1e-12)
+    np.testing.assert_allclose(ref["time"], [0.0, 0.1, 0.2, 0.3], atol=1e-12)
+
+
 def test_clock_is_refused_naming_the_feature(fmus, tmp_path):
     md = read_model_description(str(fmus["clock"]))  # fmpy reads it: a valid FMI 3.0 FMU
     assert any(v.type == "Clock" for v in md.modelVariables)

@@ -2,7 +2,8 @@
  * width an input, its copy as output and the width's limits as outputs; Float32 (a copy and
  * 1/3 computed in single precision); Float64 y = k * u; Boolean (negated copy); String (copy);
  * Binary (the input's bytes reversed); an array arr[i] = (i + 1) * time + u; an array v sized
- * by the structural parameter n (2: the only size this binary has). Value references as in
+ * by the structural parameter n (2: the only size this binary has); the step that would pass
+ * the parameter t_end sets terminateSimulation. Value references as in
  * tests/fmi3_fmus.py. Compiled against the FMI 3.0 headers fmpy ships. */
 #include <float.h>
 #include <stdint.h>
@@ -20,7 +21,7 @@ typedef struct {
     double time;
     int8_t i8; uint8_t u8; int16_t i16; uint16_t u16; int32_t i32; uint32_t u32; int64_t i64; uint64_t u64;
     float f32;
-    double u, k;
+    double u, k, t_end;
     bool b;
     char *s;
     uint8_t bin[MAX_BINARY]; size_t bin_size;
@@ -50,7 +51,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3
     }
     M *m = calloc(1, sizeof(M));
     m->env = env; m->log = log;
-    m->f32 = 0.1f; m->k = 2.0; m->s = strdup("abc");
+    m->f32 = 0.1f; m->k = 2.0; m->t_end = 1e300; m->s = strdup("abc");
     m->bin[0] = 0x00; m->bin[1] = 0xff; m->bin[2] = 0x10; m->bin_size = 3;
     m->n = 2;
     return m;
@@ -75,8 +76,12 @@ fmi3Status fmi3DoStep(fmi3Instance i, fmi3Float64 t, fmi3Float64 h, fmi3Boolean 
         fmi3Boolean *terminate, fmi3Boolean *early, fmi3Float64 *last) {
     (void)noSet;
     M *m = i;
+    *event = false; *early = false;
+    if (t + h > m->t_end + 1e-12) {  /* the model ends the simulation at t_end */
+        *terminate = true; *last = t; return fmi3OK;
+    }
     m->time = t + h;
-    *event = false; *terminate = false; *early = false; *last = t + h;
+    *terminate = false; *last = t + h;
     return fmi3OK;
 }
 
@@ -133,6 +138,7 @@ fmi3Status fmi3GetFloat64(fmi3Instance i, const fmi3ValueReference vr[], size_t 
             case 0: v[at] = m->time; break;
             case 60: v[at] = m->u; break;
             case 61: v[at] = m->k; break;
+            case 63: v[at] = m->t_end; break;
             case 62: v[at] = m->k * m->u; break;
             case 100: for (size_t e = 0; e < 3; e++) v[at + e] = (double)(e + 1) * m->time + m->u; break;
             case 111: for (size_t e = 0; e < m->n; e++) v[at + e] = 10.0 * (double)(e + 1); break;
@@ -148,6 +154,7 @@ fmi3Status fmi3SetFloat64(fmi3Instance i, const fmi3ValueReference vr[], size_t 
     for (size_t j = 0; j < n; j++) {
         if (vr[j] == 60) m->u = v[j];
         else if (vr[j] == 61 && !m->initialized) m->k = v[j];
+        else if (vr[j] == 63 && !m->initialized) m->t_end = v[j];
         else { say(m, fmi3Error, "fmi3SetFloat64: bad value reference"); return fmi3Error; } }
     return fmi3OK;
 }

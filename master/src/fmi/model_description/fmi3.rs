@@ -664,7 +664,7 @@ fn start_value(cx: &Ctx, el: &Element, ty: Fmi3Type, s: &str, what: &str) -> Res
         Fmi3Type::String => StartValue::String(s.to_string()),
         Fmi3Type::Binary => {
             let hex = s.strip_prefix("0x").unwrap_or(s);
-            if hex.len() % 2 != 0 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
+            if !hex.len().is_multiple_of(2) || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
                 return Err(bad("hexadecimal bytes"));
             }
             StartValue::String(hex.to_ascii_lowercase())
