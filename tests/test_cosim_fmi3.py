@@ -186,6 +186,19 @@ def test_linear_transformation_and_units_across_versions(fmus, tmp_path):
     np.testing.assert_allclose(r["g2.y"], 2.0 * 0.5 * r["g3.y"], rtol=1e-15, atol=0)
 
 
+def test_unit_conversion_across_versions(fmus, tmp_path):
+    """g3.y (FMI 3.0, unit m) -> g2.u (FMI 2.0) whose connector says mm: converted by 1000."""
+    comps = [Comp("road", fmu_path("Road"), params={"h0": 0.02, "L": 2.0}),
+             Comp("g3", fmus["types"], params={"k": 2.0}),
+             Comp("g2", fmu_path("Gain"), connectors=[("u", "input", "Real", "mm"), ("y", "output", "Real", "mm")],
+                  params={"k": 1.0})]
+    ssd = make_system_dir(tmp_path / "sys", comps, [Conn("road", "zr", "g3", "u"), Conn("g3", "y", "g2", "u")],
+                          units={"mm": {"m": 1, "factor": 0.001}}, stop_time=1.0)
+    r = run_system(ssd, tmp_path)
+    np.testing.assert_allclose(r["g2.y"], 1000.0 * 2.0 * r["road.zr"], rtol=1e-14, atol=0)
+    assert np.ptp(r["g2.y"]) > 30
+
+
 def test_integer_widths_connect_where_the_value_fits(fmus, tmp_path):
     """g3.Int16_out -> h3.Int8_in: 100 fits and arrives; 300 does not: one error line naming the
     variable and the time, and the warning naming the connection; Int64 -> Int32 is refused."""
