@@ -544,9 +544,23 @@ impl Instance for Fmi3Instance {
             return self.check("fmi3GetFloat64", s).map(drop);
         }
         let f = &self.api.f;
+        // the elements of one array come one after another: read the array once for them
+        let mut array: Option<(u32, Vec<f64>)> = None;
         for (&r, o) in vr.iter().zip(out.iter_mut()) {
             let var = self.var(r)?;
             *o = match var.ty {
+                Fmi3Type::Float64 if var.element.is_some() => {
+                    let k = var.element.map_or(0, |(k, _)| k);
+                    match &array {
+                        Some((avr, values)) if *avr == var.vr => values[k],
+                        _ => {
+                            let values = self.get_all(f.get_float64, "fmi3GetFloat64", var)?;
+                            let v = values[k];
+                            array = Some((var.vr, values));
+                            v
+                        }
+                    }
+                }
                 Fmi3Type::Float64 => self.get_one(f.get_float64, "fmi3GetFloat64", var)?,
                 Fmi3Type::Float32 => {
                     f64::from(self.get_one(f.get_float32, "fmi3GetFloat32", var)?)
