@@ -224,3 +224,23 @@ def test_integer_widths_connect_where_the_value_fits(fmus, tmp_path):
     errors = [l for l in proc.stderr.splitlines() if l.startswith("error:")]
     assert len(errors) == 1 and "Int64 to Float64" in errors[0] and "g2.u" in errors[0], proc.stderr
     assert proc.returncode == 1
+
+
+def test_sweep_reuses_fmi3_instances_through_reset(fmus, tmp_path):
+    """A study over g3.k (FMI 3.0) and road.h0 (FMI 2.0) on one worker: instances are reused
+    through fmi3Reset / fmi2Reset, and every case's peak of y is k times the road's peak."""
+    make_system_dir(tmp_path / "sys", [Comp("road", fmu_path("Road"), params={"h0": 0.02, "L": 2.0}),
+                                       Comp("g3", fmus["types"])],
+                    [Conn("road", "zr", "g3", "u")], stop_time=1.0)
+    (tmp_path / "study.toml").write_text(
+        'name = "k3"\nsystem = "sys/SystemStructure.ssd"\n[run]\nstop_time = 1.0\nstep_size = 0.01\n'
+        '[grid]\n"g3.k" = [1.0, 3.0, 0.5]\n"road.h0" = [0.02, 0.04]\n'
+        '[metrics]\npeak_y = { of = "g3.y", stat = "max" }\npeak_zr = { of = "road.zr", stat = "max" }\n')
+    proc = check_ok(run_cosim(["sweep", "--spec", "study.toml", "--jobs", "1"], cwd=tmp_path))
+    assert "reused" in proc.stderr + proc.stdout
+    import csv
+    rows = list(csv.DictReader(open(tmp_path / "k3" / "summary.csv")))
+    assert len(rows) == 6 and all(r["status"] == "ok" for r in rows)
+    for r in rows:
+        assert float(r["peak_y"]) == float(r["g3.k"]) * float(r["peak_zr"]), r
+        assert abs(float(r["peak_zr"]) - float(r["road.h0"])) < 1e-3 * float(r["road.h0"]), r

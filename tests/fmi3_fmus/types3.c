@@ -34,6 +34,15 @@ static void say(M *m, fmi3Status st, const char *msg) {
     if (m->log) m->log(m->env, st, "logStatusError", msg);
 }
 
+static void defaults(M *m) {
+    fmi3InstanceEnvironment env = m->env; fmi3LogMessageCallback log = m->log;
+    free(m->s);
+    memset(m, 0, sizeof(M));
+    m->env = env; m->log = log;
+    m->f32 = 0.1f; m->k = 2.0; m->t_end = 1e300; m->s = strdup("abc");
+    m->bin[0] = 0x00; m->bin[1] = 0xff; m->bin[2] = 0x10; m->bin_size = 3;
+    m->n = 2;
+}
 const char *fmi3GetVersion(void) { return "3.0"; }
 
 fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3String res, fmi3Boolean visible,
@@ -51,9 +60,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3
     }
     M *m = calloc(1, sizeof(M));
     m->env = env; m->log = log;
-    m->f32 = 0.1f; m->k = 2.0; m->t_end = 1e300; m->s = strdup("abc");
-    m->bin[0] = 0x00; m->bin[1] = 0xff; m->bin[2] = 0x10; m->bin_size = 3;
-    m->n = 2;
+    defaults(m);
     return m;
 }
 
@@ -65,9 +72,8 @@ fmi3Status fmi3EnterInitializationMode(fmi3Instance i, fmi3Boolean td, fmi3Float
 }
 fmi3Status fmi3ExitInitializationMode(fmi3Instance i) { ((M *)i)->initialized = true; return fmi3OK; }
 fmi3Status fmi3Terminate(fmi3Instance i) { (void)i; return fmi3OK; }
-fmi3Status fmi3Reset(fmi3Instance i) {
-    M *m = i; m->time = 0; m->initialized = false; return fmi3OK;
-}
+/* back to the start values, as after instantiation */
+fmi3Status fmi3Reset(fmi3Instance i) { defaults(i); return fmi3OK; }
 fmi3Status fmi3SetDebugLogging(fmi3Instance i, fmi3Boolean on, size_t n, const fmi3String c[]) {
     (void)i; (void)on; (void)n; (void)c; return fmi3OK;
 }

@@ -70,11 +70,12 @@ pub fn open_with(
 }
 
 /// Whether the FMU at `path` says `fmiVersion="3.x"` (read from its description alone, so
-/// that each version's importer unpacks what it needs).
+/// that each version's importer unpacks what it needs). A file that cannot be read is left to
+/// the FMI 2.0 importer, whose messages say what is wrong with it.
 fn is_fmi3(path: &Path, label: &str) -> Result<bool> {
-    if !path.exists() {
-        return Ok(false); // the importer says so
+    if !path.is_file() {
+        return Ok(false);
     }
-    let xml = crate::archive::read_entry_text(path, label, "an FMU", "modelDescription.xml")?;
-    Ok(xml.is_some_and(|x| crate::fmi::model_description::fmi3::declares_fmi3(&x)))
+    let xml = crate::archive::read_entry_text(path, label, "an FMU", "modelDescription.xml");
+    Ok(matches!(xml, Ok(Some(x)) if crate::fmi::model_description::fmi3::declares_fmi3(&x)))
 }
