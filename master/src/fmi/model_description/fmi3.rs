@@ -177,6 +177,9 @@ struct TypeDef {
     items: Vec<(String, i32)>,
 }
 
+/// The most scalar variables (elements of arrays counted one by one) one description may have.
+pub const MAX_ELEMENTS: usize = 1_000_000;
+
 fn refuse(file: &str, model: &str, what: String) -> Error {
     Error::invalid(format!("{file} (model \"{model}\"): {what}"))
 }
@@ -445,20 +448,19 @@ pub(super) fn parse(
             };
             dims.push(size as usize);
         }
-        let count: usize = if dims.is_empty() {
-            1
-        } else {
-            dims.iter().product()
-        };
         if !dims.is_empty() {
             arrays += 1;
         }
-        if count > 1_000_000 {
-            return Err(cx.error(
-                el,
-                format!("{what} has {count} elements; cosim takes arrays up to 1000000"),
-            ));
-        }
+        // checked: a description could multiply its dimensions past usize
+        let count = match dims.iter().try_fold(1usize, |n, &d| n.checked_mul(d)) {
+            Some(n) if n <= MAX_ELEMENTS.saturating_sub(variables.len()) => n,
+            _ => {
+                return Err(cx.error(
+                    el,
+                    format!("{what} brings the elements of all variables past {MAX_ELEMENTS}, more than cosim takes"),
+                ))
+            }
+        };
 
         // start values: one per element (space separated for arrays; String and Binary (hex) in <Start> children)
         let starts: Vec<String> = if matches!(ty, Fmi3Type::String | Fmi3Type::Binary) {
@@ -562,9 +564,9 @@ pub(super) fn parse(
                 .attr("valueReference")
                 .and_then(|v| v.trim().parse::<u32>().ok())
             {
-                if let Some(&(m, _)) = first_of.get(&dvr) {
-                    if !vars[m].sizes.contains(&name) {
-                        vars[m].sizes.push(name.clone());
+                if let Some(&(m, 1..)) = first_of.get(&dvr) {
+                    if let Some(v) = vars.get_mut(m).filter(|v| !v.sizes.contains(&name)) {
+                        v.sizes.push(name.clone());
                     }
                 }
             }
