@@ -251,7 +251,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             }
         }
         logger.call(|| format!("{F}(instanceName=\"{}\")", name.unwrap_or("?")));
-        let inst = Box::new(Instance::<M>::new(logger, expected));
+        let inst = Box::new(Instance::<M>::new(logger, expected, false));
         Box::into_raw(inst) as fmi3Instance
     });
     result.unwrap_or(std::ptr::null_mut())
