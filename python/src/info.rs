@@ -76,7 +76,11 @@ fn describe_fmu<'py>(
         }
         None => d.set_item("co_simulation", py.None())?,
     }
-    d.set_item("model_exchange", &md.model_exchange)?;
+    // the ME modelIdentifier, as before the capabilities were parsed
+    d.set_item(
+        "model_exchange",
+        md.model_exchange.as_ref().map(|me| &me.model_identifier),
+    )?;
     d.set_item(
         "default_experiment",
         experiment(py, &md.default_experiment)?,

@@ -1,14 +1,19 @@
-//! FMI 2.0 Co-Simulation import: unpack a `.fmu`, read its modelDescription, load the binary
-//! for this platform, and drive instances through the C API ([`Fmi2Instance`], an
-//! [`Instance`]). This and `logger_shim.c` are the only places in the master that touch raw
-//! pointers.
+//! FMI 2.0 import: unpack a `.fmu`, read its modelDescription, load the binary for this
+//! platform, and drive instances through the C API ([`Fmi2Instance`], an [`Instance`]).
+//! Co-Simulation is driven here; a Model Exchange instance is the same [`Fmi2Instance`] (the
+//! functions common to both interfaces) that [`crate::fmi::me`] integrates. This, `me/functions.rs`
+//! and `logger_shim.c` are the only places in the master that touch raw pointers.
 
 use crate::error::{Error, Result};
 use crate::fmi::instance::{Instance, StepOutcome, StepResult};
+use crate::fmi::me::functions::MeFunctions;
+use crate::fmi::me::MeOptions;
+use crate::fmi::model::Interface;
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::platform;
 use fmi_standard::fmi2::ffi::{
-    self, fmi2CallbackFunctions, fmi2CoSimulation, fmi2LastSuccessfulTime, fmi2Terminated,
+    self, fmi2CallbackFunctions, fmi2CoSimulation, fmi2LastSuccessfulTime, fmi2ModelExchange,
+    fmi2Terminated,
 };
 use fmi_standard::fmi2::Status;
 use libloading::Library;
@@ -16,7 +21,7 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-use ffi::fmi2Component as Component;
+pub(crate) use ffi::fmi2Component as Component;
 
 extern "C" {
     fn cosim_fmi2_logger(
@@ -31,7 +36,7 @@ extern "C" {
     fn free(p: *mut c_void);
 }
 
-const OK: c_int = Status::Ok as c_int;
+pub(crate) const OK: c_int = Status::Ok as c_int;
 const WARNING: c_int = Status::Warning as c_int;
 const DISCARD: c_int = Status::Discard as c_int;
 const FATAL: c_int = Status::Fatal as c_int;
@@ -39,21 +44,24 @@ const FATAL: c_int = Status::Fatal as c_int;
 /// Where the messages of FMUs go (the `log` target): a front end prints them as they are.
 pub const LOG_TARGET: &str = "fmu";
 
+/// A struct of required FMI 2.0 functions and its `load`, which resolves every one and names
+/// a missing one (shared by the common, the CS and the ME functions).
 macro_rules! fmi2_api {
-    ($($field:ident : $sym:literal : $ty:ident;)*) => {
-        /// The FMI 2.0 CS functions of one loaded binary.
-        struct Functions {
-            $($field: ffi::$ty,)*
+    ($(#[$doc:meta])* $name:ident { $($field:ident : $sym:literal : $ty:path;)* }) => {
+        $(#[$doc])*
+        pub(crate) struct $name {
+            $(pub(crate) $field: $ty,)*
         }
-        impl Functions {
+        impl $name {
             /// Resolve every function; a missing one is named in the error.
-            fn load(lib: &Library, file: &str) -> Result<Functions> {
+            pub(crate) fn load(lib: &libloading::Library, file: &str) -> $crate::error::Result<$name> {
+                use $crate::error::Error;
                 // SAFETY: the symbols are FMI 2.0 functions with exactly these signatures
                 // (fmi2FunctionTypes.h, as fmi-standard spells them); the library outlives
                 // the pointers (see `Api`).
                 unsafe {
-                    Ok(Functions {
-                        $($field: *lib.get::<ffi::$ty>($sym)
+                    Ok($name {
+                        $($field: *lib.get::<$ty>($sym)
                             .map_err(|_| Error::Fmu(format!(
                                 "{}: the binary does not export {}",
                                 file,
@@ -65,39 +73,55 @@ macro_rules! fmi2_api {
         }
     };
 }
+pub(crate) use fmi2_api;
 
 fmi2_api! {
-    get_version: b"fmi2GetVersion\0": fmi2GetVersionTYPE;
-    instantiate: b"fmi2Instantiate\0": fmi2InstantiateTYPE;
-    free_instance: b"fmi2FreeInstance\0": fmi2FreeInstanceTYPE;
-    setup_experiment: b"fmi2SetupExperiment\0": fmi2SetupExperimentTYPE;
-    enter_initialization_mode: b"fmi2EnterInitializationMode\0": fmi2EnterInitializationModeTYPE;
-    exit_initialization_mode: b"fmi2ExitInitializationMode\0": fmi2ExitInitializationModeTYPE;
-    terminate: b"fmi2Terminate\0": fmi2TerminateTYPE;
-    get_real: b"fmi2GetReal\0": fmi2GetRealTYPE;
-    get_integer: b"fmi2GetInteger\0": fmi2GetIntegerTYPE;
-    get_boolean: b"fmi2GetBoolean\0": fmi2GetBooleanTYPE;
-    get_string: b"fmi2GetString\0": fmi2GetStringTYPE;
-    set_real: b"fmi2SetReal\0": fmi2SetRealTYPE;
-    set_integer: b"fmi2SetInteger\0": fmi2SetIntegerTYPE;
-    set_boolean: b"fmi2SetBoolean\0": fmi2SetBooleanTYPE;
-    set_string: b"fmi2SetString\0": fmi2SetStringTYPE;
-    do_step: b"fmi2DoStep\0": fmi2DoStepTYPE;
+    /// The FMI 2.0 functions common to Co-Simulation and Model Exchange.
+    Functions {
+    get_version: b"fmi2GetVersion\0": ffi::fmi2GetVersionTYPE;
+    instantiate: b"fmi2Instantiate\0": ffi::fmi2InstantiateTYPE;
+    free_instance: b"fmi2FreeInstance\0": ffi::fmi2FreeInstanceTYPE;
+    setup_experiment: b"fmi2SetupExperiment\0": ffi::fmi2SetupExperimentTYPE;
+    enter_initialization_mode: b"fmi2EnterInitializationMode\0": ffi::fmi2EnterInitializationModeTYPE;
+    exit_initialization_mode: b"fmi2ExitInitializationMode\0": ffi::fmi2ExitInitializationModeTYPE;
+    terminate: b"fmi2Terminate\0": ffi::fmi2TerminateTYPE;
+    get_real: b"fmi2GetReal\0": ffi::fmi2GetRealTYPE;
+    get_integer: b"fmi2GetInteger\0": ffi::fmi2GetIntegerTYPE;
+    get_boolean: b"fmi2GetBoolean\0": ffi::fmi2GetBooleanTYPE;
+    get_string: b"fmi2GetString\0": ffi::fmi2GetStringTYPE;
+    set_real: b"fmi2SetReal\0": ffi::fmi2SetRealTYPE;
+    set_integer: b"fmi2SetInteger\0": ffi::fmi2SetIntegerTYPE;
+    set_boolean: b"fmi2SetBoolean\0": ffi::fmi2SetBooleanTYPE;
+    set_string: b"fmi2SetString\0": ffi::fmi2SetStringTYPE;
+    }
+}
+
+fmi2_api! {
+    /// The FMI 2.0 Co-Simulation functions used (besides the common ones).
+    CsFunctions {
+    do_step: b"fmi2DoStep\0": ffi::fmi2DoStepTYPE;
+    }
 }
 
 /// Optional functions: only used when present.
-struct Optional {
+pub(crate) struct Optional {
     get_boolean_status: Option<ffi::fmi2GetBooleanStatusTYPE>,
     get_real_status: Option<ffi::fmi2GetRealStatusTYPE>,
     /// fmi2Reset (required by the standard, but some exporters leave it out)
     reset: Option<ffi::fmi2ResetTYPE>,
+    /// fmi2GetDirectionalDerivative, when the FMU says it provides it
+    pub(crate) directional_derivative: Option<ffi::fmi2GetDirectionalDerivativeTYPE>,
 }
 
 /// A loaded binary. Field order matters: the library is unloaded before the unpacked
 /// directory is removed.
-struct Api {
+pub(crate) struct Api {
     f: Functions,
-    opt: Optional,
+    /// set for a Co-Simulation FMU
+    cs: Option<CsFunctions>,
+    /// set for a Model Exchange FMU
+    pub(crate) me: Option<MeFunctions>,
+    pub(crate) opt: Optional,
     /// Set when any instance returned fmi2Fatal: FMI 2.0 then forbids every further call to
     /// every instance of this FMU, fmi2FreeInstance included, so nothing is freed or unloaded.
     fatal: std::sync::atomic::AtomicBool,
@@ -123,6 +147,10 @@ pub struct Fmu {
     /// How messages name it.
     pub label: String,
     model_identifier: String,
+    /// The interface this FMU is run with.
+    pub interface: Interface,
+    /// How a Model Exchange FMU is integrated.
+    pub me_options: MeOptions,
     resources_uri: String,
     /// The platforms the FMU has binaries for (`binaries/<platform>/` in the archive).
     platforms: Vec<String>,
@@ -155,6 +183,17 @@ impl Fmu {
     /// ([`Fmu::load`] does), naming the FMU `label` in messages (e.g. its place in an SSP
     /// rather than the temporary file it was unpacked to). [`crate::fmi::open`] is the way in.
     pub fn open_unloaded_as(path: &Path, label: &str) -> Result<Fmu> {
+        Fmu::open_unloaded_with(path, label, None, MeOptions::default())
+    }
+
+    /// [`Fmu::open_unloaded_as`] with the interface `want`ed (None: Co-Simulation when the FMU
+    /// offers it, else Model Exchange), a Model Exchange FMU integrated as `me_options` say.
+    pub fn open_unloaded_with(
+        path: &Path,
+        label: &str,
+        want: Option<Interface>,
+        me_options: MeOptions,
+    ) -> Result<Fmu> {
         if !path.exists() {
             return Err(Error::invalid(format!("{}: no such file", label)));
         }
@@ -186,19 +225,37 @@ impl Fmu {
             ))
         })?;
         let md = ModelDescription::parse(&xml, &format!("{}/modelDescription.xml", label))?;
-        let Some(cs) = &md.co_simulation else {
-            return Err(Error::invalid(format!(
-                "{} is a Model Exchange FMU only; cosim runs Co-Simulation FMUs",
-                label
-            )));
+        let cs = md.co_simulation.as_ref().map(|cs| &cs.model_identifier);
+        let me = md.model_exchange.as_ref().map(|me| &me.model_identifier);
+        let (interface, id) = match (want, cs, me) {
+            (Some(Interface::ModelExchange), _, Some(me)) => (Interface::ModelExchange, me),
+            (Some(Interface::ModelExchange), _, None) => {
+                return Err(Error::invalid(format!(
+                    "{label} offers no Model Exchange interface (only Co-Simulation); it cannot run as ME"
+                )))
+            }
+            (Some(Interface::CoSimulation), None, _) => {
+                return Err(Error::invalid(format!(
+                    "{label} offers no Co-Simulation interface (only Model Exchange)"
+                )))
+            }
+            (_, Some(cs), _) => (Interface::CoSimulation, cs),
+            (None, None, Some(me)) => (Interface::ModelExchange, me),
+            (None, None, None) => {
+                return Err(Error::invalid(format!(
+                    "{label} offers neither Co-Simulation nor Model Exchange"
+                )))
+            }
         };
-        let id = cs.model_identifier.clone();
+        let id = id.clone();
         let resources_uri = file_uri(&dir.path().join("resources"))?;
         Ok(Fmu {
             md,
             path: path.to_path_buf(),
             label: label.to_string(),
             model_identifier: id,
+            interface,
+            me_options,
             resources_uri,
             platforms,
             dir: Some(dir),
@@ -265,12 +322,25 @@ impl Fmu {
             ))
         })?;
         let f = Functions::load(&lib, label)?;
+        let (cs, me) = match self.interface {
+            Interface::CoSimulation => (Some(CsFunctions::load(&lib, label)?), None),
+            Interface::ModelExchange => (None, Some(MeFunctions::load(&lib, label)?)),
+        };
+        let provides_directional = match self.interface {
+            Interface::CoSimulation => self.md.co_simulation.as_ref().map(|c| c.provides_directional_derivative),
+            Interface::ModelExchange => self.md.model_exchange.as_ref().map(|m| m.provides_directional_derivative),
+        } == Some(true);
         // SAFETY: optional symbols with their FMI 2.0 signatures.
         let opt = unsafe {
             Optional {
                 get_boolean_status: lib.get(b"fmi2GetBooleanStatus\0").ok().map(|s| *s),
                 get_real_status: lib.get(b"fmi2GetRealStatus\0").ok().map(|s| *s),
                 reset: lib.get(b"fmi2Reset\0").ok().map(|s| *s),
+                directional_derivative: if provides_directional {
+                    lib.get(b"fmi2GetDirectionalDerivative\0").ok().map(|s| *s)
+                } else {
+                    None
+                },
             }
         };
         // SAFETY: an FMI 2.0 function without arguments.
@@ -293,6 +363,8 @@ impl Fmu {
         }
         self.api = Some(Arc::new(Api {
             f,
+            cs,
+            me,
             opt,
             fatal: std::sync::atomic::AtomicBool::new(false),
             lib: std::mem::ManuallyDrop::new(lib),
@@ -301,8 +373,22 @@ impl Fmu {
         Ok(())
     }
 
-    /// Create an instance named `name`.
+    /// Create an instance named `name` (for a Model Exchange FMU, integrated by
+    /// [`crate::fmi::me::MeInstance`]).
     pub fn instantiate(&self, name: &str, logging_on: bool) -> Result<Box<dyn Instance>> {
+        let inner = self.instantiate_fmi2(name, logging_on)?;
+        Ok(match self.interface {
+            Interface::CoSimulation => Box::new(inner),
+            Interface::ModelExchange => Box::new(crate::fmi::me::MeInstance::new(
+                inner,
+                &self.md,
+                &self.me_options,
+            )?),
+        })
+    }
+
+    /// The bare FMI 2.0 instance, of this FMU's interface.
+    pub(crate) fn instantiate_fmi2(&self, name: &str, logging_on: bool) -> Result<Fmi2Instance> {
         let Some(api) = &self.api else {
             return Err(Error::invalid(format!(
                 "{}: the binary is not loaded",
@@ -331,7 +417,10 @@ impl Fmu {
         let c = unsafe {
             (api.f.instantiate)(
                 c_name.as_ptr(),
-                fmi2CoSimulation,
+                match self.interface {
+                    Interface::CoSimulation => fmi2CoSimulation,
+                    Interface::ModelExchange => fmi2ModelExchange,
+                },
                 guid.as_ptr(),
                 uri.as_ptr(),
                 &*callbacks,
@@ -347,7 +436,8 @@ impl Fmu {
                 self.path.display()
             )));
         }
-        Ok(Box::new(Fmi2Instance {
+        Ok(Fmi2Instance {
+            do_step: api.cs.as_ref().map(|cs| cs.do_step),
             api: api.clone(),
             c,
             name: name.to_string(),
@@ -357,7 +447,7 @@ impl Fmu {
             _callbacks: callbacks,
             booleans: Vec::new(),
             strings: Vec::new(),
-        }))
+        })
     }
 }
 
@@ -467,13 +557,15 @@ unsafe extern "C" fn sink(
 
 /// One instance of an FMI 2.0 Co-Simulation FMU. Freed on drop.
 pub struct Fmi2Instance {
-    api: Arc<Api>,
-    c: Component,
+    pub(crate) api: Arc<Api>,
+    pub(crate) c: Component,
+    /// fmi2DoStep (Co-Simulation only)
+    do_step: Option<ffi::fmi2DoStepTYPE>,
     name: String,
     /// The name for a crash report ([`crate::crash`]; the sites point into it), and the calls
     /// it names.
     _c_name: CString,
-    sites: Box<crate::crash::Sites>,
+    pub(crate) sites: Box<crate::crash::Sites>,
     env: Box<LogEnv>,
     _callbacks: Box<fmi2CallbackFunctions>,
     /// fmi2Boolean values of the current boolean call (reused: no allocation per call)
@@ -490,7 +582,7 @@ impl Fmi2Instance {
     /// Map a status to a result; fmi2Error/fmi2Fatal/fmi2Pending name the instance and call.
     /// fmi2OK is the hot path (every call of every step): everything else is out of line.
     #[inline(always)]
-    fn check(&self, call: &'static str, status: c_int) -> Result<c_int> {
+    pub(crate) fn check(&self, call: &'static str, status: c_int) -> Result<c_int> {
         if status == OK {
             Ok(OK)
         } else {
@@ -740,9 +832,15 @@ impl Instance for Fmi2Instance {
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
+        let Some(do_step) = self.do_step else {
+            return Err(Box::new(Error::invalid(format!(
+                "{}: a Model Exchange instance has no fmi2DoStep",
+                self.name
+            ))));
+        };
         crate::crash::at_time(&self.sites[crate::crash::DO_STEP as usize], t);
         // SAFETY: valid instance; plain values.
-        let status = unsafe { (self.api.f.do_step)(self.c, t, h, 1) };
+        let status = unsafe { do_step(self.c, t, h, 1) };
         if status == OK {
             Ok(StepResult::Completed)
         } else {

@@ -1,13 +1,13 @@
 //! FMI import: the model description, the model and instance abstractions the system and the
 //! algorithm drive ([`Model`], [`Instance`]), and one implementation per FMI version and
-//! interface, chosen by [`open`] (today FMI 2.0 Co-Simulation, loaded in
-//! process, or in a child process of its own: [`isolated`]; Model Exchange and FMI 3.0 plug in
-//! beside them).
+//! interface, chosen by [`open`] (FMI 2.0 Co-Simulation, loaded in process, or in a child
+//! process of its own: [`isolated`]; FMI 2.0 Model Exchange, integrated by the master: [`me`]).
 
 pub mod elf;
 pub mod fmi2;
 pub mod instance;
 pub mod isolated;
+pub mod me;
 pub mod model;
 pub mod model_description;
 pub mod platform;
@@ -15,4 +15,5 @@ pub mod platform;
 pub use fmi2::Fmu;
 pub use instance::{Instance, StepOutcome, StepResult};
 pub use isolated::IsolateOptions;
-pub use model::{open, open_with, Model};
+pub use me::{MeOptions, Solver};
+pub use model::{open, open_as, open_with, Interface, Model};

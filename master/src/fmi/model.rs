@@ -1,11 +1,12 @@
 //! The imported-model abstraction: what the system holds for each FMU file, and what makes
-//! its instances. One implementation per FMI version and interface (today [`Fmu`], FMI 2.0
-//! Co-Simulation loaded in process); [`open`] chooses it.
+//! its instances. One implementation per FMI version and interface ([`Fmu`], FMI 2.0
+//! Co-Simulation or Model Exchange loaded in process; [`IsolatedModel`] in a server process);
+//! [`open`] chooses it.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::fmi::isolated::{IsolateOptions, IsolatedModel};
 use crate::fmi::model_description::ModelDescription;
-use crate::fmi::{Fmu, Instance};
+use crate::fmi::{Fmu, Instance, MeOptions};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -37,6 +38,26 @@ impl Model for Fmu {
     }
 }
 
+/// The FMI interface a model is run with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Hash)]
+pub enum Interface {
+    CoSimulation,
+    /// integrated by the master ([`crate::fmi::me`])
+    ModelExchange,
+}
+
+impl std::str::FromStr for Interface {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s.to_ascii_lowercase().as_str() {
+            "cs" | "cosimulation" | "co-simulation" => Ok(Interface::CoSimulation),
+            "me" | "modelexchange" | "model-exchange" => Ok(Interface::ModelExchange),
+            _ => Err(format!("unknown interface \"{s}\" (cs or me)")),
+        }
+    }
+}
+
 /// Open the FMU at `path`, named `label` in messages, with the implementation its
 /// description calls for. `load: false` unpacks and reads it without loading the binary
 /// (enough to describe it: `cosim info`); such a model cannot be instantiated.
@@ -52,10 +73,30 @@ pub fn open_with(
     load: bool,
     isolate: Option<&IsolateOptions>,
 ) -> Result<Arc<dyn Model>> {
+    open_as(path, label, load, isolate, None, MeOptions::default())
+}
+
+/// [`open_with`] with the interface `want`ed (None: Co-Simulation when the FMU offers it,
+/// else Model Exchange), Model Exchange integrated as `me` says.
+pub fn open_as(
+    path: &Path,
+    label: &str,
+    load: bool,
+    isolate: Option<&IsolateOptions>,
+    want: Option<Interface>,
+    me: MeOptions,
+) -> Result<Arc<dyn Model>> {
     if let (true, Some(options)) = (load, isolate) {
+        // the server opens the FMU with the default choice (an ME-only FMU runs as ME, with
+        // the default solver)
+        if want.is_some() || me != MeOptions::default() {
+            return Err(Error::invalid(format!(
+                "{label}: an isolated FMU runs with its default interface and solver (--interface and --solver cannot be combined with isolation)"
+            )));
+        }
         return Ok(Arc::new(IsolatedModel::open(path, label, options)?));
     }
-    let mut fmu = Fmu::open_unloaded_as(path, label)?;
+    let mut fmu = Fmu::open_unloaded_with(path, label, want, me)?;
     if load {
         fmu.load()?;
     }

@@ -65,6 +65,19 @@ impl ScalarVariable {
     }
 }
 
+/// The `<ModelExchange>` element (missing boolean attributes are `false`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ModelExchange {
+    pub model_identifier: String,
+    pub needs_execution_tool: bool,
+    pub completed_integrator_step_not_needed: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_not_use_memory_management_functions: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
 /// The `<CoSimulation>` element (missing boolean attributes are `false`).
 #[derive(Debug, Clone, Default)]
 pub struct CoSimulation {
@@ -135,13 +148,17 @@ pub struct ModelDescription {
     pub description: Option<String>,
     pub generation_tool: Option<String>,
     pub co_simulation: Option<CoSimulation>,
-    /// the `<ModelExchange>` element's modelIdentifier
-    pub model_exchange: Option<String>,
+    pub model_exchange: Option<ModelExchange>,
+    /// `numberOfEventIndicators` (0 when absent)
+    pub number_of_event_indicators: usize,
     pub default_experiment: DefaultExperiment,
     pub units: Vec<Unit>,
     pub variables: Vec<ScalarVariable>,
     pub outputs: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
+    /// `<ModelStructure><Derivatives>`: the state derivatives, in the order of the continuous
+    /// states vector (FMI 2.0 3.2.2: the states are the variables they are derivatives of)
+    pub derivatives: Vec<Unknown>,
     pub log_categories: Vec<String>,
 }
 
@@ -192,9 +209,17 @@ impl ModelDescription {
             None => None,
         };
         let model_exchange = match root.child("ModelExchange") {
-            Some(el) => Some(model_identifier(&cx, el, "<ModelExchange>")?),
+            Some(el) => Some(parse_model_exchange(&cx, el)?),
             None => None,
         };
+        let number_of_event_indicators = cx
+            .number::<usize>(
+                &root,
+                "numberOfEventIndicators",
+                what,
+                "an unsigned integer",
+            )?
+            .unwrap_or(0);
 
         let mut units = Vec::new();
         for defs in root.children_named("UnitDefinitions") {
@@ -275,7 +300,25 @@ impl ModelDescription {
 
         let mut outputs = Vec::new();
         let mut initial_unknowns = Vec::new();
+        let mut derivatives = Vec::new();
         if let Some(structure) = root.child("ModelStructure") {
+            for list in structure.children_named("Derivatives") {
+                for el in list.children_named("Unknown") {
+                    let unknown = parse_unknown(&cx, el, variables.len(), "Derivatives")?;
+                    // the state is what the derivative is the derivative of
+                    let var = &variables[unknown.index - 1];
+                    if var.derivative.is_none() {
+                        return Err(cx.error(
+                            el,
+                            format!(
+                                "<Derivatives> lists variable \"{}\", which has no derivative attribute (FMI 2.0 3.2.2: a derivative names its state)",
+                                var.name
+                            ),
+                        ));
+                    }
+                    derivatives.push(unknown);
+                }
+            }
             for list in structure.children_named("Outputs") {
                 for el in list.children_named("Unknown") {
                     outputs.push(parse_unknown(&cx, el, variables.len(), "Outputs")?);
@@ -301,11 +344,13 @@ impl ModelDescription {
             generation_tool,
             co_simulation,
             model_exchange,
+            number_of_event_indicators,
             default_experiment,
             units,
             variables,
             outputs,
             initial_unknowns,
+            derivatives,
             log_categories,
         })
     }
@@ -373,6 +418,21 @@ fn model_identifier(cx: &Ctx, el: &Element, what: &str) -> Result<String> {
         ));
     }
     Ok(id.to_string())
+}
+
+fn parse_model_exchange(cx: &Ctx, el: &Element) -> Result<ModelExchange> {
+    let what = "<ModelExchange>";
+    let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
+    Ok(ModelExchange {
+        model_identifier: model_identifier(cx, el, what)?,
+        needs_execution_tool: flag("needsExecutionTool")?,
+        completed_integrator_step_not_needed: flag("completedIntegratorStepNotNeeded")?,
+        can_be_instantiated_only_once_per_process: flag("canBeInstantiatedOnlyOncePerProcess")?,
+        can_not_use_memory_management_functions: flag("canNotUseMemoryManagementFunctions")?,
+        can_get_and_set_fmu_state: flag("canGetAndSetFMUstate")?,
+        can_serialize_fmu_state: flag("canSerializeFMUstate")?,
+        provides_directional_derivative: flag("providesDirectionalDerivative")?,
+    })
 }
 
 fn parse_co_simulation(cx: &Ctx, el: &Element) -> Result<CoSimulation> {

@@ -298,6 +298,8 @@ pub struct Component {
     pub parameter_bindings: Vec<ParameterBinding>,
     /// the component carries the [`ISOLATE_ANNOTATION`]
     pub isolate: bool,
+    /// the component carries the [`MODEL_EXCHANGE_ANNOTATION`]
+    pub model_exchange: bool,
     /// The component's own communication step (s), when the system gives one (an OSP
     /// `stepSize`, or the [`OSP_ANNOTATION`]'s `StepSizeHint`); None: the run's base step.
     pub step_size: Option<f64>,
@@ -320,6 +322,19 @@ pub struct Component {
 ///
 /// It has no content; the caller says how to start the process (`cosim` does it itself).
 pub const ISOLATE_ANNOTATION: &str = "org.vdcosim.isolate";
+
+/// The type of the `ssc:Annotation` on an `ssd:Component` that asks for its FMU's Model
+/// Exchange interface (integrated by the master, see `fmi::me`) when the FMU offers both, as
+/// SSP's own `implementation="ModelExchange"` does:
+///
+/// ```xml
+/// <ssd:Component name="car" source="resources/QuarterCar.fmu">
+///   <ssd:Annotations>
+///     <ssc:Annotation type="org.vdcosim.modelexchange"/>
+///   </ssd:Annotations>
+/// </ssd:Component>
+/// ```
+pub const MODEL_EXCHANGE_ANNOTATION: &str = "org.vdcosim.modelexchange";
 
 /// The type of the Open Simulation Platform's `ssc:Annotation` (as libcosim reads it): on an
 /// `ssd:Component`, `<osp:StepSizeHint value="0.01"/>` gives the component its own step

@@ -480,6 +480,7 @@ impl Builder<'_> {
             connectors: Vec::new(),
             parameter_bindings,
             isolate: false,
+            model_exchange: false,
             step_size,
             package: None,
             line: el.line,

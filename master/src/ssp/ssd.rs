@@ -361,6 +361,10 @@ fn parse_component(cx: &Ctx, el: &Element) -> Result<Component> {
             .children_named("Annotations")
             .flat_map(|a| a.children_named("Annotation"))
             .any(|a| a.attr("type") == Some(ISOLATE_ANNOTATION)),
+        model_exchange: el
+            .children_named("Annotations")
+            .flat_map(|a| a.children_named("Annotation"))
+            .any(|a| a.attr("type") == Some(MODEL_EXCHANGE_ANNOTATION)),
         step_size: osp_step_size_hint(cx, el, &what)?,
         package: None,
         line: el.line,

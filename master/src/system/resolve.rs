@@ -89,7 +89,7 @@ impl System {
 
     /// The FMU components, each FMU file opened once.
     fn add_components(&mut self, flat: &Flat, load: bool, isolation: &Isolation) -> Result<()> {
-        let mut loaded: HashMap<(PathBuf, bool), usize> = HashMap::new();
+        let mut loaded: HashMap<(PathBuf, bool, Option<fmi::Interface>), usize> = HashMap::new();
         for fc in &flat.components {
             let (c, file) = (fc.comp, &fc.file);
             if let Some(t) = &c.component_type {
@@ -117,15 +117,30 @@ impl System {
                     )))
                 }
             };
+            // SSP's implementation attribute ("any" by default), or the component annotation
+            let want = match c.implementation.as_deref() {
+                Some("ModelExchange") => Some(fmi::Interface::ModelExchange),
+                Some("CoSimulation") => Some(fmi::Interface::CoSimulation),
+                _ if c.model_exchange => Some(fmi::Interface::ModelExchange),
+                _ => None,
+            };
             let key = (
                 std::fs::canonicalize(&path).unwrap_or(path.clone()),
                 isolate,
+                want,
             );
             let fmu = match loaded.get(&key) {
                 Some(&i) => i,
                 None => {
-                    let f =
-                        fmi::open_with(&path, &c.source, load, server).map_err(|e| match e {
+                    let f = fmi::open_as(
+                        &path,
+                        &c.source,
+                        load,
+                        server,
+                        want,
+                        fmi::MeOptions::default(),
+                    )
+                    .map_err(|e| match e {
                             Error::Invalid(m) => {
                                 Error::Invalid(format!("component \"{}\": {m}", fc.path))
                             }
@@ -136,12 +151,6 @@ impl System {
                     self.fmus.len() - 1
                 }
             };
-            if c.implementation.as_deref() == Some("ModelExchange") {
-                return Err(Error::invalid(format!(
-                    "{file}:{}: component \"{}\" asks for implementation=\"ModelExchange\"; cosim runs Co-Simulation",
-                    c.line, fc.path
-                )));
-            }
             self.instances.push(InstanceDecl {
                 name: fc.path.clone(),
                 source: c.source.clone(),

@@ -125,7 +125,10 @@ fn parses_every_feature() {
         Some("Tests <everything> \u{263A}")
     );
     assert_eq!(md.generation_tool.as_deref(), Some("hand"));
-    assert_eq!(md.model_exchange.as_deref(), Some("FullME"));
+    assert_eq!(
+        md.model_exchange.as_ref().map(|me| me.model_identifier.as_str()),
+        Some("FullME")
+    );
 
     let cs = md.co_simulation.as_ref().unwrap();
     assert_eq!(cs.model_identifier, "FullCS");
@@ -675,4 +678,47 @@ fn root_attributes_and_fmi_version() {
             .starts_with("X.fmu/modelDescription.xml:2:4: "),
         "{err}"
     );
+}
+
+/// The `<ModelExchange>` capabilities, `numberOfEventIndicators` and the derivatives, which a
+/// Model Exchange import needs; the CS element beside them parses as before.
+#[test]
+fn parses_model_exchange_capabilities_and_derivatives() {
+    let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="Ball" guid="g" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="BallME" completedIntegratorStepNotNeeded="true"
+    providesDirectionalDerivative="true" needsExecutionTool="false"/>
+  <CoSimulation modelIdentifier="BallCS"/>
+  <ModelVariables>
+    <ScalarVariable name="h" valueReference="0" causality="output"><Real start="1"/></ScalarVariable>
+    <ScalarVariable name="der(h)" valueReference="1"><Real derivative="1"/></ScalarVariable>
+    <ScalarVariable name="v" valueReference="2"><Real start="0"/></ScalarVariable>
+    <ScalarVariable name="der(v)" valueReference="3"><Real derivative="3"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="1"/></Outputs>
+    <Derivatives><Unknown index="2"/><Unknown index="4" dependencies=""/></Derivatives>
+  </ModelStructure>
+</fmiModelDescription>"#;
+    let md = ModelDescription::parse(xml, "ball.xml").unwrap();
+    let me = md.model_exchange.as_ref().unwrap();
+    assert_eq!(me.model_identifier, "BallME");
+    assert!(me.completed_integrator_step_not_needed);
+    assert!(me.provides_directional_derivative);
+    assert!(!me.needs_execution_tool && !me.can_get_and_set_fmu_state);
+    assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, "BallCS");
+    assert_eq!(md.number_of_event_indicators, 2);
+    let ders: Vec<usize> = md.derivatives.iter().map(|d| d.index).collect();
+    assert_eq!(ders, [2, 4]);
+    // the states are what the derivatives point at
+    let states: Vec<&str> = md
+        .derivatives
+        .iter()
+        .map(|d| md.variables[md.variables[d.index - 1].derivative.unwrap() as usize - 1].name.as_str())
+        .collect();
+    assert_eq!(states, ["h", "v"]);
+
+    // a listed derivative without a derivative attribute names no state
+    let bad = xml.replace(r#"<Unknown index="2"/>"#, r#"<Unknown index="3"/>"#);
+    let (_, _, m) = parse_err(&bad);
+    assert!(m.contains("has no derivative attribute"), "{m}");
 }

@@ -1,0 +1,437 @@
+//! FMI 2.0 Model Exchange import: an ME FMU integrated by the master, so that it looks like a
+//! Co-Simulation component to the rest of it ([`MeInstance`] is an [`Instance`]: `do_step`
+//! integrates from `t` to `t + h` with the inputs held).
+//!
+//! - [`functions`]: the ME functions of the binary (loaded with the common ones in fmi2.rs);
+//! - [`ode`]: the FMU as an ODE (right-hand side, Jacobian-vector product, event indicators);
+//! - [`solver`]: the solvers (diffsol's BDF and Tsit5(4), forward Euler);
+//! - [`events`]: state-event location and the event iteration.
+//!
+//! Events follow FMI 2.0 3.1: time events (nextEventTime) end an integration segment
+//! exactly there; state events are sign changes of the event indicators over an accepted
+//! step, located by a bracketing root finder ([`events::ROOT_TOLERANCE`]); step events come
+//! from fmi2CompletedIntegratorStep. At each event the FMU enters event mode and iterates
+//! fmi2NewDiscreteStates (at most [`events::MAX_EVENT_ITERATIONS`] calls); the solver then
+//! restarts from the (possibly changed) states, since the right-hand side is discontinuous
+//! there and a multistep history across it would be wrong. terminateSimulation ends the run
+//! ([`StepResult::Terminated`]).
+
+pub mod events;
+pub mod functions;
+pub mod ode;
+pub mod solver;
+
+pub use solver::Solver;
+
+use crate::error::{Error, Result};
+use crate::fmi::fmi2::Fmi2Instance;
+use crate::fmi::instance::{Instance, StepOutcome, StepResult};
+use crate::fmi::model_description::ModelDescription;
+use ode::Ode;
+use solver::{Saved, Segment};
+use std::cell::RefCell;
+
+/// How Model Exchange FMUs are integrated.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct MeOptions {
+    pub solver: Solver,
+    /// record the values just before and just after each event (`--event-rows`)
+    pub event_rows: bool,
+}
+
+/// The relative tolerance when neither the run (`--tolerance`) nor the FMU's
+/// DefaultExperiment gives one (fmpy's default for CVODE is 1e-5; a little tighter here, as
+/// the master's results are compared at 1e-6).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// What the integrator counted over a run (logged when the instance terminates).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Statistics {
+    pub steps: u64,
+    pub evaluations: u64,
+    pub events: u64,
+}
+
+/// A Model Exchange FMU instance, integrated by the master.
+pub struct MeInstance {
+    fmu: Fmi2Instance,
+    options: MeOptions,
+    /// value references of the continuous states and their derivatives, in the order of the
+    /// states vector (`<ModelStructure><Derivatives>`)
+    state_vrs: Vec<u32>,
+    derivative_vrs: Vec<u32>,
+    completed_step_needed: bool,
+    directional: bool,
+    nz: usize,
+    model_tolerance: Option<f64>,
+    rtol: f64,
+    time: f64,
+    x: Vec<f64>,
+    nominals: Vec<f64>,
+    z: Vec<f64>,
+    next_time_event: Option<f64>,
+    /// the solver history from the last segment, when no event or input change intervened
+    saved: Option<Saved>,
+    /// an input changed since the last step (the right-hand side jumped: restart the solver)
+    inputs_changed: bool,
+    initialized: bool,
+    /// the model asked to end the simulation, at this time
+    terminated: Option<f64>,
+    pub stats: Statistics,
+}
+
+// SAFETY-free: the solver history holds plain vectors; Fmi2Instance is Send.
+impl MeInstance {
+    /// Wrap an FMI 2.0 instance of a Model Exchange FMU described by `md`.
+    pub fn new(fmu: Fmi2Instance, md: &ModelDescription, options: &MeOptions) -> Result<Self> {
+        let me = md.model_exchange.as_ref().ok_or_else(|| {
+            Error::invalid(format!(
+                "{}: the FMU has no <ModelExchange> element",
+                fmu.name()
+            ))
+        })?;
+        let mut state_vrs = Vec::new();
+        let mut derivative_vrs = Vec::new();
+        for d in &md.derivatives {
+            let der = &md.variables[d.index - 1];
+            // checked when parsed: a listed derivative names its state, in range
+            let state = der
+                .derivative
+                .and_then(|s| md.variables.get(s as usize - 1))
+                .ok_or_else(|| {
+                    Error::invalid(format!(
+                        "{}: derivative \"{}\" names no state",
+                        fmu.name(),
+                        der.name
+                    ))
+                })?;
+            state_vrs.push(state.value_reference);
+            derivative_vrs.push(der.value_reference);
+        }
+        let n = state_vrs.len();
+        let nz = md.number_of_event_indicators;
+        let directional = fmu.has_directional_derivative();
+        Ok(MeInstance {
+            fmu,
+            options: *options,
+            state_vrs,
+            derivative_vrs,
+            completed_step_needed: !me.completed_integrator_step_not_needed,
+            directional,
+            nz,
+            model_tolerance: md.default_experiment.tolerance,
+            rtol: DEFAULT_TOLERANCE,
+            time: 0.0,
+            x: vec![0.0; n],
+            nominals: vec![1.0; n],
+            z: vec![0.0; nz],
+            next_time_event: None,
+            saved: None,
+            inputs_changed: false,
+            initialized: false,
+            terminated: None,
+            stats: Statistics::default(),
+        })
+    }
+
+    /// Whether `t` is reached by `time` (within rounding of the communication grid).
+    fn due(t: f64, time: f64) -> bool {
+        t <= time + 1e-12 * time.abs().max(1.0)
+    }
+
+    /// Read states, nominals and indicators after initialization or an event.
+    fn read_continuous(&mut self, states: bool, nominals: bool) -> Result<()> {
+        if states && !self.x.is_empty() {
+            self.fmu.get_continuous_states(&mut self.x)?;
+        }
+        if nominals && !self.x.is_empty() {
+            self.fmu.get_nominals_of_continuous_states(&mut self.nominals)?;
+            for v in &mut self.nominals {
+                // a zero or invalid nominal would make the absolute tolerance zero
+                if !(v.is_finite() && *v > 0.0) {
+                    *v = 1.0;
+                }
+            }
+        }
+        self.fmu.get_event_indicators(&mut self.z)
+    }
+
+    /// The event iteration (the FMU in event mode), then back to continuous-time mode.
+    fn settle(&mut self) -> Result<()> {
+        let out = events::iterate(&mut self.fmu, self.time)?;
+        self.stats.events += 1;
+        self.saved = None;
+        if out.terminate {
+            self.terminated = Some(self.time);
+            return Ok(());
+        }
+        if let Some(te) = out.next_time_event {
+            if !(te > self.time) {
+                return Err(Error::Fmu(format!(
+                    "{}: fmi2NewDiscreteStates gave nextEventTime = {te}, not after the event at t = {}",
+                    self.fmu.name(),
+                    self.time
+                )));
+            }
+        }
+        self.next_time_event = out.next_time_event;
+        self.fmu.enter_continuous_time_mode()?;
+        self.read_continuous(out.states_changed, out.nominals_changed || !self.initialized)
+    }
+
+    /// An event at `self.time` with states `self.x`.
+    fn event(&mut self) -> Result<()> {
+        self.fmu.set_time(self.time)?;
+        if !self.x.is_empty() {
+            self.fmu.set_continuous_states(&self.x)?;
+        }
+        self.fmu.enter_event_mode()?;
+        self.settle()
+    }
+
+    /// Integrate to `t_end`, handling the events on the way.
+    fn advance(&mut self, t: f64, t_end: f64) -> Result<StepResult> {
+        if (t - self.time).abs() > 1e-9 * t.abs().max(1.0) {
+            return Err(Error::invalid(format!(
+                "{}: a step from t = {t}, but the model is at t = {}",
+                self.fmu.name(),
+                self.time
+            )));
+        }
+        self.time = t;
+        if self.inputs_changed {
+            self.inputs_changed = false;
+            self.saved = None;
+        }
+        loop {
+            if let Some(te) = self.next_time_event {
+                if Self::due(te, self.time) {
+                    self.event()?;
+                    if let Some(tt) = self.terminated {
+                        return Ok(StepResult::Terminated(tt));
+                    }
+                    continue;
+                }
+            }
+            if Self::due(t_end, self.time) {
+                break;
+            }
+            let t_stop = match self.next_time_event {
+                Some(te) if te < t_end => te,
+                _ => t_end,
+            };
+            match self.segment(t_stop, t_end - t)? {
+                End::Reached => {}
+                End::Event => {
+                    self.event()?;
+                    if let Some(tt) = self.terminated {
+                        return Ok(StepResult::Terminated(tt));
+                    }
+                }
+                End::Terminated => {
+                    self.terminated = Some(self.time);
+                    return Ok(StepResult::Terminated(self.time));
+                }
+            }
+        }
+        self.time = t_end;
+        // leave the FMU at the communication point (the solver's last call may have been a
+        // trial point), so that its outputs are read there
+        self.fmu.set_time(self.time)?;
+        if !self.x.is_empty() {
+            self.fmu.set_continuous_states(&self.x)?;
+        }
+        Ok(StepResult::Completed)
+    }
+
+    /// One integration segment from `self.time` towards `t_stop`, ending there or at the
+    /// first state or step event; `self.time` and `self.x` are where it ended.
+    fn segment(&mut self, t_stop: f64, h: f64) -> Result<End> {
+        let n = self.x.len();
+        let nz = self.nz;
+        let atol: Vec<f64> = self.nominals.iter().map(|v| v * self.rtol).collect();
+        let x0 = self.x.clone();
+        let seg = Segment {
+            solver: self.options.solver,
+            t0: self.time,
+            x0: &x0,
+            rtol: self.rtol,
+            atol: &atol,
+            t_stop,
+            h,
+        };
+        let completed_needed = self.completed_step_needed;
+        let saved = self.saved.take();
+        let z0 = self.z.clone();
+        let ode = RefCell::new(Ode::new(
+            &mut self.fmu,
+            &self.state_vrs,
+            &self.derivative_vrs,
+            self.directional,
+        ));
+        let ((end, t, x, z, steps), saved) = solver::integrate(&ode, &seg, saved, |s| {
+            let mut x = vec![0.0; n];
+            let mut xi = vec![0.0; n];
+            let mut z = vec![0.0; nz];
+            let mut z_prev = z0;
+            loop {
+                let reached = match s.step() {
+                    Ok(r) => r,
+                    Err(e) => return Err(ode.borrow_mut().failure_at(s.t(), &e)),
+                };
+                let t = s.t();
+                s.y(&mut x);
+                let mut o = ode.borrow_mut();
+                if let Some(e) = o.failure.take() {
+                    return Err(e);
+                }
+                if nz > 0 {
+                    o.indicators(t, &x, &mut z)?;
+                    if events::any_crossed(&z_prev, &z) {
+                        let (te, ze) = events::locate(s.t_prev(), &z_prev, t, &z, |tm, zm| {
+                            s.interpolate(tm, &mut xi)
+                                .map_err(|e| Error::Fmu(format!("interpolation at t = {tm}: {e}")))?;
+                            o.indicators(tm, &xi, zm)
+                        })?;
+                        s.interpolate(te, &mut x)
+                            .map_err(|e| Error::Fmu(format!("interpolation at t = {te}: {e}")))?;
+                        o.set(te, &x)?;
+                        return Ok(((End::Event, te, x, ze, s.steps()), false));
+                    }
+                }
+                if completed_needed {
+                    if nz == 0 {
+                        o.set(t, &x)?;
+                    }
+                    let ev = o.fmu.completed_integrator_step()?;
+                    if ev.terminate_simulation {
+                        return Ok(((End::Terminated, t, x, z, s.steps()), false));
+                    }
+                    if ev.enter_event_mode {
+                        return Ok(((End::Event, t, x, z, s.steps()), false));
+                    }
+                }
+                z_prev.copy_from_slice(&z);
+                if reached {
+                    return Ok(((End::Reached, t, x, z, s.steps()), true));
+                }
+            }
+        })?;
+        self.stats.evaluations += ode.borrow().evaluations;
+        self.stats.steps += steps;
+        self.saved = saved;
+        self.time = t;
+        self.x = x;
+        self.z = z;
+        Ok(end)
+    }
+
+    fn input_set(&mut self) {
+        if self.initialized {
+            self.inputs_changed = true;
+        }
+    }
+}
+
+/// How a segment ended.
+enum End {
+    Reached,
+    Event,
+    Terminated,
+}
+
+impl Instance for MeInstance {
+    fn name(&self) -> &str {
+        self.fmu.name()
+    }
+
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<()> {
+        self.rtol = tolerance
+            .or(self.model_tolerance)
+            .filter(|t| t.is_finite() && *t > 0.0)
+            .unwrap_or(DEFAULT_TOLERANCE);
+        self.time = start;
+        self.fmu.setup_experiment(tolerance, start, stop)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<()> {
+        self.fmu.enter_initialization_mode()
+    }
+
+    /// FMI 2.0 ME: initialization ends in event mode; the event iteration there settles
+    /// the discrete states before integration starts.
+    fn exit_initialization_mode(&mut self) -> Result<()> {
+        self.fmu.exit_initialization_mode()?;
+        self.settle()?;
+        self.stats.events -= 1; // the initial iteration is no event
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> Result<()> {
+        log::debug!(
+            "{}: Model Exchange with {}: {} steps, {} derivative evaluations, {} events",
+            self.fmu.name(),
+            self.options.solver,
+            self.stats.steps,
+            self.stats.evaluations,
+            self.stats.events
+        );
+        self.fmu.terminate()
+    }
+
+    fn reset(&mut self) -> Result<()> {
+        self.fmu.reset()?;
+        self.saved = None;
+        self.initialized = false;
+        self.terminated = None;
+        self.next_time_event = None;
+        self.inputs_changed = false;
+        self.stats = Statistics::default();
+        Ok(())
+    }
+
+    fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
+        self.fmu.get_real(vr, out)
+    }
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
+        self.input_set();
+        self.fmu.set_real(vr, values)
+    }
+    fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
+        self.fmu.get_integer(vr, out)
+    }
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
+        self.input_set();
+        self.fmu.set_integer(vr, values)
+    }
+    fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
+        self.fmu.get_boolean(vr, out)
+    }
+    fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
+        self.input_set();
+        self.fmu.set_boolean(vr, values)
+    }
+    fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<()> {
+        self.fmu.get_string(vr, out)
+    }
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()> {
+        self.input_set();
+        self.fmu.set_string(vr, values)
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
+        if let Some(tt) = self.terminated {
+            return Ok(StepResult::Terminated(tt));
+        }
+        crate::crash::at_time(&self.fmu.sites[crate::crash::DO_STEP as usize], t);
+        let r = self.advance(t, t + h);
+        crate::crash::leave();
+        r.map_err(Box::new)
+    }
+}
