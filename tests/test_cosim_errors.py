@@ -173,10 +173,11 @@ def _without_linux64(tmp_path):
     return repack_fmu(fmu_path(QC), tmp_path / "QuarterCar.fmu", drop_prefix="binaries/linux64/")
 
 
-def _model_exchange_only(tmp_path):
+def _no_interface(tmp_path):
+    # (an ME-only FMU runs: cosim integrates it; one offering neither interface cannot)
     def edit(xml: bytes) -> bytes:
         text = xml.decode()
-        new, n = re.subn(r"<CoSimulation\b.*?/>", '<ModelExchange modelIdentifier="QuarterCar"/>', text, flags=re.S)
+        new, n = re.subn(r"<CoSimulation\b.*?/>", '', text, flags=re.S)
         assert n == 1
         return new.encode()
     return repack_fmu(fmu_path(QC), tmp_path / "QuarterCar.fmu", replace={"modelDescription.xml": edit})
@@ -188,15 +189,15 @@ def _garbage_binary(tmp_path):
 
 
 BROKEN = {"no-linux64-binary": (_without_linux64, "linux64"),
-          "model-exchange-only": (_model_exchange_only, None),
+          "no-interface": (_no_interface, None),
           "unloadable-binary": (_garbage_binary, "QuarterCar")}
 
 
 def _check_broken(proc, kind):
     must = BROKEN[kind][1]
     msg = assert_clean_error(proc, *([must] if must else []))
-    if kind == "model-exchange-only":
-        assert re.search(r"co-?\s?simulation", msg, re.I), f"should say Co-Simulation is missing: {msg}"
+    if kind == "no-interface":
+        assert re.search(r"neither co-?\s?simulation nor model exchange", msg, re.I), f"should say both are missing: {msg}"
 
 
 @pytest.mark.parametrize("kind", list(BROKEN))

@@ -71,6 +71,24 @@ pub struct TimeArgs {
     pub quiet: bool,
 }
 
+/// How a Model Exchange FMU is run (`fmi::me`).
+#[derive(Args, Debug, Clone)]
+pub struct MeArgs {
+    /// The FMI interface: cs or me [default: Co-Simulation when the FMU offers it, else Model
+    /// Exchange]
+    #[arg(long, value_name = "cs|me")]
+    pub interface: Option<cosim::fmi::Interface>,
+    /// The solver of a Model Exchange FMU: bdf (variable-order BDF, for stiff systems, as
+    /// fmpy's default CVODE), rk45 (explicit adaptive Tsitouras 5(4)) or euler (forward
+    /// Euler with the step size); --tolerance is its relative tolerance [default: bdf]
+    #[arg(long, value_name = "bdf|rk45|euler")]
+    pub solver: Option<cosim::fmi::Solver>,
+    /// Add result rows just before and just after each event of a Model Exchange FMU (as
+    /// fmpy's record_events)
+    #[arg(long)]
+    pub event_rows: bool,
+}
+
 /// How algebraic loops are iterated (`algorithm::LoopLimits`).
 #[derive(Args, Debug, Clone)]
 pub struct LoopArgs {
@@ -210,7 +228,7 @@ pub enum Command {
     },
     /// Simulate a single FMU (like fmusim or fmpy simulate)
     Simulate {
-        /// The FMU (FMI 2.0 Co-Simulation, linux64 binary)
+        /// The FMU (FMI 2.0 Co-Simulation or Model Exchange, linux64 binary)
         fmu: PathBuf,
         #[command(flatten)]
         time: TimeArgs,
@@ -227,6 +245,8 @@ pub enum Command {
         /// Record the variables matching this glob (repeatable) [default: every output]
         #[arg(long, value_name = "PATTERN")]
         record: Vec<String>,
+        #[command(flatten)]
+        me: MeArgs,
         #[command(flatten)]
         isolate: IsolateArgs,
         #[command(flatten)]
@@ -564,6 +584,7 @@ pub fn run(cli: Cli) -> Result<String> {
             input_file,
             output_file,
             record,
+            me,
             isolate,
             limits,
         } => {
@@ -572,7 +593,18 @@ pub fn run(cli: Cli) -> Result<String> {
             let isolation = isolate.isolation(&limits)?;
             let server = isolation.server.as_ref().filter(|_| isolation.all);
             let label = fmu.display().to_string();
-            let mut sys = System::single(cosim::fmi::open_with(&fmu, &label, true, server)?);
+            let me_options = cosim::fmi::MeOptions {
+                solver: me.solver.unwrap_or_default(),
+                event_rows: me.event_rows,
+            };
+            let mut sys = System::single(cosim::fmi::open_as(
+                &fmu,
+                &label,
+                true,
+                server,
+                me.interface,
+                me_options,
+            )?);
             for a in &start_value {
                 let (_, name, value) = split_assignment(a, false)?;
                 let inst = sys.instances[0].name.clone();

@@ -60,9 +60,56 @@ pub fn describe_fmu(path: &str, md: &ModelDescription) -> String {
             );
         }
         None => {
-            let _ = writeln!(s, "  co-simulation: NOT SUPPORTED (Model Exchange only)");
+            let _ = writeln!(s, "  co-simulation: not offered (Model Exchange only)");
         }
     }
+    match &md.model_exchange {
+        Some(me) => {
+            let flags: Vec<&str> = [
+                (
+                    me.provides_directional_derivative,
+                    "directional derivatives",
+                ),
+                (
+                    me.completed_integrator_step_not_needed,
+                    "completed integrator step not needed",
+                ),
+                (me.can_get_and_set_fmu_state, "get/set FMU state"),
+                (me.can_serialize_fmu_state, "serialize FMU state"),
+                (
+                    me.can_be_instantiated_only_once_per_process,
+                    "ONE instance per process",
+                ),
+                (me.needs_execution_tool, "needs its execution tool"),
+            ]
+            .iter()
+            .filter(|(on, _)| *on)
+            .map(|(_, n)| *n)
+            .collect();
+            let _ = writeln!(
+                s,
+                "  model exchange modelIdentifier {}; {} continuous states, {} event indicators; {}",
+                me.model_identifier,
+                md.derivatives.len(),
+                md.number_of_event_indicators,
+                if flags.is_empty() {
+                    "no optional capabilities".to_string()
+                } else {
+                    flags.join(", ")
+                }
+            );
+        }
+        None => {
+            let _ = writeln!(s, "  model exchange: not offered (Co-Simulation only)");
+        }
+    }
+    let runs_as = match (&md.co_simulation, &md.model_exchange) {
+        (Some(_), Some(_)) => "co-simulation (--interface me: model exchange, integrated by cosim)",
+        (Some(_), None) => "co-simulation",
+        (None, Some(_)) => "model exchange, integrated by cosim (--solver)",
+        (None, None) => "nothing (neither interface offered)",
+    };
+    let _ = writeln!(s, "  runs as      {runs_as}");
     let de = &md.default_experiment;
     let _ = writeln!(
         s,
