@@ -83,8 +83,8 @@ pub struct MeArgs {
     /// Euler with the step size); --tolerance is its relative tolerance [default: bdf]
     #[arg(long, value_name = "bdf|rk45|euler")]
     pub solver: Option<cosim::fmi::Solver>,
-    /// Add result rows just before and just after each event of a Model Exchange FMU (as
-    /// fmpy's record_events)
+    /// Rows just before and just after each event of a Model Exchange FMU, as fmpy's
+    /// record_events (not implemented yet: warns, rows stay on the communication points)
     #[arg(long)]
     pub event_rows: bool,
 }
@@ -595,8 +595,12 @@ pub fn run(cli: Cli) -> Result<String> {
             let label = fmu.display().to_string();
             let me_options = cosim::fmi::MeOptions {
                 solver: me.solver.unwrap_or_default(),
-                event_rows: me.event_rows,
             };
+            if me.event_rows {
+                log::warn!(
+                    "--event-rows is not implemented yet: the rows stay on the communication points"
+                );
+            }
             let mut sys = System::single(cosim::fmi::open_as(
                 &fmu,
                 &label,

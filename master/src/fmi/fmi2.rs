@@ -327,8 +327,16 @@ impl Fmu {
             Interface::ModelExchange => (None, Some(MeFunctions::load(&lib, label)?)),
         };
         let provides_directional = match self.interface {
-            Interface::CoSimulation => self.md.co_simulation.as_ref().map(|c| c.provides_directional_derivative),
-            Interface::ModelExchange => self.md.model_exchange.as_ref().map(|m| m.provides_directional_derivative),
+            Interface::CoSimulation => self
+                .md
+                .co_simulation
+                .as_ref()
+                .map(|c| c.provides_directional_derivative),
+            Interface::ModelExchange => self
+                .md
+                .model_exchange
+                .as_ref()
+                .map(|m| m.provides_directional_derivative),
         } == Some(true);
         // SAFETY: optional symbols with their FMI 2.0 signatures.
         let opt = unsafe {

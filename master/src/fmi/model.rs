@@ -39,8 +39,7 @@ impl Model for Fmu {
 }
 
 /// The FMI interface a model is run with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[derive(Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Interface {
     CoSimulation,
     /// integrated by the master ([`crate::fmi::me`])

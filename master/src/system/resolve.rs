@@ -141,11 +141,11 @@ impl System {
                         fmi::MeOptions::default(),
                     )
                     .map_err(|e| match e {
-                            Error::Invalid(m) => {
-                                Error::Invalid(format!("component \"{}\": {m}", fc.path))
-                            }
-                            other => other,
-                        })?;
+                        Error::Invalid(m) => {
+                            Error::Invalid(format!("component \"{}\": {m}", fc.path))
+                        }
+                        other => other,
+                    })?;
                     self.fmus.push(f);
                     loaded.insert(key, self.fmus.len() - 1);
                     self.fmus.len() - 1

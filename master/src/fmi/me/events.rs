@@ -124,7 +124,10 @@ mod tests {
         assert!(crossed(1.0, 0.0));
         assert!(crossed(-1.0, 0.0));
         assert!(crossed(-1.0, 2.0));
-        assert!(!crossed(0.0, 1.0), "starting on zero is where an event left it");
+        assert!(
+            !crossed(0.0, 1.0),
+            "starting on zero is where an event left it"
+        );
         assert!(!crossed(1.0, 2.0));
         assert!(!crossed(-1.0, -2.0));
     }

@@ -63,10 +63,12 @@ pub struct StepEvent {
 
 impl Fmi2Instance {
     fn me(&self) -> Result<&MeFunctions> {
-        self.api
-            .me
-            .as_ref()
-            .ok_or_else(|| Error::invalid(format!("{}: not a Model Exchange instance", self.name_str())))
+        self.api.me.as_ref().ok_or_else(|| {
+            Error::invalid(format!(
+                "{}: not a Model Exchange instance",
+                self.name_str()
+            ))
+        })
     }
 
     fn name_str(&self) -> &str {

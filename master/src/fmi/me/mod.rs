@@ -35,8 +35,6 @@ use std::cell::RefCell;
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct MeOptions {
     pub solver: Solver,
-    /// record the values just before and just after each event (`--event-rows`)
-    pub event_rows: bool,
 }
 
 /// The relative tolerance when neither the run (`--tolerance`) nor the FMU's
@@ -145,7 +143,8 @@ impl MeInstance {
             self.fmu.get_continuous_states(&mut self.x)?;
         }
         if nominals && !self.x.is_empty() {
-            self.fmu.get_nominals_of_continuous_states(&mut self.nominals)?;
+            self.fmu
+                .get_nominals_of_continuous_states(&mut self.nominals)?;
             for v in &mut self.nominals {
                 // a zero or invalid nominal would make the absolute tolerance zero
                 if !(v.is_finite() && *v > 0.0) {
@@ -176,7 +175,10 @@ impl MeInstance {
         }
         self.next_time_event = out.next_time_event;
         self.fmu.enter_continuous_time_mode()?;
-        self.read_continuous(out.states_changed, out.nominals_changed || !self.initialized)
+        self.read_continuous(
+            out.states_changed || !self.initialized,
+            out.nominals_changed || !self.initialized,
+        )
     }
 
     /// An event at `self.time` with states `self.x`.
@@ -289,8 +291,9 @@ impl MeInstance {
                     o.indicators(t, &x, &mut z)?;
                     if events::any_crossed(&z_prev, &z) {
                         let (te, ze) = events::locate(s.t_prev(), &z_prev, t, &z, |tm, zm| {
-                            s.interpolate(tm, &mut xi)
-                                .map_err(|e| Error::Fmu(format!("interpolation at t = {tm}: {e}")))?;
+                            s.interpolate(tm, &mut xi).map_err(|e| {
+                                Error::Fmu(format!("interpolation at t = {tm}: {e}"))
+                            })?;
                             o.indicators(tm, &xi, zm)
                         })?;
                         s.interpolate(te, &mut x)

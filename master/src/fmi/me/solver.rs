@@ -111,7 +111,10 @@ pub(crate) fn integrate<R>(
                 ode.borrow_mut().jac_vec(t, x, v, y)
             },
         )
-        .init(move |_p: &[f64], _t: f64, y: &mut [f64]| y.copy_from_slice(&x0), n)
+        .init(
+            move |_p: &[f64], _t: f64, y: &mut [f64]| y.copy_from_slice(&x0),
+            n,
+        )
         .build()
         .map_err(|e| solver_error(ode, seg.t0, &e.to_string()))?;
     // the run's own step limits (--max-steps) bound the work; diffsol's default (5000 steps
@@ -124,7 +127,8 @@ pub(crate) fn integrate<R>(
                 _ => problem.bdf::<LS>(),
             }
             .map_err(|e| solver_error(ode, seg.t0, &e.to_string()))?;
-            let mut s = Diffsol::new(solver, seg.t_stop).map_err(|e| solver_error(ode, seg.t0, &e))?;
+            let mut s =
+                Diffsol::new(solver, seg.t_stop).map_err(|e| solver_error(ode, seg.t0, &e))?;
             let (r, keep) = body(&mut s)?;
             Ok((r, keep.then(|| Saved::Bdf(s.solver.into_state()))))
         }
@@ -134,7 +138,8 @@ pub(crate) fn integrate<R>(
                 _ => problem.tsit45(),
             }
             .map_err(|e| solver_error(ode, seg.t0, &e.to_string()))?;
-            let mut s = Diffsol::new(solver, seg.t_stop).map_err(|e| solver_error(ode, seg.t0, &e))?;
+            let mut s =
+                Diffsol::new(solver, seg.t_stop).map_err(|e| solver_error(ode, seg.t0, &e))?;
             let (r, keep) = body(&mut s)?;
             Ok((r, keep.then(|| Saved::Rk(s.solver.into_state()))))
         }

@@ -126,7 +126,9 @@ fn parses_every_feature() {
     );
     assert_eq!(md.generation_tool.as_deref(), Some("hand"));
     assert_eq!(
-        md.model_exchange.as_ref().map(|me| me.model_identifier.as_str()),
+        md.model_exchange
+            .as_ref()
+            .map(|me| me.model_identifier.as_str()),
         Some("FullME")
     );
 
@@ -705,7 +707,10 @@ fn parses_model_exchange_capabilities_and_derivatives() {
     assert!(me.completed_integrator_step_not_needed);
     assert!(me.provides_directional_derivative);
     assert!(!me.needs_execution_tool && !me.can_get_and_set_fmu_state);
-    assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, "BallCS");
+    assert_eq!(
+        md.co_simulation.as_ref().unwrap().model_identifier,
+        "BallCS"
+    );
     assert_eq!(md.number_of_event_indicators, 2);
     let ders: Vec<usize> = md.derivatives.iter().map(|d| d.index).collect();
     assert_eq!(ders, [2, 4]);
@@ -713,7 +718,11 @@ fn parses_model_exchange_capabilities_and_derivatives() {
     let states: Vec<&str> = md
         .derivatives
         .iter()
-        .map(|d| md.variables[md.variables[d.index - 1].derivative.unwrap() as usize - 1].name.as_str())
+        .map(|d| {
+            md.variables[md.variables[d.index - 1].derivative.unwrap() as usize - 1]
+                .name
+                .as_str()
+        })
         .collect();
     assert_eq!(states, ["h", "v"]);
 
