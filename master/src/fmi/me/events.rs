@@ -136,7 +136,7 @@ mod tests {
     /// located time is within the stated tolerance, and just past the crossing.
     #[test]
     fn locates_a_quadratic_root_to_the_stated_tolerance() {
-        let (h0, g) = (1.0, 9.81);
+        let (h0, g) = (1.0f64, 9.81f64);
         let exact = (2.0 * h0 / g).sqrt();
         let h = |t: f64| h0 - 0.5 * g * t * t;
         let mut calls = 0;
