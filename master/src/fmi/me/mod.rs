@@ -165,7 +165,7 @@ impl MeInstance {
             return Ok(());
         }
         if let Some(te) = out.next_time_event {
-            if !(te > self.time) {
+            if te.is_nan() || te <= self.time {
                 return Err(Error::Fmu(format!(
                     "{}: fmi2NewDiscreteStates gave nextEventTime = {te}, not after the event at t = {}",
                     self.fmu.name(),
