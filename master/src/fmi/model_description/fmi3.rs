@@ -218,10 +218,11 @@ pub(super) fn parse(
             ));
         }
     };
-    let model_exchange = match root.child("ModelExchange") {
-        Some(el) => Some(model_identifier(cx, el, "<ModelExchange>")?),
-        None => None,
-    };
+    // FMI 3.0 Model Exchange is not imported: an FMU offering it besides Co-Simulation runs as
+    // CS (the capabilities still say it offers ME)
+    if let Some(el) = root.child("ModelExchange") {
+        model_identifier(cx, el, "<ModelExchange>")?;
+    }
 
     let mut units = Vec::new();
     for defs in root.children_named("UnitDefinitions") {
@@ -622,7 +623,9 @@ pub(super) fn parse(
         description,
         generation_tool,
         co_simulation,
-        model_exchange,
+        model_exchange: None,
+        derivatives: Vec::new(),
+        number_of_event_indicators: 0,
         default_experiment,
         units,
         variables,
