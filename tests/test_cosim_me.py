@@ -268,8 +268,14 @@ def test_lag_fmpy_model_exchange_and_co_simulation(me):
 # ------------------------------------------------------------------ cosim simulate --interface me
 # (these need Model Exchange import in cosim: issue 13, item 1)
 
+# Rows before and after each event (fmpy's record_events) are not built yet: the tests that
+# need them are expected to fail until `--event-rows` exists (strict: they fail once it works).
+EVENT_ROWS_MISSING = pytest.mark.xfail(strict=True, reason="--event-rows is not implemented (issue 13)")
+
+
+@EVENT_ROWS_MISSING
 @pytest.mark.parametrize("solver", ["bdf", "rk45"])
-def test_bouncing_ball_cosim(me, tmp_path, solver):
+def test_bouncing_ball_cosim_event_rows(me, tmp_path, solver):
     proc, out = simulate(me["BouncingBall"], tmp_path, "--stop-time", 3, "--step-size", 0.01, "--solver", solver,
                          "--tolerance", 1e-10, "--event-rows")
     check_ok(proc)
@@ -284,7 +290,11 @@ def test_bouncing_ball_cosim(me, tmp_path, solver):
     rest = res.time > tk[-1] + 1e-6
     assert np.all(res["v"][rest] == 0) and np.all(np.abs(res["h"][rest]) < 1e-12)
 
-    # without --event-rows: the communication points only, on the closed form
+
+@pytest.mark.parametrize("solver", ["bdf", "rk45"])
+def test_bouncing_ball_cosim(me, tmp_path, solver):
+    """The communication points only, on the closed form (an impact located late or early
+    by dt leaves an error of about v dt in h after it), the ball at rest at the end."""
     proc, out = simulate(me["BouncingBall"], tmp_path, "--stop-time", 3, "--step-size", 0.01, "--solver", solver,
                          "--tolerance", 1e-10, name="grid.csv")
     check_ok(proc)
@@ -293,8 +303,26 @@ def test_bouncing_ball_cosim(me, tmp_path, solver):
     h, v = ball(res.time)
     assert_close(res["h"], h, 1e-6, "h", res.time)
     assert_close(res["v"], v, 1e-6, "v", res.time)
+    tk, n = bounce_times()
+    assert res["bounces"][-1] == n
+    counted = np.searchsorted(tk, res.time, side="right")
+    away = np.min(np.abs(res.time[:, None] - tk[None, :]), axis=1) > 1e-6
+    assert np.array_equal(res["bounces"][away], counted[away])
 
 
+def test_staircase_cosim_grid(me, tmp_path):
+    # an FMU offering Model Exchange only is integrated without being asked (no --interface)
+    proc, out = simulate(me["Staircase"], tmp_path, "--stop-time", 5, "--step-size", 0.1, interface=False)
+    check_ok(proc)
+    res = Result(out)
+    t = res.time
+    assert_close(t, grid(0, 5, 0.1), 1e-12, "time")
+    n, x = staircase(t)
+    assert np.array_equal(res["count"], n) and np.array_equal(res["y"], n)
+    assert_close(res["x"], x, 1e-6, "x", t)
+
+
+@EVENT_ROWS_MISSING
 def test_staircase_cosim(me, tmp_path):
     # an FMU offering Model Exchange only is integrated without being asked (no --interface)
     proc, out = simulate(me["Staircase"], tmp_path, "--stop-time", 5, "--step-size", 0.1, "--event-rows",
@@ -407,16 +435,18 @@ def test_solver_failure_names_the_time_and_the_reason(me, tmp_path, solver):
     assert 0.9 <= float(m.group(1).rstrip(".")) <= 1.0 + 1e-6, line
     assert re.search(r"solver|step|converge|finite", line, re.I), f"the error must say why: {line}"
     res = Result(out)
-    assert len(res) >= 90 and res.time[-1] < 1.0
-    assert_relative(res["x"], 1 / (1 - res.time), 1e-5, "x", res.time)
+    # an explicit solver may land on the communication point t = 1 itself (the singularity:
+    # no finite value is right there) and fail just after it; the rows before it are checked
+    assert len(res) >= 90 and res.time[-1] <= 1.0
+    before = res.time < 1.0 - 1e-9
+    assert_relative(res["x"][before], 1 / (1 - res.time[before]), 1e-5, "x", res.time[before])
 
 
 # ------------------------------------------------------------------ an ME component in an SSP
 
 # Placeholder: the component annotation that asks for Model Exchange is me-import's to define.
 ME_ANNOTATION = ('        <ssd:Annotations>\n'
-                 '          <ssc:Annotation type="org.vdcosim.interface"><Interface>ModelExchange</Interface>'
-                 '</ssc:Annotation>\n'
+                 '          <ssc:Annotation type="org.vdcosim.modelexchange"/>\n'
                  '        </ssd:Annotations>\n')
 
 

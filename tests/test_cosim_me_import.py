@@ -158,7 +158,8 @@ def test_an_unknown_solver_is_one_error_line(sawtooth, tmp_path):
 
 
 def test_interface_me_on_a_cs_only_fmu_is_one_error_line(tmp_path):
-    proc = run_cosim(["simulate", fmu_path("MassSpringDamper"), "--interface", "me",
+    # (MassSpringDamper and QuarterCar export Model Exchange too; the Vehicle cannot)
+    proc = run_cosim(["simulate", fmu_path("Vehicle"), "--interface", "me",
                       "--output-file", tmp_path / "o.csv"])
     line = assert_clean_error(proc, "Model Exchange")
     assert proc.returncode == 1, line

@@ -85,13 +85,23 @@ def test_same_interface_as_fmi2(name):
             assert t3.name == t2.name
             assert [(i.name, int(i.value)) for i in t3.items] == [(i.name, int(i.value)) for i in t2.items]
 
+    # the FMI 3.0 export is Co-Simulation only: its outputs depend on inputs, while the FMI 2.0
+    # description of a model that also exports Model Exchange lists the continuous states too
+    # (among the dependencies and the initial unknowns), which a Co-Simulation importer skips
+    states = {v.name for v in md2.modelVariables if v.derivative is not None} | \
+        {v.derivative.name for v in md2.modelVariables if v.derivative is not None}
+
     def deps(unknowns):
-        return {u.variable.name: None if u.dependencies is None else sorted(d.name for d in u.dependencies)
+        return {u.variable.name: None if u.dependencies is None else
+                sorted(d.name for d in u.dependencies if d.causality == "input")
                 for u in unknowns}
 
     assert deps(md3.outputs) == deps(md2.outputs)
+    outputs = {v.name for v in md2.modelVariables if v.causality == "output"}
+    me_only = states - outputs
     assert sorted(u.variable.name for u in md3.initialUnknowns) == \
-        sorted(u.variable.name for u in md2.initialUnknowns)
+        sorted(u.variable.name for u in md2.initialUnknowns if u.variable.name not in me_only)
+    assert states <= set(v3), "the states and derivatives are declared variables in both"
     with zipfile.ZipFile(fmi3_path(name)) as z:
         root = ET.fromstring(z.read("modelDescription.xml"))
     cs = root.find("CoSimulation").attrib

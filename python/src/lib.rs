@@ -30,7 +30,7 @@ struct PyLogger;
 
 impl log::Log for PyLogger {
     fn enabled(&self, metadata: &log::Metadata) -> bool {
-        metadata.level() <= log::Level::Info
+        cosim::log_shown(metadata)
     }
 
     fn log(&self, record: &log::Record) {

@@ -83,10 +83,6 @@ pub struct MeArgs {
     /// Euler with the step size); --tolerance is its relative tolerance [default: bdf]
     #[arg(long, value_name = "bdf|rk45|euler")]
     pub solver: Option<cosim::fmi::Solver>,
-    /// Rows just before and just after each event of a Model Exchange FMU, as fmpy's
-    /// record_events (not implemented yet: warns, rows stay on the communication points)
-    #[arg(long)]
-    pub event_rows: bool,
 }
 
 /// How algebraic loops are iterated (`algorithm::LoopLimits`).
@@ -596,11 +592,6 @@ pub fn run(cli: Cli) -> Result<String> {
             let me_options = cosim::fmi::MeOptions {
                 solver: me.solver.unwrap_or_default(),
             };
-            if me.event_rows {
-                log::warn!(
-                    "--event-rows is not implemented yet: the rows stay on the communication points"
-                );
-            }
             let mut sys = System::single(cosim::fmi::open_as(
                 &fmu,
                 &label,

@@ -20,7 +20,7 @@ struct StderrLogger;
 
 impl log::Log for StderrLogger {
     fn enabled(&self, metadata: &log::Metadata) -> bool {
-        metadata.level() <= log::Level::Info
+        cosim::log_shown(metadata)
     }
 
     fn log(&self, record: &log::Record) {
