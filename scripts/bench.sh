@@ -31,3 +31,5 @@ echo
 "$PY" scripts/bench_loops.py
 echo
 "$PY" scripts/bench_sweep.py
+echo
+"$PY" scripts/bench_me.py

@@ -27,16 +27,16 @@ pub use error::{Error, Result};
 pub use fmi::model_description;
 
 /// Which log records the front ends (the CLI, the Python package) show: the master's and the
-/// FMUs' up to info, other crates' (the ODE solver's statistics, say) only from warnings up.
+/// FMUs' up to the maximum level set (info; debug with the CLI's `COSIM_LOG=debug`), other
+/// crates' (the ODE solver's statistics, say) only from warnings up.
 pub fn log_shown(metadata: &log::Metadata) -> bool {
     let target = metadata.target();
     let own = target == fmi::fmi2::LOG_TARGET
         || target.starts_with("cosim")
         || target.starts_with("vdcosim");
-    metadata.level()
-        <= if own {
-            log::Level::Info
-        } else {
-            log::Level::Warn
-        }
+    if own {
+        metadata.level() <= log::max_level()
+    } else {
+        metadata.level() <= log::Level::Warn
+    }
 }

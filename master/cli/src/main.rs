@@ -88,7 +88,12 @@ fn main() -> ExitCode {
         );
     }));
     if log::set_logger(&LOGGER).is_ok() {
-        log::set_max_level(log::LevelFilter::Info);
+        // COSIM_LOG=debug: the master's debug messages too (a Model Exchange FMU's solver
+        // statistics, for one)
+        log::set_max_level(match std::env::var("COSIM_LOG").as_deref() {
+            Ok("debug") => log::LevelFilter::Debug,
+            _ => log::LevelFilter::Info,
+        });
     }
     let cli = cli::Cli::parse();
     match cli::run(cli) {
