@@ -33,3 +33,5 @@ echo
 "$PY" scripts/bench_sweep.py
 echo
 "$PY" scripts/bench_me.py
+echo
+"$PY" scripts/bench_fmi3.py
