@@ -268,12 +268,6 @@ def test_lag_fmpy_model_exchange_and_co_simulation(me):
 # ------------------------------------------------------------------ cosim simulate --interface me
 # (these need Model Exchange import in cosim: issue 13, item 1)
 
-# Rows before and after each event (fmpy's record_events) are not built yet: the tests that
-# need them are expected to fail until `--event-rows` exists (strict: they fail once it works).
-EVENT_ROWS_MISSING = pytest.mark.xfail(strict=True, reason="--event-rows is not implemented (issue 13)")
-
-
-@EVENT_ROWS_MISSING
 @pytest.mark.parametrize("solver", ["bdf", "rk45"])
 def test_bouncing_ball_cosim_event_rows(me, tmp_path, solver):
     proc, out = simulate(me["BouncingBall"], tmp_path, "--stop-time", 3, "--step-size", 0.01, "--solver", solver,
@@ -322,7 +316,6 @@ def test_staircase_cosim_grid(me, tmp_path):
     assert_close(res["x"], x, 1e-6, "x", t)
 
 
-@EVENT_ROWS_MISSING
 def test_staircase_cosim(me, tmp_path):
     # an FMU offering Model Exchange only is integrated without being asked (no --interface)
     proc, out = simulate(me["Staircase"], tmp_path, "--stop-time", 5, "--step-size", 0.1, "--event-rows",

@@ -83,6 +83,10 @@ pub struct MeArgs {
     /// Euler with the step size); --tolerance is its relative tolerance [default: bdf]
     #[arg(long, value_name = "bdf|rk45|euler")]
     pub solver: Option<cosim::fmi::Solver>,
+    /// Rows just before and just after each event of a Model Exchange FMU too, as fmpy's
+    /// record_events (between the communication-point rows, at the event times)
+    #[arg(long)]
+    pub event_rows: bool,
 }
 
 /// How algebraic loops are iterated (`algorithm::LoopLimits`).
@@ -591,6 +595,7 @@ pub fn run(cli: Cli) -> Result<String> {
             let label = fmu.display().to_string();
             let me_options = cosim::fmi::MeOptions {
                 solver: me.solver.unwrap_or_default(),
+                event_rows: me.event_rows,
             };
             let mut sys = System::single(cosim::fmi::open_as(
                 &fmu,

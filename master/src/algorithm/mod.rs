@@ -686,7 +686,7 @@ fn run_to_end(
                 // already
                 if at > t + 1e-12 * t.abs().max(1.0) {
                     t = at.min(next);
-                    sampler.sample(t, &mut run.instances, observers)?;
+                    sampler.sample_after_extra_rows(t, &mut run.instances, observers)?;
                 }
                 terminated_by = Some((sys.instances[instance].name.clone(), at));
                 break 'run;
@@ -698,7 +698,7 @@ fn run_to_end(
         }
         until_row -= chunk;
         if until_row == 0 || k == n {
-            sampler.sample(t, &mut run.instances, observers)?;
+            sampler.sample_after_extra_rows(t, &mut run.instances, observers)?;
             until_row = g.every;
         }
         let code = crate::crash::stop_requested();

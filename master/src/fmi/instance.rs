@@ -64,6 +64,19 @@ pub trait Instance: Send {
     /// One communication step from `t` to `t + h`.
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome;
 
+    /// Rows between communication points that this instance asks for since the last
+    /// [`Instance::clear_extra_rows`], in time order (a Model Exchange FMU with event rows:
+    /// just before and just after each event). Most instances ask for none.
+    fn extra_rows(&self) -> usize {
+        0
+    }
+    /// Answer the getters with the values of extra row `k` (None: live values again); the
+    /// row's time.
+    fn replay_extra_row(&mut self, _k: Option<usize>) -> f64 {
+        f64::NAN
+    }
+    fn clear_extra_rows(&mut self) {}
+
     /// A master's whole step of an instance whose connections carry Reals only: set
     /// `inputs` on `in_vr`, step from `t` to `t + h`, read `out_vr` into `outputs` (a part
     /// with no value references is skipped). One call through the trait object per instance

@@ -90,7 +90,7 @@ pub fn open_as(
         // the default solver)
         if want.is_some() || me != MeOptions::default() {
             return Err(Error::invalid(format!(
-                "{label}: an isolated FMU runs with its default interface and solver (--interface and --solver cannot be combined with isolation)"
+                "{label}: an isolated FMU runs with its default interface and solver (--interface, --solver and --event-rows cannot be combined with isolation)"
             )));
         }
         return Ok(Arc::new(IsolatedModel::open(path, label, options)?));

@@ -151,6 +151,33 @@ impl Sampler {
 
     /// Read every recorded variable now and hand the row at `time` to every observer. The
     /// row is complete before any observer sees it.
+    /// The extra rows the instances ask for (see [`Instance::extra_rows`]), oldest first,
+    /// then the row at `time` ([`Sampler::sample`]).
+    pub fn sample_after_extra_rows(
+        &mut self,
+        time: f64,
+        instances: &mut [Box<dyn Instance>],
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<()> {
+        for i in 0..instances.len() {
+            let n = instances[i].extra_rows();
+            if n == 0 {
+                continue;
+            }
+            for k in 0..n {
+                let at = instances[i].replay_extra_row(Some(k));
+                let r = self.sample(at, instances, observers);
+                if r.is_err() {
+                    instances[i].replay_extra_row(None);
+                    return r;
+                }
+            }
+            instances[i].replay_extra_row(None);
+            instances[i].clear_extra_rows();
+        }
+        self.sample(time, instances, observers)
+    }
+
     pub fn sample(
         &mut self,
         time: f64,

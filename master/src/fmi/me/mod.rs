@@ -19,6 +19,7 @@
 pub mod events;
 pub mod functions;
 pub mod ode;
+pub mod rows;
 pub mod solver;
 
 pub use solver::Solver;
@@ -35,6 +36,8 @@ use std::cell::RefCell;
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct MeOptions {
     pub solver: Solver,
+    /// Rows just before and after each event too ([`rows`]; one FMU alone: `cosim simulate`)
+    pub event_rows: bool,
 }
 
 /// The relative tolerance when neither the run (`--tolerance`) nor the FMU's
@@ -75,6 +78,8 @@ pub struct MeInstance {
     initialized: bool,
     /// the model asked to end the simulation, at this time
     terminated: Option<f64>,
+    /// the event rows not yet recorded, when asked for
+    event_rows: Option<rows::EventRows>,
     pub stats: Statistics,
 }
 
@@ -128,6 +133,7 @@ impl MeInstance {
             inputs_changed: false,
             initialized: false,
             terminated: None,
+            event_rows: options.event_rows.then(|| rows::EventRows::new(md)),
             stats: Statistics::default(),
         })
     }
@@ -187,8 +193,17 @@ impl MeInstance {
         if !self.x.is_empty() {
             self.fmu.set_continuous_states(&self.x)?;
         }
+        if let Some(rows) = self.event_rows.as_mut() {
+            rows.take(&mut self.fmu, self.time)?;
+        }
         self.fmu.enter_event_mode()?;
-        self.settle()
+        self.settle()?;
+        if self.terminated.is_none() {
+            if let Some(rows) = self.event_rows.as_mut() {
+                rows.take(&mut self.fmu, self.time)?;
+            }
+        }
+        Ok(())
     }
 
     /// Integrate to `t_end`, handling the events on the way.
@@ -400,6 +415,9 @@ impl Instance for MeInstance {
     }
 
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
+        if self.event_rows.as_ref().is_some_and(|r| r.real(vr, out)) {
+            return Ok(());
+        }
         self.fmu.get_real(vr, out)
     }
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
@@ -407,6 +425,9 @@ impl Instance for MeInstance {
         self.fmu.set_real(vr, values)
     }
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
+        if self.event_rows.as_ref().is_some_and(|r| r.integer(vr, out)) {
+            return Ok(());
+        }
         self.fmu.get_integer(vr, out)
     }
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
@@ -414,6 +435,9 @@ impl Instance for MeInstance {
         self.fmu.set_integer(vr, values)
     }
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
+        if self.event_rows.as_ref().is_some_and(|r| r.boolean(vr, out)) {
+            return Ok(());
+        }
         self.fmu.get_boolean(vr, out)
     }
     fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
@@ -426,6 +450,18 @@ impl Instance for MeInstance {
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()> {
         self.input_set();
         self.fmu.set_string(vr, values)
+    }
+
+    fn extra_rows(&self) -> usize {
+        self.event_rows.as_ref().map_or(0, |r| r.len())
+    }
+    fn replay_extra_row(&mut self, k: Option<usize>) -> f64 {
+        self.event_rows.as_mut().map_or(f64::NAN, |r| r.replay(k))
+    }
+    fn clear_extra_rows(&mut self) {
+        if let Some(r) = self.event_rows.as_mut() {
+            r.clear();
+        }
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
