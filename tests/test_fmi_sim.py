@@ -177,3 +177,23 @@ def test_fmi_sim_model_exchange_is_the_euler_solution_of_the_physics(fmi_sim, na
     want = EULER[name](h, n)
     want["time"] = np.arange(n + 1) * h
     compare(a, want, f"{name} ME fmi-sim (Euler) vs Euler of the equations")
+
+
+@pytest.mark.parametrize("name", list(EULER))
+def test_fmi_sim_model_exchange_equals_cosim_with_the_same_method(fmi_sim, name, tmp_path):
+    """fmi-sim's Model Exchange (explicit Euler at the step) against `cosim simulate
+    --interface me --solver euler` at the same step: two importers, one method, within 1e-9;
+    and cosim's Euler is the Euler recursion of the equations too."""
+    stop, h, start = CASES[name]
+    n = int(round(stop / h))
+    a = run_fmi_sim(fmi_sim, fmu_path(name), "model-exchange", stop, h, tmp_path / "me.csv", start)
+    args = ["simulate", str(fmu_path(name)), "--interface", "me", "--solver", "euler",
+            "--stop-time", repr(stop), "--step-size", repr(h), "--output-file", str(tmp_path / "cosim.csv")]
+    for k, v in start.items():
+        args += ["--start-value", f"{k}={v!r}"]
+    check_ok(run_cosim(args))
+    b = read_csv(tmp_path / "cosim.csv")
+    compare(a, b, f"{name} ME fmi-sim vs cosim (both Euler)")
+    want = EULER[name](h, n)
+    want["time"] = np.arange(n + 1) * h
+    compare(b, want, f"{name} ME cosim (Euler) vs Euler of the equations")
