@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ActiveSuspension"
-  instantiationToken="{ca3bd2df-0ab2-fc54-0621-976d043d4340}"
+  instantiationToken="{75e10e35-1739-db1f-d65d-6a3a18673408}"
   description="Active suspension plant (lab experiment 10, Quanser ASE-like): sprung and unsprung mass, suspension and tyre spring-dampers, actuator force Fc between body and tyre; states x1..x4, A and B as calculated parameters"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
@@ -78,30 +78,31 @@
     <Float64 name="zs" valueReference="18" description="Body (sprung-mass, top plate) position from static equilibrium" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="zus" valueReference="19" description="Tyre (unsprung-mass, middle plate) position from static equilibrium" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="acc_s" valueReference="20" description="Body (sprung-mass) acceleration (-Ks x1 - Bs (x2 - x4) + Fc) / Ms" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="A11" valueReference="21" description="State matrix entry A(row 1, column 1) = 0 (1/s): d x1/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A12" valueReference="22" description="State matrix entry A(row 1, column 2) = 1 (1): d x1/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A13" valueReference="23" description="State matrix entry A(row 1, column 3) = 0 (1/s): d x1/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A14" valueReference="24" description="State matrix entry A(row 1, column 4) = -1 (1): d x1/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A21" valueReference="25" description="State matrix entry A(row 2, column 1) = -Ks/Ms (1/s2): d x2/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A22" valueReference="26" description="State matrix entry A(row 2, column 2) = -Bs/Ms (1/s): d x2/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A23" valueReference="27" description="State matrix entry A(row 2, column 3) = 0 (1/s2): d x2/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A24" valueReference="28" description="State matrix entry A(row 2, column 4) = Bs/Ms (1/s): d x2/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A31" valueReference="29" description="State matrix entry A(row 3, column 1) = 0 (1/s): d x3/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A32" valueReference="30" description="State matrix entry A(row 3, column 2) = 0 (1): d x3/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A33" valueReference="31" description="State matrix entry A(row 3, column 3) = 0 (1/s): d x3/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A34" valueReference="32" description="State matrix entry A(row 3, column 4) = 1 (1): d x3/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A41" valueReference="33" description="State matrix entry A(row 4, column 1) = Ks/Mus (1/s2): d x4/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A42" valueReference="34" description="State matrix entry A(row 4, column 2) = Bs/Mus (1/s): d x4/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A43" valueReference="35" description="State matrix entry A(row 4, column 3) = -Kus/Mus (1/s2): d x4/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="A44" valueReference="36" description="State matrix entry A(row 4, column 4) = -(Bs+Bus)/Mus (1/s): d x4/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B11" valueReference="37" description="Input matrix entry B(row 1, column 1) = 0 (1): d x1/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B12" valueReference="38" description="Input matrix entry B(row 1, column 2) = 0 (m/(N.s)): d x1/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B21" valueReference="39" description="Input matrix entry B(row 2, column 1) = 0 (1/s): d x2/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B22" valueReference="40" description="Input matrix entry B(row 2, column 2) = 1/Ms (1/kg): d x2/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B31" valueReference="41" description="Input matrix entry B(row 3, column 1) = -1 (1): d x3/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B32" valueReference="42" description="Input matrix entry B(row 3, column 2) = 0 (m/(N.s)): d x3/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B41" valueReference="43" description="Input matrix entry B(row 4, column 1) = Bus/Mus (1/s): d x4/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="B42" valueReference="44" description="Input matrix entry B(row 4, column 2) = -1/Mus (1/kg): d x4/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="acc_us" valueReference="21" description="Tyre (unsprung-mass) acceleration (Ks x1 + Bs (x2 - x4) - Kus x3 - Bus (x4 - zr_dot) - Fc) / Mus: the derivative of x4 for Model Exchange" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="A11" valueReference="22" description="State matrix entry A(row 1, column 1) = 0 (1/s): d x1/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A12" valueReference="23" description="State matrix entry A(row 1, column 2) = 1 (1): d x1/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A13" valueReference="24" description="State matrix entry A(row 1, column 3) = 0 (1/s): d x1/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A14" valueReference="25" description="State matrix entry A(row 1, column 4) = -1 (1): d x1/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A21" valueReference="26" description="State matrix entry A(row 2, column 1) = -Ks/Ms (1/s2): d x2/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A22" valueReference="27" description="State matrix entry A(row 2, column 2) = -Bs/Ms (1/s): d x2/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A23" valueReference="28" description="State matrix entry A(row 2, column 3) = 0 (1/s2): d x2/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A24" valueReference="29" description="State matrix entry A(row 2, column 4) = Bs/Ms (1/s): d x2/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A31" valueReference="30" description="State matrix entry A(row 3, column 1) = 0 (1/s): d x3/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A32" valueReference="31" description="State matrix entry A(row 3, column 2) = 0 (1): d x3/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A33" valueReference="32" description="State matrix entry A(row 3, column 3) = 0 (1/s): d x3/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A34" valueReference="33" description="State matrix entry A(row 3, column 4) = 1 (1): d x3/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A41" valueReference="34" description="State matrix entry A(row 4, column 1) = Ks/Mus (1/s2): d x4/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A42" valueReference="35" description="State matrix entry A(row 4, column 2) = Bs/Mus (1/s): d x4/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A43" valueReference="36" description="State matrix entry A(row 4, column 3) = -Kus/Mus (1/s2): d x4/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="A44" valueReference="37" description="State matrix entry A(row 4, column 4) = -(Bs+Bus)/Mus (1/s): d x4/dt per unit of x4" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B11" valueReference="38" description="Input matrix entry B(row 1, column 1) = 0 (1): d x1/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B12" valueReference="39" description="Input matrix entry B(row 1, column 2) = 0 (m/(N.s)): d x1/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B21" valueReference="40" description="Input matrix entry B(row 2, column 1) = 0 (1/s): d x2/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B22" valueReference="41" description="Input matrix entry B(row 2, column 2) = 1/Ms (1/kg): d x2/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B31" valueReference="42" description="Input matrix entry B(row 3, column 1) = -1 (1): d x3/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B32" valueReference="43" description="Input matrix entry B(row 3, column 2) = 0 (m/(N.s)): d x3/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B41" valueReference="44" description="Input matrix entry B(row 4, column 1) = Bus/Mus (1/s): d x4/dt per unit of zr_dot (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="B42" valueReference="45" description="Input matrix entry B(row 4, column 2) = -1/Mus (1/kg): d x4/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="14" dependencies=""/>
@@ -118,7 +119,6 @@
     <InitialUnknown valueReference="18"/>
     <InitialUnknown valueReference="19"/>
     <InitialUnknown valueReference="20"/>
-    <InitialUnknown valueReference="21"/>
     <InitialUnknown valueReference="22"/>
     <InitialUnknown valueReference="23"/>
     <InitialUnknown valueReference="24"/>
@@ -142,5 +142,6 @@
     <InitialUnknown valueReference="42"/>
     <InitialUnknown valueReference="43"/>
     <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
   </ModelStructure>
 </fmiModelDescription>
