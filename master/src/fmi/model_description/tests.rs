@@ -384,13 +384,17 @@ fn parses_the_project_quarter_car() {
     let (xml, file) = project_file("QuarterCar.xml");
     let md = ModelDescription::parse(&xml, &file).unwrap();
     assert_eq!(md.model_name, "QuarterCar");
-    assert_eq!(md.guid, "{4ece4c61-3f45-278f-c4a5-cfd9dc1cb628}");
+    assert_eq!(md.guid, "{911930ee-cc54-acd3-f691-648add0cdda5}");
     let cs = md.co_simulation.as_ref().unwrap();
     assert_eq!(cs.model_identifier, "QuarterCar");
     assert!(cs.can_handle_variable_communication_step_size);
     assert!(cs.can_get_and_set_fmu_state);
     assert!(!cs.can_interpolate_inputs);
-    assert!(md.model_exchange.is_none());
+    // QuarterCar exports Model Exchange too: four states, no event indicators
+    let me = md.model_exchange.as_ref().unwrap();
+    assert_eq!(me.model_identifier, "QuarterCar");
+    assert_eq!(md.derivatives.len(), 4);
+    assert_eq!(md.number_of_event_indicators, 0);
     assert_eq!(md.default_experiment.stop_time, Some(3.0));
     assert_eq!(md.default_experiment.step_size, Some(0.001));
     assert_eq!(md.default_experiment.tolerance, None);
