@@ -1,8 +1,13 @@
-//! `modelDescription.xml` generated from the variable table, and the GUID derived from it.
+//! `modelDescription.xml` generated from the variable table, and the GUID derived from it;
+//! and the parts the FMI 3.0 writer (`fmi3/xml.rs`) shares: units, enumeration types, log
+//! categories, the default experiment, the common variable attributes and start values, the
+//! output dependencies and initial unknowns of `<ModelStructure>`.
 
 use crate::logger::LOG_CATEGORIES;
 use crate::model::Model;
-use crate::variables::{continuous_states, Causality, EnumType, StartValue, VarType};
+use crate::variables::{
+    continuous_states, Causality, ContinuousState, EnumType, StartValue, VarType, VariableInfo,
+};
 use fmi_standard::fmi2::rules::{self, StartRule};
 use std::fmt::Write;
 
@@ -83,12 +88,180 @@ pub(crate) fn unit_definition(name: &str) -> String {
     )
 }
 
+/// The units the variables name, after `first`, each once, in order of appearance.
+pub(crate) fn units<M: Model>(first: &[&'static str]) -> Vec<&'static str> {
+    let mut units = first.to_vec();
+    for v in M::variables() {
+        for u in [v.unit, v.display_unit].into_iter().flatten() {
+            if !units.contains(&u) {
+                units.push(u);
+            }
+        }
+    }
+    units
+}
+
+/// `<UnitDefinitions>` of `units` (nothing when there are none): the same in FMI 2.0 and 3.0.
+pub(crate) fn write_unit_definitions(x: &mut String, units: &[&str]) {
+    if units.is_empty() {
+        return;
+    }
+    x.push_str("  <UnitDefinitions>\n");
+    for u in units {
+        x.push_str(&unit_definition(u));
+    }
+    x.push_str("  </UnitDefinitions>\n");
+}
+
+/// The enumeration types the variables use, each once, in order of appearance.
+pub(crate) fn enum_types<M: Model>() -> Vec<&'static EnumType> {
+    let mut enums: Vec<&EnumType> = Vec::new();
+    for v in M::variables() {
+        if let VarType::Enumeration(e) = v.ty {
+            if !enums.iter().any(|k| k.name == e.name) {
+                enums.push(e);
+            }
+        }
+    }
+    enums
+}
+
+/// `<LogCategories>`, each description passed through `describe` (FMI 3.0 names its status).
+pub(crate) fn write_log_categories(x: &mut String, describe: impl Fn(&str) -> String) {
+    x.push_str("  <LogCategories>\n");
+    for (name, desc) in LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(&describe(desc))
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+}
+
+pub(crate) fn write_default_experiment<M: Model>(x: &mut String) {
+    let de = M::DEFAULT_EXPERIMENT;
+    let _ = write!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"",
+        real(de.start_time),
+        real(de.stop_time),
+        real(de.step_size)
+    );
+    if let Some(t) = de.tolerance {
+        let _ = write!(x, " tolerance=\"{}\"", real(t));
+    }
+    x.push_str("/>\n");
+}
+
+/// The attributes every variable element has in both versions, after its value reference:
+/// description, causality, variability, initial.
+pub(crate) fn write_common_attributes(x: &mut String, v: &VariableInfo) {
+    if !v.description.is_empty() {
+        let _ = write!(x, " description=\"{}\"", escape(v.description));
+    }
+    let _ = write!(
+        x,
+        " causality=\"{}\" variability=\"{}\"",
+        v.causality,
+        v.variability()
+    );
+    if let Some(init) = v.initial() {
+        let _ = write!(x, " initial=\"{init}\"");
+    }
+}
+
+/// A `min`/`max`/`nominal` value as the variable's type writes it.
+pub(crate) fn bound(v: &VariableInfo, n: f64) -> String {
+    match v.ty {
+        VarType::Real => real(n),
+        _ => format!("{}", n as i64),
+    }
+}
+
+/// The start value where FMI 2.0 and 3.0 allow one: initial exact or approx, and inputs.
+pub(crate) fn start_value(v: &VariableInfo) -> Option<StartValue> {
+    (rules::start_rule(v.causality, v.initial()) == StartRule::Required)
+        .then_some(v.start)
+        .flatten()
+}
+
+/// The checked declaration of variable `v` (a broken one is a bug of the model crate).
+pub(crate) fn check_variable<M: Model>(v: &VariableInfo) {
+    if let Err(e) = v.check() {
+        panic!("{}: variable \"{}\": {e}", M::MODEL_IDENTIFIER, v.name);
+    }
+}
+
+/// The value references an output (index `i`) depends on, when it declares `depends_on`:
+/// its inputs and, for Model Exchange, the continuous states (a state output of itself
+/// alone, any other, conservatively, of all of them; a Co-Simulation importer skips them).
+pub(crate) fn output_dependencies<M: Model>(
+    i: usize,
+    states: &[ContinuousState],
+) -> Option<Vec<usize>> {
+    let vars = M::variables();
+    let deps = vars[i].depends_on?;
+    let mut idx: Vec<usize> = deps
+        .iter()
+        .map(|d| {
+            let j = vars
+                .iter()
+                .position(|w| w.name == *d)
+                .expect("checked by derive");
+            assert!(
+                vars[j].causality == Causality::Input,
+                "{}: output \"{}\" depends_on \"{d}\", which is not an input",
+                M::MODEL_IDENTIFIER,
+                vars[i].name
+            );
+            j + 1
+        })
+        .collect();
+    if states.iter().any(|s| s.state == i) {
+        idx.push(i + 1);
+    } else {
+        idx.extend(states.iter().map(|s| s.state + 1));
+    }
+    idx.sort_unstable();
+    idx.dedup();
+    Some(idx)
+}
+
+/// The indices of the outputs (`<Outputs>` / `<Output>`).
+pub(crate) fn outputs<M: Model>() -> Vec<usize> {
+    let vars = M::variables();
+    (0..vars.len())
+        .filter(|&i| rules::is_output_unknown(vars[i].causality))
+        .collect()
+}
+
+/// The indices of the initial unknowns: without `dependencies`, each may depend on every
+/// parameter and input (the default of both versions).
+pub(crate) fn initial_unknowns<M: Model>(states: &[ContinuousState]) -> Vec<usize> {
+    let vars = M::variables();
+    let is_state_or_derivative =
+        |i: usize| states.iter().any(|s| s.state == i || s.derivative == i);
+    (0..vars.len())
+        .filter(|&i| {
+            rules::is_initial_unknown(
+                vars[i].causality,
+                vars[i].initial(),
+                is_state_or_derivative(i),
+            )
+        })
+        .collect()
+}
+
+fn join(idx: &[usize]) -> String {
+    let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
+    idx.join(" ")
+}
+
 /// The XML without the GUID (the GUID is a hash of this text).
 fn body<M: Model>(guid: &str) -> String {
     let vars = M::variables();
     let states = continuous_states::<M>();
-    let is_state_or_derivative =
-        |i: usize| states.iter().any(|s| s.state == i || s.derivative == i);
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
@@ -112,30 +285,9 @@ fn body<M: Model>(guid: &str) -> String {
         M::MODEL_IDENTIFIER
     );
 
-    let mut units: Vec<&str> = Vec::new();
-    for v in vars {
-        for u in [v.unit, v.display_unit].into_iter().flatten() {
-            if !units.contains(&u) {
-                units.push(u);
-            }
-        }
-    }
-    if !units.is_empty() {
-        x.push_str("  <UnitDefinitions>\n");
-        for u in &units {
-            x.push_str(&unit_definition(u));
-        }
-        x.push_str("  </UnitDefinitions>\n");
-    }
+    write_unit_definitions(&mut x, &units::<M>(&[]));
 
-    let mut enums: Vec<&EnumType> = Vec::new();
-    for v in vars {
-        if let VarType::Enumeration(e) = v.ty {
-            if !enums.iter().any(|k| k.name == e.name) {
-                enums.push(e);
-            }
-        }
-    }
+    let enums = enum_types::<M>();
     if !enums.is_empty() {
         x.push_str("  <TypeDefinitions>\n");
         for e in &enums {
@@ -158,34 +310,12 @@ fn body<M: Model>(guid: &str) -> String {
         x.push_str("  </TypeDefinitions>\n");
     }
 
-    x.push_str("  <LogCategories>\n");
-    for (name, desc) in LOG_CATEGORIES {
-        let _ = writeln!(
-            x,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            escape(desc)
-        );
-    }
-    x.push_str("  </LogCategories>\n");
-
-    let de = M::DEFAULT_EXPERIMENT;
-    let _ = write!(
-        x,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"",
-        real(de.start_time),
-        real(de.stop_time),
-        real(de.step_size)
-    );
-    if let Some(t) = de.tolerance {
-        let _ = write!(x, " tolerance=\"{}\"", real(t));
-    }
-    x.push_str("/>\n");
+    write_log_categories(&mut x, str::to_string);
+    write_default_experiment::<M>(&mut x);
 
     x.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
-        if let Err(e) = v.check() {
-            panic!("{}: variable \"{}\": {e}", M::MODEL_IDENTIFIER, v.name);
-        }
+        check_variable::<M>(v);
         let vr = i + 1;
         let _ = writeln!(x, "    <!-- {vr} -->");
         let _ = write!(
@@ -193,18 +323,7 @@ fn body<M: Model>(guid: &str) -> String {
             "    <ScalarVariable name=\"{}\" valueReference=\"{vr}\"",
             escape(v.name)
         );
-        if !v.description.is_empty() {
-            let _ = write!(x, " description=\"{}\"", escape(v.description));
-        }
-        let _ = write!(
-            x,
-            " causality=\"{}\" variability=\"{}\"",
-            v.causality,
-            v.variability()
-        );
-        if let Some(init) = v.initial() {
-            let _ = write!(x, " initial=\"{init}\"");
-        }
+        write_common_attributes(&mut x, v);
         x.push_str(">\n");
         let mut attrs = String::new();
         if let VarType::Enumeration(e) = v.ty {
@@ -217,30 +336,23 @@ fn body<M: Model>(guid: &str) -> String {
         }
         for (key, val) in [("min", v.min), ("max", v.max), ("nominal", v.nominal)] {
             if let Some(n) = val {
-                let shown = match v.ty {
-                    VarType::Real => real(n),
-                    _ => format!("{}", n as i64),
-                };
-                let _ = write!(attrs, " {key}=\"{shown}\"");
+                let _ = write!(attrs, " {key}=\"{}\"", bound(v, n));
             }
         }
-        // Start values go where FMI 2.0 allows them: initial exact or approx, and inputs.
-        if rules::start_rule(v.causality, v.initial()) == StartRule::Required {
-            match v.start {
-                Some(StartValue::Real(s)) => {
-                    let _ = write!(attrs, " start=\"{}\"", real(s));
-                }
-                Some(StartValue::Integer(s)) => {
-                    let _ = write!(attrs, " start=\"{s}\"");
-                }
-                Some(StartValue::Boolean(s)) => {
-                    let _ = write!(attrs, " start=\"{s}\"");
-                }
-                Some(StartValue::String(s)) => {
-                    let _ = write!(attrs, " start=\"{}\"", escape(s));
-                }
-                None => {}
+        match start_value(v) {
+            Some(StartValue::Real(s)) => {
+                let _ = write!(attrs, " start=\"{}\"", real(s));
             }
+            Some(StartValue::Integer(s)) => {
+                let _ = write!(attrs, " start=\"{s}\"");
+            }
+            Some(StartValue::Boolean(s)) => {
+                let _ = write!(attrs, " start=\"{s}\"");
+            }
+            Some(StartValue::String(s)) => {
+                let _ = write!(attrs, " start=\"{}\"", escape(s));
+            }
+            None => {}
         }
         if let Some(state) = v.derivative_of {
             let j = M::index_of(state).expect("checked by derive");
@@ -252,42 +364,13 @@ fn body<M: Model>(guid: &str) -> String {
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
-    let outputs: Vec<usize> = (0..vars.len())
-        .filter(|&i| rules::is_output_unknown(vars[i].causality))
-        .collect();
+    let outputs = outputs::<M>();
     if !outputs.is_empty() {
         x.push_str("    <Outputs>\n");
         for &i in &outputs {
             let _ = write!(x, "      <Unknown index=\"{}\"", i + 1);
-            if let Some(deps) = vars[i].depends_on {
-                let mut idx: Vec<usize> = deps
-                    .iter()
-                    .map(|d| {
-                        let j = vars
-                            .iter()
-                            .position(|w| w.name == *d)
-                            .expect("checked by derive");
-                        assert!(
-                            vars[j].causality == Causality::Input,
-                            "{}: output \"{}\" depends_on \"{d}\", which is not an input",
-                            M::MODEL_IDENTIFIER,
-                            vars[i].name
-                        );
-                        j + 1
-                    })
-                    .collect();
-                // Model Exchange: an output is also a function of the continuous states: a
-                // state output of itself alone, any other (conservatively) of all of them.
-                // A Co-Simulation importer skips them.
-                if states.iter().any(|s| s.state == i) {
-                    idx.push(i + 1);
-                } else {
-                    idx.extend(states.iter().map(|s| s.state + 1));
-                }
-                idx.sort_unstable();
-                idx.dedup();
-                let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
-                let _ = write!(x, " dependencies=\"{}\"", idx.join(" "));
+            if let Some(idx) = output_dependencies::<M>(i, &states) {
+                let _ = write!(x, " dependencies=\"{}\"", join(&idx));
             }
             x.push_str("/>\n");
         }
@@ -301,17 +384,8 @@ fn body<M: Model>(guid: &str) -> String {
         }
         x.push_str("    </Derivatives>\n");
     }
-    let initial_unknowns: Vec<usize> = (0..vars.len())
-        .filter(|&i| {
-            rules::is_initial_unknown(
-                vars[i].causality,
-                vars[i].initial(),
-                is_state_or_derivative(i),
-            )
-        })
-        .collect();
+    let initial_unknowns = initial_unknowns::<M>(&states);
     if !initial_unknowns.is_empty() {
-        // No `dependencies`: each may depend on every parameter and input (FMI 2.0 default).
         x.push_str("    <InitialUnknowns>\n");
         for i in initial_unknowns {
             let _ = writeln!(x, "      <Unknown index=\"{}\"/>", i + 1);
@@ -332,10 +406,10 @@ pub(crate) fn fnv1a128(data: &[u8]) -> u128 {
     h
 }
 
-/// The GUID: a hash of the description, so the binary and its modelDescription.xml agree
-/// exactly when they come from the same declaration, and it changes with the interface.
-pub fn guid<M: Model>() -> String {
-    let h = fnv1a128(body::<M>("").as_bytes()).to_be_bytes();
+/// A hash of `text` in GUID form, `{8-4-4-4-12}` hex digits: the FMI 2.0 GUID and the FMI 3.0
+/// instantiation token.
+pub(crate) fn hash_token(text: &str) -> String {
+    let h = fnv1a128(text.as_bytes()).to_be_bytes();
     let hex: String = h.iter().map(|b| format!("{b:02x}")).collect();
     format!(
         "{{{}-{}-{}-{}-{}}}",
@@ -345,6 +419,12 @@ pub fn guid<M: Model>() -> String {
         &hex[16..20],
         &hex[20..32]
     )
+}
+
+/// The GUID: a hash of the description, so the binary and its modelDescription.xml agree
+/// exactly when they come from the same declaration, and it changes with the interface.
+pub fn guid<M: Model>() -> String {
+    hash_token(&body::<M>(""))
 }
 
 /// The complete `modelDescription.xml`.

@@ -8,11 +8,13 @@
 //! `<InitialUnknown>`). Value references are those of FMI 2.0.
 
 use super::abi::TIME_VR;
-use crate::logger::LOG_CATEGORIES;
 use crate::model::Model;
-use crate::variables::{Causality, EnumType, StartValue, VarType};
-use crate::xml::{escape, fnv1a128, real, unit_definition};
-use fmi_standard::fmi2::rules::{self, StartRule};
+use crate::variables::{StartValue, VarType};
+use crate::xml::{
+    bound, check_variable, enum_types, escape, hash_token, initial_unknowns, output_dependencies,
+    outputs, real, start_value, units, write_common_attributes, write_default_experiment,
+    write_log_categories, write_unit_definitions,
+};
 use std::fmt::Write;
 
 /// The FMI 3.0 element of a declared type.
@@ -47,28 +49,9 @@ fn body<M: Model>(token: &str) -> String {
     );
 
     // "s" first: the unit of `time`
-    let mut units: Vec<&str> = vec!["s"];
-    for v in vars {
-        for u in [v.unit, v.display_unit].into_iter().flatten() {
-            if !units.contains(&u) {
-                units.push(u);
-            }
-        }
-    }
-    x.push_str("  <UnitDefinitions>\n");
-    for u in &units {
-        x.push_str(&unit_definition(u));
-    }
-    x.push_str("  </UnitDefinitions>\n");
+    write_unit_definitions(&mut x, &units::<M>(&["s"]));
 
-    let mut enums: Vec<&EnumType> = Vec::new();
-    for v in vars {
-        if let VarType::Enumeration(e) = v.ty {
-            if !enums.iter().any(|k| k.name == e.name) {
-                enums.push(e);
-            }
-        }
-    }
+    let enums = enum_types::<M>();
     if !enums.is_empty() {
         x.push_str("  <TypeDefinitions>\n");
         for e in &enums {
@@ -91,28 +74,8 @@ fn body<M: Model>(token: &str) -> String {
         x.push_str("  </TypeDefinitions>\n");
     }
 
-    x.push_str("  <LogCategories>\n");
-    for (name, desc) in LOG_CATEGORIES {
-        let _ = writeln!(
-            x,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            escape(&desc.replace("fmi2Error", "fmi3Error"))
-        );
-    }
-    x.push_str("  </LogCategories>\n");
-
-    let de = M::DEFAULT_EXPERIMENT;
-    let _ = write!(
-        x,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"",
-        real(de.start_time),
-        real(de.stop_time),
-        real(de.step_size)
-    );
-    if let Some(t) = de.tolerance {
-        let _ = write!(x, " tolerance=\"{}\"", real(t));
-    }
-    x.push_str("/>\n");
+    write_log_categories(&mut x, |d| d.replace("fmi2Error", "fmi3Error"));
+    write_default_experiment::<M>(&mut x);
 
     x.push_str("  <ModelVariables>\n");
     let _ = writeln!(
@@ -120,9 +83,7 @@ fn body<M: Model>(token: &str) -> String {
         "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>"
     );
     for (i, v) in vars.iter().enumerate() {
-        if let Err(e) = v.check() {
-            panic!("{}: variable \"{}\": {e}", M::MODEL_IDENTIFIER, v.name);
-        }
+        check_variable::<M>(v);
         assert!(
             v.name != "time",
             "{}: \"time\" is the independent variable of the FMI 3.0 description",
@@ -135,18 +96,7 @@ fn body<M: Model>(token: &str) -> String {
             escape(v.name),
             i + 1
         );
-        if !v.description.is_empty() {
-            let _ = write!(x, " description=\"{}\"", escape(v.description));
-        }
-        let _ = write!(
-            x,
-            " causality=\"{}\" variability=\"{}\"",
-            v.causality,
-            v.variability()
-        );
-        if let Some(init) = v.initial() {
-            let _ = write!(x, " initial=\"{init}\"");
-        }
+        write_common_attributes(&mut x, v);
         if let VarType::Enumeration(e) = v.ty {
             let _ = write!(x, " declaredType=\"{}\"", escape(e.name));
         }
@@ -164,19 +114,11 @@ fn body<M: Model>(token: &str) -> String {
         };
         for &(key, val) in bounds {
             if let Some(n) = val {
-                let shown = match v.ty {
-                    VarType::Real => real(n),
-                    _ => format!("{}", n as i64),
-                };
-                let _ = write!(x, " {key}=\"{shown}\"");
+                let _ = write!(x, " {key}=\"{}\"", bound(v, n));
             }
         }
-        // Start values where FMI 3.0 allows them (the FMI 2.0 rule): initial exact or
-        // approx, and inputs. A String's start is a child element.
-        let start = (rules::start_rule(v.causality, v.initial()) == StartRule::Required)
-            .then_some(v.start)
-            .flatten();
-        match start {
+        // A String's start is a child element.
+        match start_value(v) {
             Some(StartValue::Real(s)) => {
                 let _ = writeln!(x, " start=\"{}\"/>", real(s));
             }
@@ -195,37 +137,16 @@ fn body<M: Model>(token: &str) -> String {
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
-    for (i, v) in vars.iter().enumerate() {
-        if !rules::is_output_unknown(v.causality) {
-            continue;
-        }
+    for i in outputs::<M>() {
         let _ = write!(x, "    <Output valueReference=\"{}\"", i + 1);
-        if let Some(deps) = v.depends_on {
-            let refs: Vec<String> = deps
-                .iter()
-                .map(|d| {
-                    let j = vars
-                        .iter()
-                        .position(|w| w.name == *d)
-                        .expect("checked by derive");
-                    assert!(
-                        vars[j].causality == Causality::Input,
-                        "{}: output \"{}\" depends_on \"{d}\", which is not an input",
-                        M::MODEL_IDENTIFIER,
-                        v.name
-                    );
-                    (j + 1).to_string()
-                })
-                .collect();
-            let _ = write!(x, " dependencies=\"{}\"", refs.join(" "));
+        if let Some(idx) = output_dependencies::<M>(i, &[]) {
+            let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
+            let _ = write!(x, " dependencies=\"{}\"", idx.join(" "));
         }
         x.push_str("/>\n");
     }
-    for (i, v) in vars.iter().enumerate() {
-        // No `dependencies`: each may depend on every parameter and input.
-        if rules::is_initial_unknown(v.causality, v.initial(), false) {
-            let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", i + 1);
-        }
+    for i in initial_unknowns::<M>(&[]) {
+        let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", i + 1);
     }
     x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
     x
@@ -234,16 +155,7 @@ fn body<M: Model>(token: &str) -> String {
 /// The instantiation token: a hash of the description, as the FMI 2.0 GUID is, so the binary
 /// and its modelDescription.xml agree exactly when they come from the same declaration.
 pub fn instantiation_token<M: Model>() -> String {
-    let h = fnv1a128(body::<M>("").as_bytes()).to_be_bytes();
-    let hex: String = h.iter().map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
+    hash_token(&body::<M>(""))
 }
 
 /// The complete FMI 3.0 `modelDescription.xml`.
