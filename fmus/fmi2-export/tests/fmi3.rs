@@ -3,91 +3,13 @@
 //! the type mapping (Enumeration as Int64, `time` at value reference 0), the terminate flag,
 //! the panic barrier, FMU state, and the generated FMI 3.0 modelDescription.
 
-use fmi2_export::fmi3::{abi, ffi::*, xml};
-use fmi2_export::{Context, DefaultExperiment, Model, ModelVariables, StepOutcome};
-use serde::{Deserialize, Serialize};
+use fmi2_export::fmi3::{abi, access, ffi::*, xml};
+use fmi2_export::ModelVariables;
 use std::ffi::{c_void, CStr, CString};
 use std::sync::Mutex;
 
-fmi2_export::enumeration! {
-    enum Shape: "How the lag's input enters" {
-        Linear = 1: "u",
-        Quadratic = 2: "u^2",
-    }
-}
-
-/// y' = (gain * f(u) - y) / tau, solved exactly over each step (inputs held).
-#[derive(ModelVariables, Clone, Serialize, Deserialize)]
-struct Lag {
-    #[fmi(parameter, fixed, unit = "s", start = 0.5)]
-    tau: f64,
-    #[fmi(parameter, tunable, unit = "1", start = 2.0, min = -10.0, max = 10.0)]
-    gain: f64,
-    #[fmi(parameter, fixed, start = Shape::Linear)]
-    shape: Shape,
-    /// Steps after which the model ends the simulation (0 = never)
-    #[fmi(parameter, fixed, start = 0)]
-    stop_after: i32,
-    #[fmi(parameter, fixed, start = "lag & <co>")]
-    label: String,
-    #[fmi(parameter, fixed, start = false)]
-    panic_on_step: bool,
-    #[fmi(input, unit = "1", start = 0.0)]
-    u: f64,
-    #[fmi(output, unit = "1", depends_on = "")]
-    y: f64,
-    #[fmi(output, unit = "1", depends_on = "u")]
-    e: f64,
-    #[fmi(output, depends_on = "")]
-    steps: i32,
-}
-
-impl Lag {
-    fn target(&self) -> f64 {
-        self.gain
-            * match self.shape {
-                Shape::Linear => self.u,
-                Shape::Quadratic => self.u * self.u,
-            }
-    }
-}
-
-impl Model for Lag {
-    const MODEL_IDENTIFIER: &'static str = "Lag";
-    const DESCRIPTION: &'static str = "First-order lag";
-    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::until(2.0);
-    const DOCUMENTATION: &'static str = "<p>test</p>";
-
-    fn validate(&self) -> Result<(), String> {
-        if self.tau > 0.0 {
-            Ok(())
-        } else {
-            Err(format!("tau = {} s is invalid: must be > 0", self.tau))
-        }
-    }
-    fn initialize(&mut self, _ctx: &Context) -> Result<(), String> {
-        self.y = 0.0;
-        self.steps = 0;
-        self.update_outputs(0.0);
-        Ok(())
-    }
-    fn update_outputs(&mut self, _time: f64) {
-        self.e = self.target() - self.y;
-    }
-    fn do_step(&mut self, _ctx: &Context, _t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.panic_on_step {
-            panic!("deliberate test panic");
-        }
-        let target = self.target();
-        self.y = target + (self.y - target) * (-h / self.tau).exp();
-        self.steps += 1;
-        self.update_outputs(0.0);
-        if self.stop_after > 0 && self.steps >= self.stop_after {
-            return Ok(StepOutcome::Terminate("stop_after reached".into()));
-        }
-        Ok(StepOutcome::Completed)
-    }
-}
+mod common;
+use common::Lag;
 
 type Log = Mutex<Vec<(i32, String)>>;
 
@@ -164,12 +86,12 @@ impl Fmu {
     fn get(&self, vrs: &[u32]) -> (Status, Vec<f64>) {
         let mut out = vec![0.0; vrs.len()];
         let s = unsafe {
-            abi::get_float64::<Lag>(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), vrs.len())
+            access::get_float64::<Lag>(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), vrs.len())
         };
         (s, out)
     }
     fn set(&self, vrs: &[u32], v: &[f64]) -> Status {
-        unsafe { abi::set_float64::<Lag>(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len()) }
+        unsafe { access::set_float64::<Lag>(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len()) }
     }
     /// (status, terminateSimulation, lastSuccessfulTime)
     fn step(&self, t: f64, h: f64) -> (Status, bool, f64) {
@@ -216,7 +138,7 @@ fn the_model_ends_the_run_with_terminate_simulation_not_a_status() {
     let f = Fmu::new();
     let stop = vr("stop_after");
     assert_eq!(
-        unsafe { abi::set_int32::<Lag>(f.c, &stop, 1, &3, 1) },
+        unsafe { access::set_int32::<Lag>(f.c, &stop, 1, &3, 1) },
         Status::Ok
     );
     assert_eq!(f.init(None), Status::Ok);
@@ -241,17 +163,17 @@ fn enumerations_are_int64_strings_and_booleans_round_trip() {
     let f = Fmu::new();
     let shape = vr("shape");
     assert_eq!(
-        unsafe { abi::set_int64::<Lag>(f.c, &shape, 1, &3, 1) },
+        unsafe { access::set_int64::<Lag>(f.c, &shape, 1, &3, 1) },
         Status::Error
     );
     assert_eq!(f.last(), "fmi3SetInt64: \"shape\" = 3 is out of range");
     assert_eq!(
-        unsafe { abi::set_int64::<Lag>(f.c, &shape, 1, &2, 1) },
+        unsafe { access::set_int64::<Lag>(f.c, &shape, 1, &2, 1) },
         Status::Ok
     );
     // Int32 is for Integers only
     assert_eq!(
-        unsafe { abi::set_int32::<Lag>(f.c, &shape, 1, &2, 1) },
+        unsafe { access::set_int32::<Lag>(f.c, &shape, 1, &2, 1) },
         Status::Error
     );
     assert!(
@@ -264,31 +186,31 @@ fn enumerations_are_int64_strings_and_booleans_round_trip() {
     let text = CString::new("new label").unwrap();
     let p = text.as_ptr();
     assert_eq!(
-        unsafe { abi::set_string::<Lag>(f.c, &label, 1, &p, 1) },
+        unsafe { access::set_string::<Lag>(f.c, &label, 1, &p, 1) },
         Status::Ok
     );
     let flag = vr("panic_on_step");
     assert_eq!(
-        unsafe { abi::set_boolean::<Lag>(f.c, &flag, 1, &0u8, 1) },
+        unsafe { access::set_boolean::<Lag>(f.c, &flag, 1, &0u8, 1) },
         Status::Ok
     );
     assert_eq!(f.set(&[vr("u")], &[3.0]), Status::Ok);
     assert_eq!(f.init(None), Status::Ok);
     let mut e = 0i64;
     assert_eq!(
-        unsafe { abi::get_int64::<Lag>(f.c, &shape, 1, &mut e, 1) },
+        unsafe { access::get_int64::<Lag>(f.c, &shape, 1, &mut e, 1) },
         Status::Ok
     );
     assert_eq!(e, 2);
     let mut s: fmi3String = std::ptr::null();
     assert_eq!(
-        unsafe { abi::get_string::<Lag>(f.c, &label, 1, &mut s, 1) },
+        unsafe { access::get_string::<Lag>(f.c, &label, 1, &mut s, 1) },
         Status::Ok
     );
     assert_eq!(unsafe { CStr::from_ptr(s) }.to_str().unwrap(), "new label");
     let mut b = true;
     assert_eq!(
-        unsafe { abi::get_boolean::<Lag>(f.c, &flag, 1, &mut b, 1) },
+        unsafe { access::get_boolean::<Lag>(f.c, &flag, 1, &mut b, 1) },
         Status::Ok
     );
     assert!(!b);
@@ -311,11 +233,11 @@ fn argument_and_state_checks_name_the_fmi3_function() {
     assert_eq!(f.set(&[99], &[1.0]), Status::Error);
     assert_eq!(
         f.last(),
-        "fmi3SetFloat64: unknown value reference 99 (this FMU has 0..=10)"
+        "fmi3SetFloat64: unknown value reference 99 (this FMU has 0..=11)"
     );
     let u = vr("u");
     assert_eq!(
-        unsafe { abi::set_float64::<Lag>(f.c, &u, 1, std::ptr::null(), 1) },
+        unsafe { access::set_float64::<Lag>(f.c, &u, 1, std::ptr::null(), 1) },
         Status::Error
     );
     assert_eq!(f.set(&[vr("tau")], &[f64::INFINITY]), Status::Error);
@@ -344,7 +266,7 @@ fn argument_and_state_checks_name_the_fmi3_function() {
     assert!(f
         .last()
         .starts_with("fmi3EnterEventMode: not supported: no event mode"));
-    let s = unsafe { abi::get_float64::<Lag>(std::ptr::null_mut(), &u, 1, &mut 0.0, 1) };
+    let s = unsafe { access::get_float64::<Lag>(std::ptr::null_mut(), &u, 1, &mut 0.0, 1) };
     assert_eq!(s, Status::Error);
 }
 
@@ -373,7 +295,7 @@ fn a_panic_becomes_an_error_not_a_crash() {
     let f = Fmu::new();
     let flag = vr("panic_on_step");
     assert_eq!(
-        unsafe { abi::set_boolean::<Lag>(f.c, &flag, 1, &1u8, 1) },
+        unsafe { access::set_boolean::<Lag>(f.c, &flag, 1, &1u8, 1) },
         Status::Ok
     );
     assert_eq!(f.init(None), Status::Ok);

@@ -12,11 +12,10 @@
 
 use super::ffi::*;
 use super::xml;
-use crate::abi::{c_str, our_state, panic_message, slice, slice_mut, store_state};
-use crate::instance::{allowed, Instance, StateBox};
+use crate::abi::{c_str, panic_message, slice};
+use crate::instance::Instance;
 use crate::logger::{Callback, Logger};
 use crate::model::Model;
-use crate::variables::{VarType, VariableInfo};
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -54,139 +53,6 @@ pub unsafe fn with_instance<M: Model>(
         }
     }
 }
-
-/// The FMI 3.0 type a value reference must have for a get/set function.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Kind {
-    Float64,
-    Int32,
-    /// Enumerations, accessed with `fmi3GetInt64`/`fmi3SetInt64`.
-    Int64,
-    Boolean,
-    String,
-}
-
-impl Kind {
-    fn of(ty: &VarType) -> Kind {
-        match ty {
-            VarType::Real => Kind::Float64,
-            VarType::Integer => Kind::Int32,
-            VarType::Enumeration(_) => Kind::Int64,
-            VarType::Boolean => Kind::Boolean,
-            VarType::String => Kind::String,
-        }
-    }
-
-    fn name(self) -> &'static str {
-        match self {
-            Kind::Float64 => "Float64",
-            Kind::Int32 => "Int32",
-            Kind::Int64 => "Int64 (Enumeration)",
-            Kind::Boolean => "Boolean",
-            Kind::String => "String",
-        }
-    }
-}
-
-/// The FMI 3.0 type of `vr` as this FMU declares it (`time` included).
-fn kind_of<M: Model>(vr: fmi3ValueReference) -> Option<(Kind, &'static str)> {
-    if vr == TIME_VR {
-        return Some((Kind::Float64, "time"));
-    }
-    let index = (vr as usize).checked_sub(1)?;
-    let info: &VariableInfo = M::variables().get(index)?;
-    Some((Kind::of(&info.ty), info.name))
-}
-
-/// The checks every get/set does before the state machine sees the call: the state, then
-/// `nValues` (these FMUs have scalars only: one value per value reference), then each value
-/// reference's FMI 3.0 type. `time` may be read, never set.
-fn check_access<M: Model>(
-    inst: &Instance<M>,
-    function: &str,
-    states: &[crate::instance::State],
-    vrs: &[fmi3ValueReference],
-    n_values: usize,
-    kind: Kind,
-    set: bool,
-) -> Result<(), Status> {
-    inst.check_state(function, states)?;
-    if n_values != vrs.len() {
-        return Err(inst.refuse(
-            function,
-            format!(
-                "nValues = {n_values} but nValueReferences = {} (every variable of this FMU is a scalar)",
-                vrs.len()
-            ),
-        ));
-    }
-    for &vr in vrs {
-        match kind_of::<M>(vr) {
-            None => {
-                return Err(inst.refuse(
-                    function,
-                    format!(
-                        "unknown value reference {vr} (this FMU has 0..={})",
-                        M::variables().len()
-                    ),
-                ))
-            }
-            Some((k, name)) if k != kind => {
-                return Err(inst.refuse(
-                    function,
-                    format!(
-                        "value reference {vr} is \"{name}\", a {} variable, not {}",
-                        k.name(),
-                        kind.name()
-                    ),
-                ))
-            }
-            _ if set && vr == TIME_VR => {
-                return Err(inst.refuse(
-                    function,
-                    "\"time\" (value reference 0) is the independent variable: it cannot be set",
-                ))
-            }
-            _ => {}
-        }
-    }
-    Ok(())
-}
-
-/// A refusal for the types none of these FMUs has (Float32, Int8..UInt64 but Int32/Int64,
-/// Binary, Clock): after the state check, any value reference is one of another type.
-fn refuse_type<M: Model>(
-    inst: &Instance<M>,
-    function: &str,
-    states: &[crate::instance::State],
-    vrs: &[fmi3ValueReference],
-    type_name: &str,
-) -> Status {
-    if let Err(s) = inst.check_state(function, states) {
-        return s;
-    }
-    match vrs.first() {
-        None => Status::Ok,
-        Some(&vr) => match kind_of::<M>(vr) {
-            None => inst.refuse(
-                function,
-                format!(
-                    "unknown value reference {vr} (this FMU has 0..={})",
-                    M::variables().len()
-                ),
-            ),
-            Some((k, name)) => inst.refuse(
-                function,
-                format!(
-                    "value reference {vr} is \"{name}\", a {} variable, not {type_name} (this FMU has no {type_name} variables)",
-                    k.name()
-                ),
-            ),
-        },
-    }
-}
-
-const NULL_ARRAY: &str = "valueReferences or values is NULL with nValueReferences > 0";
 
 /// `fmi3InstantiateCoSimulation`. Refuses (NULL, with a logged message) what these FMUs
 /// do not support: event mode, early return, intermediate variables.
@@ -358,354 +224,36 @@ pub unsafe fn reset<M: Model>(c: fmi3Instance) -> Status {
     unsafe { with_instance::<M>(c, "fmi3Reset", |i| i.reset()) }
 }
 
-pub unsafe fn get_float64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut f64,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3GetFloat64";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(out)) = (slice(vr, n_vr), slice_mut(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::GET, vrs, n_values, Kind::Float64, false)
-            {
-                return s;
-            }
-            if !vrs.contains(&TIME_VR) {
-                return inst.get_real(vrs, out);
-            }
-            // `time` is the core's, the others the model's
-            let declared: Vec<u32> = vrs.iter().copied().filter(|&v| v != TIME_VR).collect();
-            let mut got = vec![0.0; declared.len()];
-            let s = inst.get_real(&declared, &mut got);
-            if s != Status::Ok {
-                return s;
-            }
-            let mut got = got.into_iter();
-            for (o, &v) in out.iter_mut().zip(vrs) {
-                *o = if v == TIME_VR {
-                    inst.time()
-                } else {
-                    got.next().expect("one value per declared vr")
-                };
-            }
-            Status::Ok
-        })
+/// Mark the instance behind `c` as called through `function`, for an FMI 2.0 function that
+/// does the work: the logger then names `function` and the FMI 3.0 names in its messages.
+unsafe fn as_fmi3<M: Model>(c: fmi3Instance, function: &'static str) {
+    if !c.is_null() {
+        // SAFETY: `c` came from our fmi3Instantiate* (the importer's contract).
+        unsafe { (*(c as *mut Instance<M>)).logger.fmi3_function = Some(function) };
     }
 }
 
-pub unsafe fn set_float64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const f64,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3SetFloat64";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(v)) = (slice(vr, n_vr), slice(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::SET, vrs, n_values, Kind::Float64, true)
-            {
-                return s;
-            }
-            inst.set_real(vrs, v)
-        })
-    }
-}
-
-pub unsafe fn get_int32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut i32,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3GetInt32";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(out)) = (slice(vr, n_vr), slice_mut(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::GET, vrs, n_values, Kind::Int32, false) {
-                return s;
-            }
-            inst.get_integer(vrs, out)
-        })
-    }
-}
-
-pub unsafe fn set_int32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const i32,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3SetInt32";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(v)) = (slice(vr, n_vr), slice(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::SET, vrs, n_values, Kind::Int32, true) {
-                return s;
-            }
-            inst.set_integer(vrs, v)
-        })
-    }
-}
-
-/// `fmi3GetInt64`: the Enumeration variables (FMI 3.0 accesses them as Int64).
-pub unsafe fn get_int64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut i64,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3GetInt64";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(out)) = (slice(vr, n_vr), slice_mut(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::GET, vrs, n_values, Kind::Int64, false) {
-                return s;
-            }
-            let mut got = vec![0i32; vrs.len()];
-            let s = inst.get_integer(vrs, &mut got);
-            if s == Status::Ok {
-                for (o, g) in out.iter_mut().zip(got) {
-                    *o = g as i64;
-                }
-            }
-            s
-        })
-    }
-}
-
-/// `fmi3SetInt64`: the Enumeration variables; a value outside the items (or outside i32) is
-/// refused like `fmi2SetInteger` refuses it.
-pub unsafe fn set_int64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const i64,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3SetInt64";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(v)) = (slice(vr, n_vr), slice(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::SET, vrs, n_values, Kind::Int64, true) {
-                return s;
-            }
-            let mut narrow = Vec::with_capacity(v.len());
-            for (&vr, &x) in vrs.iter().zip(v) {
-                match i32::try_from(x) {
-                    Ok(x) => narrow.push(x),
-                    Err(_) => {
-                        let name = kind_of::<M>(vr).map_or("?", |k| k.1);
-                        return inst.refuse(F, format!("\"{name}\" = {x} is out of range"));
-                    }
-                }
-            }
-            inst.set_integer(vrs, &narrow)
-        })
-    }
-}
-
-pub unsafe fn get_boolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut fmi3Boolean,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3GetBoolean";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(out)) = (slice(vr, n_vr), slice_mut(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::GET, vrs, n_values, Kind::Boolean, false)
-            {
-                return s;
-            }
-            inst.get_boolean(vrs, out)
-        })
-    }
-}
-
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const u8,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3SetBoolean";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            // read as bytes: a C `bool` from the importer that is not 0 or 1 is not UB here
-            let (Some(vrs), Some(v)) = (slice(vr, n_vr), slice(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::SET, vrs, n_values, Kind::Boolean, true)
-            {
-                return s;
-            }
-            let b: Vec<bool> = v.iter().map(|&x| x != 0).collect();
-            inst.set_boolean(vrs, &b)
-        })
-    }
-}
-
-pub unsafe fn get_string<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut fmi3String,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3GetString";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(out)) = (slice(vr, n_vr), slice_mut(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::GET, vrs, n_values, Kind::String, false)
-            {
-                return s;
-            }
-            match inst.get_string(vrs) {
-                Ok(strings) => {
-                    for (o, s) in out.iter_mut().zip(strings) {
-                        *o = s.as_ptr();
-                    }
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        })
-    }
-}
-
-pub unsafe fn set_string<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const fmi3String,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3SetString";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let (Some(vrs), Some(v)) = (slice(vr, n_vr), slice(values, n_values)) else {
-                return inst.refuse(F, NULL_ARRAY);
-            };
-            if let Err(s) = check_access(inst, F, allowed::SET, vrs, n_values, Kind::String, true) {
-                return s;
-            }
-            let mut strings = Vec::with_capacity(v.len());
-            for &p in v {
-                match c_str(p) {
-                    Some(s) => strings.push(s),
-                    None => return inst.refuse(F, "a value is NULL or not UTF-8"),
-                }
-            }
-            inst.set_string(vrs, &strings)
-        })
-    }
-}
-
-/// `fmi3Get*`/`fmi3Set*` of a type none of these FMUs has.
-pub unsafe fn access_absent_type<M: Model>(
-    c: fmi3Instance,
-    function: &'static str,
-    type_name: &'static str,
-    set: bool,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-) -> Status {
-    unsafe {
-        with_instance::<M>(c, function, |inst| {
-            let Some(vrs) = slice(vr, n_vr) else {
-                return inst.refuse(
-                    function,
-                    "valueReferences is NULL with nValueReferences > 0",
-                );
-            };
-            let states = if set { allowed::SET } else { allowed::GET };
-            refuse_type(inst, function, states, vrs, type_name)
-        })
-    }
-}
+// The FMU-state functions are FMI 2.0's: the same checks on the same states, the same
+// (translated) messages.
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> Status {
-    const F: &str = "fmi3GetFMUState";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if let Err(s) = inst.check_state(F, allowed::FREE_RESET_STATE) {
-                return s;
-            }
-            if state.is_null() {
-                return inst.refuse(F, "FMUState is NULL");
-            }
-            let snap = inst.snapshot();
-            store_state(inst, F, state, snap)
-        })
+        as_fmi3::<M>(c, "fmi3GetFMUState");
+        crate::abi::get_fmu_state::<M>(c, state)
     }
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> Status {
-    const F: &str = "fmi3SetFMUState";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if let Err(s) = inst.check_state(F, allowed::FREE_RESET_STATE) {
-                return s;
-            }
-            if state.is_null() {
-                return inst.refuse(F, "FMUState is NULL");
-            }
-            match our_state::<M>(inst, F, state) {
-                Ok(b) => {
-                    let snap = b.snap.clone();
-                    inst.restore(&snap);
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        })
+        as_fmi3::<M>(c, "fmi3SetFMUState");
+        crate::abi::set_fmu_state::<M>(c, state)
     }
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> Status {
-    const F: &str = "fmi3FreeFMUState";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if state.is_null() {
-                return inst.refuse(F, "FMUState is NULL");
-            }
-            if !(*state).is_null() {
-                if let Err(s) = our_state::<M>(inst, F, *state) {
-                    return s;
-                }
-                inst.states.remove(&(*state as usize));
-                drop(Box::from_raw((*state) as *mut StateBox<M>));
-                *state = std::ptr::null_mut();
-            }
-            Status::Ok
-        })
+        as_fmi3::<M>(c, "fmi3FreeFMUState");
+        crate::abi::free_fmu_state::<M>(c, state)
     }
 }
 
@@ -714,24 +262,9 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi3FMUState,
     size: *mut usize,
 ) -> Status {
-    const F: &str = "fmi3SerializedFMUStateSize";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if state.is_null() || size.is_null() {
-                return inst.refuse(F, "FMUState or size is NULL");
-            }
-            let b = match our_state::<M>(inst, F, state) {
-                Ok(b) => b,
-                Err(s) => return s,
-            };
-            match inst.serialize(&b.snap) {
-                Ok(bytes) => {
-                    *size = bytes.len();
-                    Status::Ok
-                }
-                Err(e) => inst.refuse(F, e),
-            }
-        })
+        as_fmi3::<M>(c, "fmi3SerializedFMUStateSize");
+        crate::abi::serialized_fmu_state_size::<M>(c, state, size)
     }
 }
 
@@ -741,27 +274,9 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi3Byte,
     size: usize,
 ) -> Status {
-    const F: &str = "fmi3SerializeFMUState";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if state.is_null() || bytes.is_null() {
-                return inst.refuse(F, "FMUState or serializedState is NULL");
-            }
-            let b = match our_state::<M>(inst, F, state) {
-                Ok(b) => b,
-                Err(s) => return s,
-            };
-            match inst.serialize(&b.snap) {
-                Ok(data) if data.len() <= size => {
-                    std::ptr::copy_nonoverlapping(data.as_ptr(), bytes, data.len());
-                    Status::Ok
-                }
-                Ok(data) => {
-                    inst.refuse(F, format!("buffer of {size} bytes, {} needed", data.len()))
-                }
-                Err(e) => inst.refuse(F, e),
-            }
-        })
+        as_fmi3::<M>(c, "fmi3SerializeFMUState");
+        crate::abi::serialize_fmu_state::<M>(c, state, bytes as *mut _, size)
     }
 }
 
@@ -771,20 +286,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi3FMUState,
 ) -> Status {
-    const F: &str = "fmi3DeserializeFMUState";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let Some(data) = slice(bytes, size) else {
-                return inst.refuse(F, "serializedState is NULL");
-            };
-            if state.is_null() {
-                return inst.refuse(F, "FMUState is NULL");
-            }
-            match inst.deserialize(data) {
-                Ok(snap) => store_state(inst, F, state, snap),
-                Err(e) => inst.refuse(F, e),
-            }
-        })
+        as_fmi3::<M>(c, "fmi3DeserializeFMUState");
+        crate::abi::deserialize_fmu_state::<M>(c, bytes as *const _, size, state)
     }
 }
 

@@ -1,10 +1,11 @@
 //! FMI 3.0 Co-Simulation export of the same models: `abi` (the `fmi3*` C functions on the
-//! shared state machine), `xml` (the FMI 3.0 modelDescription.xml), `names` (FMI 3.0 names
+//! shared state machine), `access` (the get/set functions), `xml` (the FMI 3.0 modelDescription.xml), `names` (FMI 3.0 names
 //! in the shared messages), `ffi` (the C types). `export_fmu!` exports the `fmi3*` symbols
 //! next to the `fmi2*` ones (the names differ, so one library serves both versions); the
 //! packager puts it into `<ModelIdentifier>.fmu` twice: FMI 2.0 and FMI 3.0.
 
 pub mod abi;
+pub mod access;
 pub mod ffi;
 pub mod names;
 pub mod xml;
@@ -134,334 +135,115 @@ macro_rules! __export_fmi3 {
             pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> Status {
                 unsafe { abi::reset::<M>(c) }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *mut f64,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::get_float64::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *const f64,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::set_float64::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *mut i32,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::get_int32::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *const i32,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::set_int32::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *mut i64,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::get_int64::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *const i64,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::set_int64::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetBoolean(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *mut fmi3Boolean,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::get_boolean::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetBoolean(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *const u8,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::set_boolean::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetString(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *mut fmi3String,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::get_string::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetString(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                values: *const fmi3String,
-                n_values: usize,
-            ) -> Status {
-                unsafe { abi::set_string::<M>(c, vr, n_vr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *mut fmi3Float32,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3GetFloat32", "Float32", false, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *const fmi3Float32,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3SetFloat32", "Float32", true, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *mut fmi3Int8,
-                _n_values: usize,
-            ) -> Status {
-                unsafe { abi::access_absent_type::<M>(c, "fmi3GetInt8", "Int8", false, vr, n_vr) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *const fmi3Int8,
-                _n_values: usize,
-            ) -> Status {
-                unsafe { abi::access_absent_type::<M>(c, "fmi3SetInt8", "Int8", true, vr, n_vr) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *mut fmi3UInt8,
-                _n_values: usize,
-            ) -> Status {
-                unsafe { abi::access_absent_type::<M>(c, "fmi3GetUInt8", "UInt8", false, vr, n_vr) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *const fmi3UInt8,
-                _n_values: usize,
-            ) -> Status {
-                unsafe { abi::access_absent_type::<M>(c, "fmi3SetUInt8", "UInt8", true, vr, n_vr) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *mut fmi3Int16,
-                _n_values: usize,
-            ) -> Status {
-                unsafe { abi::access_absent_type::<M>(c, "fmi3GetInt16", "Int16", false, vr, n_vr) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *const fmi3Int16,
-                _n_values: usize,
-            ) -> Status {
-                unsafe { abi::access_absent_type::<M>(c, "fmi3SetInt16", "Int16", true, vr, n_vr) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *mut fmi3UInt16,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3GetUInt16", "UInt16", false, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *const fmi3UInt16,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3SetUInt16", "UInt16", true, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *mut fmi3UInt32,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3GetUInt32", "UInt32", false, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *const fmi3UInt32,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3SetUInt32", "UInt32", true, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *mut fmi3UInt64,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3GetUInt64", "UInt64", false, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _values: *const fmi3UInt64,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3SetUInt64", "UInt64", true, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetBinary(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _sizes: *mut usize,
-                _values: *mut fmi3Binary,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3GetBinary", "Binary", false, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetBinary(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _sizes: *const usize,
-                _values: *const fmi3Binary,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::access_absent_type::<M>(c, "fmi3SetBinary", "Binary", true, vr, n_vr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetClock(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _values: *mut fmi3Clock,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3GetClock", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetClock(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _values: *const fmi3Clock,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3SetClock", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-                c: fmi3Instance,
-                _vr: fmi3ValueReference,
-                _n: *mut usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi3GetNumberOfVariableDependencies",
-                        reason::DEPENDENCIES,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                c: fmi3Instance,
-                _dependent: fmi3ValueReference,
-                _element_indices_of_dependent: *mut usize,
+            $crate::__fmi3_get_set!(M; fmi3GetFloat64(*mut f64) => get_float64);
+            $crate::__fmi3_get_set!(M; fmi3SetFloat64(*const f64) => set_float64);
+            $crate::__fmi3_get_set!(M; fmi3GetInt32(*mut i32) => get_int32);
+            $crate::__fmi3_get_set!(M; fmi3SetInt32(*const i32) => set_int32);
+            $crate::__fmi3_get_set!(M; fmi3GetInt64(*mut i64) => get_int64);
+            $crate::__fmi3_get_set!(M; fmi3SetInt64(*const i64) => set_int64);
+            $crate::__fmi3_get_set!(M; fmi3GetBoolean(*mut fmi3Boolean) => get_boolean);
+            $crate::__fmi3_get_set!(M; fmi3SetBoolean(*const u8) => set_boolean);
+            $crate::__fmi3_get_set!(M; fmi3GetString(*mut fmi3String) => get_string);
+            $crate::__fmi3_get_set!(M; fmi3SetString(*const fmi3String) => set_string);
+
+            // the types none of these FMUs has
+            $crate::__fmi3_absent!(M; fmi3GetFloat32, "Float32", false; _v: *mut fmi3Float32, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetFloat32, "Float32", true; _v: *const fmi3Float32, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3GetInt8, "Int8", false; _v: *mut fmi3Int8, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetInt8, "Int8", true; _v: *const fmi3Int8, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3GetUInt8, "UInt8", false; _v: *mut fmi3UInt8, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetUInt8, "UInt8", true; _v: *const fmi3UInt8, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3GetInt16, "Int16", false; _v: *mut fmi3Int16, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetInt16, "Int16", true; _v: *const fmi3Int16, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3GetUInt16, "UInt16", false; _v: *mut fmi3UInt16, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetUInt16, "UInt16", true; _v: *const fmi3UInt16, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3GetUInt32, "UInt32", false; _v: *mut fmi3UInt32, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetUInt32, "UInt32", true; _v: *const fmi3UInt32, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3GetUInt64, "UInt64", false; _v: *mut fmi3UInt64, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetUInt64, "UInt64", true; _v: *const fmi3UInt64, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3GetBinary, "Binary", false;
+                _sizes: *mut usize, _v: *mut fmi3Binary, _n: usize);
+            $crate::__fmi3_absent!(M; fmi3SetBinary, "Binary", true;
+                _sizes: *const usize, _v: *const fmi3Binary, _n: usize);
+
+            // the features these FMUs do not have
+            $crate::__fmi3_unsupported!(M; fmi3GetClock(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _v: *mut fmi3Clock) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3SetClock(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _v: *const fmi3Clock) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3GetIntervalDecimal(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _intervals: *mut f64,
+                _qualifiers: *mut fmi3IntervalQualifier) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3GetIntervalFraction(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _counters: *mut u64,
+                _resolutions: *mut u64, _qualifiers: *mut fmi3IntervalQualifier) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3GetShiftDecimal(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _shifts: *mut f64) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3GetShiftFraction(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _counters: *mut u64,
+                _resolutions: *mut u64) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3SetIntervalDecimal(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _intervals: *const f64) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3SetIntervalFraction(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _counters: *const u64,
+                _resolutions: *const u64) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3SetShiftDecimal(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _shifts: *const f64) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3SetShiftFraction(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _counters: *const u64,
+                _resolutions: *const u64) => CLOCKS);
+            $crate::__fmi3_unsupported!(M; fmi3GetNumberOfVariableDependencies(
+                _vr: fmi3ValueReference, _n: *mut usize) => DEPENDENCIES);
+            $crate::__fmi3_unsupported!(M; fmi3GetVariableDependencies(
+                _dependent: fmi3ValueReference, _element_indices_of_dependent: *mut usize,
                 _independents: *mut fmi3ValueReference,
-                _element_indices_of_independents: *mut usize,
-                _kinds: *mut fmi3DependencyKind,
-                _n: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3GetVariableDependencies", reason::DEPENDENCIES)
-                }
-            }
+                _element_indices_of_independents: *mut usize, _kinds: *mut fmi3DependencyKind,
+                _n: usize) => DEPENDENCIES);
+            $crate::__fmi3_unsupported!(M; fmi3GetDirectionalDerivative(
+                _unknowns: *const fmi3ValueReference, _n_unknowns: usize,
+                _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const f64,
+                _n_seed: usize, _sensitivity: *mut f64, _n_sensitivity: usize) => DIRECTIONAL);
+            $crate::__fmi3_unsupported!(M; fmi3GetAdjointDerivative(
+                _unknowns: *const fmi3ValueReference, _n_unknowns: usize,
+                _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const f64,
+                _n_seed: usize, _sensitivity: *mut f64, _n_sensitivity: usize) => ADJOINT);
+            $crate::__fmi3_unsupported!(M; fmi3GetOutputDerivatives(
+                _vr: *const fmi3ValueReference, _n_vr: usize, _orders: *const i32,
+                _values: *mut f64, _n_values: usize) => OUTPUT_DERIVATIVES);
+            $crate::__fmi3_unsupported!(M; fmi3EnterStepMode() => EVENT_MODE);
+            $crate::__fmi3_unsupported!(M; fmi3EvaluateDiscreteStates() => EVENT_MODE);
+            $crate::__fmi3_unsupported!(M; fmi3EnterConfigurationMode() => CONFIGURATION);
+            $crate::__fmi3_unsupported!(M; fmi3ExitConfigurationMode() => CONFIGURATION);
+            $crate::__fmi3_unsupported!(M; fmi3ActivateModelPartition(
+                _clock: fmi3ValueReference, _time: f64) => SCHEDULED);
+
+            // Model Exchange
+            $crate::__fmi3_unsupported!(M; fmi3EnterEventMode() => EVENT_MODE);
+            $crate::__fmi3_unsupported!(M; fmi3EnterContinuousTimeMode() => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3UpdateDiscreteStates(
+                _discrete_states_need_update: *mut fmi3Boolean,
+                _terminate_simulation: *mut fmi3Boolean, _nominals_changed: *mut fmi3Boolean,
+                _values_changed: *mut fmi3Boolean, _next_event_time_defined: *mut fmi3Boolean,
+                _next_event_time: *mut f64) => EVENT_MODE);
+            $crate::__fmi3_unsupported!(M; fmi3CompletedIntegratorStep(
+                _no_set_prior: fmi3Boolean, _enter_event_mode: *mut fmi3Boolean,
+                _terminate_simulation: *mut fmi3Boolean) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3SetTime(_time: f64) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3SetContinuousStates(
+                _values: *const f64, _n: usize) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3GetContinuousStateDerivatives(
+                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3GetEventIndicators(
+                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3GetContinuousStates(
+                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3GetNominalsOfContinuousStates(
+                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3GetNumberOfEventIndicators(
+                _n: *mut usize) => MODEL_EXCHANGE);
+            $crate::__fmi3_unsupported!(M; fmi3GetNumberOfContinuousStates(
+                _n: *mut usize) => MODEL_EXCHANGE);
+
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(
                 c: fmi3Instance,
@@ -507,270 +289,6 @@ macro_rules! __export_fmi3 {
                 unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, s) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-                c: fmi3Instance,
-                _unknowns: *const fmi3ValueReference,
-                _n_unknowns: usize,
-                _knowns: *const fmi3ValueReference,
-                _n_knowns: usize,
-                _seed: *const f64,
-                _n_seed: usize,
-                _sensitivity: *mut f64,
-                _n_sensitivity: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3GetDirectionalDerivative", reason::DIRECTIONAL)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                c: fmi3Instance,
-                _unknowns: *const fmi3ValueReference,
-                _n_unknowns: usize,
-                _knowns: *const fmi3ValueReference,
-                _n_knowns: usize,
-                _seed: *const f64,
-                _n_seed: usize,
-                _sensitivity: *mut f64,
-                _n_sensitivity: usize,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3GetAdjointDerivative", reason::ADJOINT) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3EnterEventMode", reason::EVENT_MODE) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3EnterStepMode", reason::EVENT_MODE) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3EvaluateDiscreteStates", reason::EVENT_MODE)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3EnterConfigurationMode", reason::CONFIGURATION)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3ExitConfigurationMode", reason::CONFIGURATION)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3EnterContinuousTimeMode", reason::MODEL_EXCHANGE)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _intervals: *mut f64,
-                _qualifiers: *mut fmi3IntervalQualifier,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3GetIntervalDecimal", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _counters: *mut u64,
-                _resolutions: *mut u64,
-                _qualifiers: *mut fmi3IntervalQualifier,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3GetIntervalFraction", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _shifts: *mut f64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3GetShiftDecimal", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _counters: *mut u64,
-                _resolutions: *mut u64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3GetShiftFraction", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _intervals: *const f64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3SetIntervalDecimal", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _counters: *const u64,
-                _resolutions: *const u64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3SetIntervalFraction", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _shifts: *const f64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3SetShiftDecimal", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _counters: *const u64,
-                _resolutions: *const u64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3SetShiftFraction", reason::CLOCKS) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                c: fmi3Instance,
-                _discrete_states_need_update: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean,
-                _nominals_changed: *mut fmi3Boolean,
-                _values_changed: *mut fmi3Boolean,
-                _next_event_time_defined: *mut fmi3Boolean,
-                _next_event_time: *mut f64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3UpdateDiscreteStates", reason::EVENT_MODE) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-                c: fmi3Instance,
-                _no_set_prior: fmi3Boolean,
-                _enter_event_mode: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3CompletedIntegratorStep", reason::MODEL_EXCHANGE)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, _time: f64) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3SetTime", reason::MODEL_EXCHANGE) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(
-                c: fmi3Instance,
-                _values: *const f64,
-                _n: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3SetContinuousStates", reason::MODEL_EXCHANGE)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-                c: fmi3Instance,
-                _values: *mut f64,
-                _n: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi3GetContinuousStateDerivatives",
-                        reason::MODEL_EXCHANGE,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(
-                c: fmi3Instance,
-                _values: *mut f64,
-                _n: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3GetEventIndicators", reason::MODEL_EXCHANGE)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(
-                c: fmi3Instance,
-                _values: *mut f64,
-                _n: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3GetContinuousStates", reason::MODEL_EXCHANGE)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-                c: fmi3Instance,
-                _values: *mut f64,
-                _n: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi3GetNominalsOfContinuousStates",
-                        reason::MODEL_EXCHANGE,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-                c: fmi3Instance,
-                _n: *mut usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi3GetNumberOfEventIndicators",
-                        reason::MODEL_EXCHANGE,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-                c: fmi3Instance,
-                _n: *mut usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi3GetNumberOfContinuousStates",
-                        reason::MODEL_EXCHANGE,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-                c: fmi3Instance,
-                _vr: *const fmi3ValueReference,
-                _n_vr: usize,
-                _orders: *const i32,
-                _values: *mut f64,
-                _n_values: usize,
-            ) -> Status {
-                unsafe {
-                    abi::unsupported::<M>(c, "fmi3GetOutputDerivatives", reason::OUTPUT_DERIVATIVES)
-                }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
                 c: fmi3Instance,
                 current: f64,
@@ -794,15 +312,6 @@ macro_rules! __export_fmi3 {
                     )
                 }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ActivateModelPartition(
-                c: fmi3Instance,
-                _clock: fmi3ValueReference,
-                _time: f64,
-            ) -> Status {
-                unsafe { abi::unsupported::<M>(c, "fmi3ActivateModelPartition", reason::SCHEDULED) }
-            }
-
             #[cfg(test)]
             #[test]
             fn fmi3_model_description_is_committed() {
@@ -810,6 +319,72 @@ macro_rules! __export_fmi3 {
                 if let Err(e) = $crate::package::check_committed_fmi3::<M>(dir) {
                     panic!("{e}");
                 }
+            }
+        }
+    };
+}
+
+/// `fmi3Get<Type>`/`fmi3Set<Type>` of `$m` calling `fmi3::access::$f`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_get_set {
+    ($m:ty; $name:ident($values:ty) => $f:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: $crate::fmi3::ffi::fmi3Instance,
+            vr: *const $crate::fmi3::ffi::fmi3ValueReference,
+            n_vr: usize,
+            values: $values,
+            n_values: usize,
+        ) -> $crate::fmi3::ffi::Status {
+            unsafe { $crate::fmi3::access::$f::<$m>(c, vr, n_vr, values, n_values) }
+        }
+    };
+}
+
+/// `fmi3Get<Type>`/`fmi3Set<Type>` of a type `$m` has no variable of: refused, naming the
+/// type of the value reference asked for.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_absent {
+    ($m:ty; $name:ident, $type_name:literal, $set:literal; $($arg:ident: $t:ty),*) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: $crate::fmi3::ffi::fmi3Instance,
+            vr: *const $crate::fmi3::ffi::fmi3ValueReference,
+            n_vr: usize,
+            $($arg: $t),*
+        ) -> $crate::fmi3::ffi::Status {
+            unsafe {
+                $crate::fmi3::access::access_absent_type::<$m>(
+                    c,
+                    stringify!($name),
+                    $type_name,
+                    $set,
+                    vr,
+                    n_vr,
+                )
+            }
+        }
+    };
+}
+
+/// An `fmi3*` function of a feature `$m` does not have: `fmi3Error` with `reason::$reason`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_unsupported {
+    ($m:ty; $name:ident($($arg:ident: $t:ty),*) => $reason:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: $crate::fmi3::ffi::fmi3Instance,
+            $($arg: $t),*
+        ) -> $crate::fmi3::ffi::Status {
+            unsafe {
+                $crate::fmi3::abi::unsupported::<$m>(
+                    c,
+                    stringify!($name),
+                    $crate::fmi3::abi::reason::$reason,
+                )
             }
         }
     };

@@ -30,6 +30,8 @@ const NAMES: &[(&str, &str)] = &[
     ("fmi2Error", "fmi3Error"),
     ("StepComplete", "StepMode"),
     ("StepFailed", "StepMode after terminateSimulation"),
+    // after the function names that contain it
+    ("FMUstate", "FMUState"),
 ];
 
 /// `message` for an FMI 3.0 importer: a leading `fmi2Xxx: ` becomes the `fmi3*` function
@@ -43,7 +45,7 @@ pub fn translate(message: &str, current: Option<&str>) -> String {
             }
         }
     }
-    if out.contains("fmi2") || out.contains("Step") {
+    if out.contains("fmi2") || out.contains("Step") || out.contains("FMUstate") {
         for (from, to) in NAMES {
             if out.contains(from) {
                 out = out.replace(from, to);
