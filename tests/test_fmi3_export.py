@@ -85,23 +85,22 @@ def test_same_interface_as_fmi2(name):
             assert t3.name == t2.name
             assert [(i.name, int(i.value)) for i in t3.items] == [(i.name, int(i.value)) for i in t2.items]
 
-    # the FMI 3.0 export is Co-Simulation only: its outputs depend on inputs, while the FMI 2.0
-    # description of a model that also exports Model Exchange lists the continuous states too
-    # (among the dependencies and the initial unknowns), which a Co-Simulation importer skips
-    states = {v.name for v in md2.modelVariables if v.derivative is not None} | \
-        {v.derivative.name for v in md2.modelVariables if v.derivative is not None}
-
+    # the same ModelStructure: outputs with their dependencies (on inputs and, for a model
+    # that exports Model Exchange, on the continuous states), the same state derivatives
+    # (FMI 3.0's ContinuousStateDerivative for FMI 2.0's Derivatives), the same initial
+    # unknowns; each derivative names the same state
     def deps(unknowns):
-        return {u.variable.name: None if u.dependencies is None else
-                sorted(d.name for d in u.dependencies if d.causality == "input")
+        return {u.variable.name: None if u.dependencies is None else sorted(d.name for d in u.dependencies)
                 for u in unknowns}
 
     assert deps(md3.outputs) == deps(md2.outputs)
-    outputs = {v.name for v in md2.modelVariables if v.causality == "output"}
-    me_only = states - outputs
+    assert deps(md3.derivatives) == deps(md2.derivatives)
     assert sorted(u.variable.name for u in md3.initialUnknowns) == \
-        sorted(u.variable.name for u in md2.initialUnknowns if u.variable.name not in me_only)
-    assert states <= set(v3), "the states and derivatives are declared variables in both"
+        sorted(u.variable.name for u in md2.initialUnknowns)
+    for a in md2.modelVariables:
+        want = None if a.derivative is None else a.derivative.name
+        got = v3[a.name].derivative
+        assert (None if got is None else got.name) == want, a.name
     with zipfile.ZipFile(fmi3_path(name)) as z:
         root = ET.fromstring(z.read("modelDescription.xml"))
     cs = root.find("CoSimulation").attrib
@@ -111,7 +110,17 @@ def test_same_interface_as_fmi2(name):
     for no in ("hasEventMode", "mightReturnEarlyFromDoStep", "providesIntermediateUpdate",
                "canReturnEarlyAfterIntermediateUpdate", "providesDirectionalDerivatives"):
         assert cs[no] == "false", no
-    assert root.find("ModelExchange") is None and root.find("ScheduledExecution") is None
+    # Model Exchange exactly for the models that export it in FMI 2.0
+    me = root.find("ModelExchange")
+    assert (me is not None) == (md2.modelExchange is not None)
+    if me is not None:
+        assert me.attrib["modelIdentifier"] == name
+        for yes in ("canGetAndSetFMUState", "canSerializeFMUState"):
+            assert me.attrib[yes] == "true", yes
+        for no in ("needsCompletedIntegratorStep", "providesDirectionalDerivatives",
+                   "providesEvaluateDiscreteStates"):
+            assert me.attrib[no] == "false", no
+    assert root.find("ScheduledExecution") is None
     assert not any(v.type == "Clock" for v in md3.modelVariables)
 
 
@@ -203,12 +212,17 @@ def test_wrong_token_or_no_name_returns_null(qc):
     assert not i.c and "instanceName must be a non-empty string" in i.messages()
 
 
-def test_model_exchange_instantiation_returns_null(qc):
-    lib, token, _ = qc
+@pytest.mark.parametrize("model", ["Pulse", "Vehicle", "Driver"])
+def test_co_simulation_only_fmus_refuse_model_exchange(model, tmp_path):
+    path = fmi3_path(model)
+    token = fmpy.read_model_description(path).instantiationToken
+    unzip = pathlib.Path(fmpy.extract(path, unzipdir=str(tmp_path)))
+    lib = fmi3.Library(unzip / "binaries" / "x86_64-linux" / f"{model}.so")
     log = []
     cb = fmi3.fmi3LogMessageCallback(lambda e, s, c, m: log.append(m.decode()))
     assert not lib.fmi3InstantiateModelExchange(b"me", token.encode(), b"", False, False, None, cb)
-    assert "Co-Simulation FMU only" in log[0]
+    assert log == [f"fmi3InstantiateModelExchange: {model} is a Co-Simulation FMU only: it has no "
+                   "<ModelExchange> interface (use fmi3InstantiateCoSimulation)"]
 
 
 def test_wrong_state_and_bad_arguments_are_refused_with_a_message(inst, qc):

@@ -2,11 +2,22 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="ActiveSuspension"
-  instantiationToken="{75e10e35-1739-db1f-d65d-6a3a18673408}"
+  instantiationToken="{dcaaacee-c38a-9732-da55-f7cdcc3e96fa}"
   description="Active suspension plant (lab experiment 10, Quanser ASE-like): sprung and unsprung mass, suspension and tyre spring-dampers, actuator force Fc between body and tyre; states x1..x4, A and B as calculated parameters"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured">
+  <ModelExchange
+    modelIdentifier="ActiveSuspension"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    needsCompletedIntegratorStep="false"
+    providesEvaluateDiscreteStates="false"/>
   <CoSimulation
     modelIdentifier="ActiveSuspension"
     needsExecutionTool="false"
@@ -72,13 +83,13 @@
     <Float64 name="zr_dot" valueReference="12" description="Road height rate, seen by the tyre damper Bus (0 for a piecewise-constant road)" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="Fc" valueReference="13" description="Actuator force between body and tyre, positive pushing them apart (body up, tyre down)" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="x1" valueReference="14" description="State x1 = zs - zus: suspension travel (positive: extension)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="x2" valueReference="15" description="State x2 = d zs/dt: body (sprung-mass) velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="x2" valueReference="15" description="State x2 = d zs/dt: body (sprung-mass) velocity" causality="output" variability="continuous" initial="calculated" unit="m/s" derivative="18"/>
     <Float64 name="x3" valueReference="16" description="State x3 = zus - zr: tyre deflection (negative: compression beyond static)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="x4" valueReference="17" description="State x4 = d zus/dt: tyre (unsprung-mass) velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="x4" valueReference="17" description="State x4 = d zus/dt: tyre (unsprung-mass) velocity" causality="output" variability="continuous" initial="calculated" unit="m/s" derivative="19"/>
     <Float64 name="zs" valueReference="18" description="Body (sprung-mass, top plate) position from static equilibrium" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="zus" valueReference="19" description="Tyre (unsprung-mass, middle plate) position from static equilibrium" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="acc_s" valueReference="20" description="Body (sprung-mass) acceleration (-Ks x1 - Bs (x2 - x4) + Fc) / Ms" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="acc_us" valueReference="21" description="Tyre (unsprung-mass) acceleration (Ks x1 + Bs (x2 - x4) - Kus x3 - Bus (x4 - zr_dot) - Fc) / Mus: the derivative of x4 for Model Exchange" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="acc_s" valueReference="20" description="Body (sprung-mass) acceleration (-Ks x1 - Bs (x2 - x4) + Fc) / Ms" causality="output" variability="continuous" initial="calculated" unit="m/s2" derivative="15"/>
+    <Float64 name="acc_us" valueReference="21" description="Tyre (unsprung-mass) acceleration (Ks x1 + Bs (x2 - x4) - Kus x3 - Bus (x4 - zr_dot) - Fc) / Mus: the derivative of x4 for Model Exchange" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="17"/>
     <Float64 name="A11" valueReference="22" description="State matrix entry A(row 1, column 1) = 0 (1/s): d x1/dt per unit of x1" causality="calculatedParameter" variability="fixed" initial="calculated"/>
     <Float64 name="A12" valueReference="23" description="State matrix entry A(row 1, column 2) = 1 (1): d x1/dt per unit of x2" causality="calculatedParameter" variability="fixed" initial="calculated"/>
     <Float64 name="A13" valueReference="24" description="State matrix entry A(row 1, column 3) = 0 (1/s): d x1/dt per unit of x3" causality="calculatedParameter" variability="fixed" initial="calculated"/>
@@ -105,13 +116,17 @@
     <Float64 name="B42" valueReference="45" description="Input matrix entry B(row 4, column 2) = -1/Mus (1/kg): d x4/dt per unit of Fc (column 1 zr_dot, column 2 Fc)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies="11"/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies="13"/>
+    <Output valueReference="14" dependencies="15 17 18 19"/>
+    <Output valueReference="15" dependencies="15"/>
+    <Output valueReference="16" dependencies="11 15 17 18 19"/>
+    <Output valueReference="17" dependencies="17"/>
+    <Output valueReference="18" dependencies="18"/>
+    <Output valueReference="19" dependencies="19"/>
+    <Output valueReference="20" dependencies="13 15 17 18 19"/>
+    <ContinuousStateDerivative valueReference="15"/>
+    <ContinuousStateDerivative valueReference="17"/>
+    <ContinuousStateDerivative valueReference="20"/>
+    <ContinuousStateDerivative valueReference="21"/>
     <InitialUnknown valueReference="14"/>
     <InitialUnknown valueReference="15"/>
     <InitialUnknown valueReference="16"/>
@@ -119,6 +134,7 @@
     <InitialUnknown valueReference="18"/>
     <InitialUnknown valueReference="19"/>
     <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
     <InitialUnknown valueReference="22"/>
     <InitialUnknown valueReference="23"/>
     <InitialUnknown valueReference="24"/>

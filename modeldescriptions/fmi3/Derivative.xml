@@ -2,11 +2,22 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Derivative"
-  instantiationToken="{08246716-de94-c172-1f86-d8e0f78be3c5}"
+  instantiationToken="{726ab6cf-624a-60de-b741-456b40165ea5}"
   description="Approximate derivative as Modelica.Blocks.Continuous.Derivative: y = k s/(T s + 1) u, integrated exactly for an input held over each step"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured">
+  <ModelExchange
+    modelIdentifier="Derivative"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    needsCompletedIntegratorStep="false"
+    providesEvaluateDiscreteStates="false"/>
   <CoSimulation
     modelIdentifier="Derivative"
     needsExecutionTool="false"
@@ -56,10 +67,13 @@
     <Float64 name="u" valueReference="6" description="Input signal (held over each communication step)" causality="input" variability="continuous" start="0"/>
     <Float64 name="y" valueReference="7" description="Approximate derivative k/T (u - x) of u (direct feedthrough from u)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="x" valueReference="8" description="State of the block: der(x) = (u - x)/T" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="der(x)" valueReference="9" description="Time derivative of the state, (u - x)/T (for Model Exchange)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(x)" valueReference="9" description="Time derivative of the state, (u - x)/T (for Model Exchange)" causality="local" variability="continuous" initial="calculated" derivative="8"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="7" dependencies="6"/>
+    <Output valueReference="7" dependencies="6 8"/>
+    <ContinuousStateDerivative valueReference="9"/>
     <InitialUnknown valueReference="7"/>
+    <InitialUnknown valueReference="8"/>
+    <InitialUnknown valueReference="9"/>
   </ModelStructure>
 </fmiModelDescription>

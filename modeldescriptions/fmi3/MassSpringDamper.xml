@@ -2,11 +2,22 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="MassSpringDamper"
-  instantiationToken="{36f0c6dc-165e-1245-99ac-2f2d7adc8cfb}"
+  instantiationToken="{93702722-80ee-d455-a8ca-211fdf1fb624}"
   description="Single-DOF mass-spring-damper on a moving base (lab experiment 2): m x&apos;&apos; = -k (x - x_base) - c (v - v_base)"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured">
+  <ModelExchange
+    modelIdentifier="MassSpringDamper"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    needsCompletedIntegratorStep="false"
+    providesEvaluateDiscreteStates="false"/>
   <CoSimulation
     modelIdentifier="MassSpringDamper"
     needsExecutionTool="false"
@@ -66,15 +77,17 @@
     <Float64 name="x_base" valueReference="6" description="Base displacement (held over each communication step)" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="v_base" valueReference="7" description="Base velocity seen by the damper (leave 0 for a spring-only base drive)" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="x" valueReference="8" description="Displacement of the mass from static equilibrium" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="v" valueReference="9" description="Velocity of the mass" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="a" valueReference="10" description="Acceleration of the mass" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="v" valueReference="9" description="Velocity of the mass" causality="output" variability="continuous" initial="calculated" unit="m/s" derivative="8"/>
+    <Float64 name="a" valueReference="10" description="Acceleration of the mass" causality="output" variability="continuous" initial="calculated" unit="m/s2" derivative="9"/>
     <Float64 name="c_critical" valueReference="11" description="Critical damping 2 sqrt(k m)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
     <Float64 name="zeta" valueReference="12" description="Damping ratio c / c_critical" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="8" dependencies=""/>
-    <Output valueReference="9" dependencies=""/>
-    <Output valueReference="10" dependencies="6 7"/>
+    <Output valueReference="8" dependencies="8"/>
+    <Output valueReference="9" dependencies="9"/>
+    <Output valueReference="10" dependencies="6 7 8 9"/>
+    <ContinuousStateDerivative valueReference="9"/>
+    <ContinuousStateDerivative valueReference="10"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>

@@ -2,11 +2,22 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="QuarterCar"
-  instantiationToken="{024b5fe2-5883-f096-a187-38551e04862f}"
+  instantiationToken="{fa75ce48-72f4-91db-e489-a8908012af3d}"
   description="Quarter car (lab experiment 3): sprung and unsprung mass on suspension and tyre spring-dampers, driven by the road height"
   version="0.1.0"
   generationTool="vdcosim fmi2-export 0.1.0"
   variableNamingConvention="structured">
+  <ModelExchange
+    modelIdentifier="QuarterCar"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    needsCompletedIntegratorStep="false"
+    providesEvaluateDiscreteStates="false"/>
   <CoSimulation
     modelIdentifier="QuarterCar"
     needsExecutionTool="false"
@@ -73,24 +84,28 @@
     <Float64 name="zr_dot" valueReference="13" description="Road height rate seen by the tyre damper" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="zs" valueReference="14" description="Sprung-mass (body) displacement from static equilibrium" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="zu" valueReference="15" description="Unsprung-mass (wheel) displacement from static equilibrium" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="vs" valueReference="16" description="Sprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vu" valueReference="17" description="Unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="acc_s" valueReference="18" description="Sprung-mass (body) acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="acc_u" valueReference="19" description="Unsprung-mass (wheel) acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vs" valueReference="16" description="Sprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s" derivative="14"/>
+    <Float64 name="vu" valueReference="17" description="Unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s" derivative="15"/>
+    <Float64 name="acc_s" valueReference="18" description="Sprung-mass (body) acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2" derivative="16"/>
+    <Float64 name="acc_u" valueReference="19" description="Unsprung-mass (wheel) acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2" derivative="17"/>
     <Float64 name="susp_travel" valueReference="20" description="Suspension travel zs - zu (positive: extension)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tyre_defl" valueReference="21" description="Tyre deflection zu - zr (negative: compression beyond static)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="F_tyre" valueReference="22" description="Vertical tyre contact force incl. static load (ms+mu) g, compression positive; &lt; 0 means the linear model ignores a lift-off" causality="output" variability="continuous" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies="12 13"/>
-    <Output valueReference="20" dependencies=""/>
-    <Output valueReference="21" dependencies="12"/>
-    <Output valueReference="22" dependencies="12 13"/>
+    <Output valueReference="14" dependencies="14"/>
+    <Output valueReference="15" dependencies="15"/>
+    <Output valueReference="16" dependencies="16"/>
+    <Output valueReference="17" dependencies="17"/>
+    <Output valueReference="18" dependencies="14 15 16 17"/>
+    <Output valueReference="19" dependencies="12 13 14 15 16 17"/>
+    <Output valueReference="20" dependencies="14 15 16 17"/>
+    <Output valueReference="21" dependencies="12 14 15 16 17"/>
+    <Output valueReference="22" dependencies="12 13 14 15 16 17"/>
+    <ContinuousStateDerivative valueReference="16"/>
+    <ContinuousStateDerivative valueReference="17"/>
+    <ContinuousStateDerivative valueReference="18"/>
+    <ContinuousStateDerivative valueReference="19"/>
     <InitialUnknown valueReference="14"/>
     <InitialUnknown valueReference="15"/>
     <InitialUnknown valueReference="16"/>

@@ -1,12 +1,12 @@
-//! The FMI 3.0 Co-Simulation C functions, generic over the model, on the same safe instance
+//! The FMI 3.0 C functions of both interfaces, generic over the model, on the same safe instance
 //! and state machine as FMI 2.0 (`instance.rs`) and behind the same panic barrier and
 //! pointer checks (`crate::abi`). `export_fmu!` instantiates each behind an `fmi3*` symbol.
 //!
 //! The FMI 3.0 interface adds to the declaration only what FMI 3.0 requires: the independent
 //! variable `time` (value reference 0) and the types' FMI 3.0 names (Real -> Float64,
 //! Integer -> Int32, Enumeration -> Int64 access). Event mode, early return, clocks,
-//! configuration mode and Model Exchange are not supported: those calls are refused with a
-//! logged message naming the feature.
+//! configuration mode and Scheduled Execution are not supported: those calls are refused
+//! with a logged message naming the feature. Model Exchange is in `me.rs`.
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
@@ -16,6 +16,7 @@ use crate::abi::{c_str, panic_message, slice};
 use crate::instance::Instance;
 use crate::logger::{Callback, Logger};
 use crate::model::Model;
+use crate::variables::continuous_states;
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -54,6 +55,55 @@ pub unsafe fn with_instance<M: Model>(
     }
 }
 
+/// A new instance (`model_exchange`: of `fmi3InstantiateModelExchange`), or NULL with the
+/// reason logged: an empty name, a token of another binary, or what `refusal` finds first.
+unsafe fn instantiate<M: Model>(
+    function: &'static str,
+    instance_name: fmi3String,
+    token: fmi3String,
+    logging_on: fmi3Boolean,
+    env: fmi3InstanceEnvironment,
+    log_message: Option<fmi3LogMessageCallback>,
+    model_exchange: bool,
+    refusal: impl FnOnce() -> Option<String>,
+) -> fmi3Instance {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let name = unsafe { c_str(instance_name) };
+        let logger = Logger {
+            callback: log_message.map(Callback::Fmi3),
+            env,
+            instance_name: CString::new(name.unwrap_or("?")).unwrap_or_default(),
+            events: logging_on,
+            calls: false,
+            fmi3_function: Some(function),
+        };
+        let refuse = |m: String| {
+            logger.error(&format!("{function}: {m}"));
+            std::ptr::null_mut()
+        };
+        if name.filter(|n| !n.trim().is_empty()).is_none() {
+            return refuse("instanceName must be a non-empty string".into());
+        }
+        if let Some(m) = refusal() {
+            return refuse(m);
+        }
+        let expected = xml::instantiation_token::<M>();
+        match unsafe { c_str(token) } {
+            Some(t) if t == expected => {}
+            t => {
+                return refuse(format!(
+                    "instantiationToken {:?} does not match this binary's {expected}: modelDescription.xml and binary differ",
+                    t.unwrap_or("NULL")
+                ))
+            }
+        }
+        logger.call(|| format!("{function}(instanceName=\"{}\")", name.unwrap_or("?")));
+        let inst = Box::new(Instance::<M>::new(logger, expected, model_exchange));
+        Box::into_raw(inst) as fmi3Instance
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
 /// `fmi3InstantiateCoSimulation`. Refuses (NULL, with a logged message) what these FMUs
 /// do not support: event mode, early return, intermediate variables.
 pub unsafe fn instantiate_co_simulation<M: Model>(
@@ -70,67 +120,78 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     log_message: Option<fmi3LogMessageCallback>,
     _intermediate_update: Option<fmi3IntermediateUpdateCallback>,
 ) -> fmi3Instance {
-    const F: &str = "fmi3InstantiateCoSimulation";
-    let result = catch_unwind(|| {
-        let name = unsafe { c_str(instance_name) };
-        let logger = Logger {
-            callback: log_message.map(Callback::Fmi3),
-            env,
-            instance_name: CString::new(name.unwrap_or("?")).unwrap_or_default(),
-            events: logging_on,
-            calls: false,
-            fmi3_function: Some(F),
-        };
-        let refuse = |m: String| {
-            logger.error(&format!("{F}: {m}"));
-            std::ptr::null_mut()
-        };
-        if name.filter(|n| !n.trim().is_empty()).is_none() {
-            return refuse("instanceName must be a non-empty string".into());
-        }
+    let refusal = || {
+        let id = M::MODEL_IDENTIFIER;
         if event_mode_used {
-            return refuse(format!(
-                "eventModeUsed = true is not supported: {} has no event mode (hasEventMode=\"false\")",
-                M::MODEL_IDENTIFIER
-            ));
+            Some(format!(
+                "eventModeUsed = true is not supported: {id} has no event mode (hasEventMode=\"false\")"
+            ))
+        } else if early_return_allowed {
+            Some(format!(
+                "earlyReturnAllowed = true is not supported: {id} never returns early from fmi3DoStep (mightReturnEarlyFromDoStep=\"false\")"
+            ))
+        } else if n_required_intermediate > 0 {
+            Some(format!(
+                "requiredIntermediateVariables are not supported: {id} has no intermediate update (providesIntermediateUpdate=\"false\")"
+            ))
+        } else {
+            None
         }
-        if early_return_allowed {
-            return refuse(format!(
-                "earlyReturnAllowed = true is not supported: {} never returns early from fmi3DoStep (mightReturnEarlyFromDoStep=\"false\")",
-                M::MODEL_IDENTIFIER
-            ));
-        }
-        if n_required_intermediate > 0 {
-            return refuse(format!(
-                "requiredIntermediateVariables are not supported: {} has no intermediate update (providesIntermediateUpdate=\"false\")",
-                M::MODEL_IDENTIFIER
-            ));
-        }
-        let expected = xml::instantiation_token::<M>();
-        match unsafe { c_str(token) } {
-            Some(t) if t == expected => {}
-            t => {
-                return refuse(format!(
-                    "instantiationToken {:?} does not match this binary's {expected}: modelDescription.xml and binary differ",
-                    t.unwrap_or("NULL")
-                ))
-            }
-        }
-        logger.call(|| format!("{F}(instanceName=\"{}\")", name.unwrap_or("?")));
-        let inst = Box::new(Instance::<M>::new(logger, expected, false));
-        Box::into_raw(inst) as fmi3Instance
-    });
-    result.unwrap_or(std::ptr::null_mut())
+    };
+    unsafe {
+        instantiate::<M>(
+            "fmi3InstantiateCoSimulation",
+            instance_name,
+            token,
+            logging_on,
+            env,
+            log_message,
+            false,
+            refusal,
+        )
+    }
 }
 
-/// `fmi3InstantiateModelExchange` / `fmi3InstantiateScheduledExecution`: NULL, with the
-/// reason logged when a logger is given.
-pub unsafe fn instantiate_other<M: Model>(
-    function: &'static str,
+/// `fmi3InstantiateModelExchange`: for the models that declare continuous states (the
+/// `<ModelExchange>` of their description); the others refuse with a logged message.
+pub unsafe fn instantiate_model_exchange<M: Model>(
+    instance_name: fmi3String,
+    token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    env: fmi3InstanceEnvironment,
+    log_message: Option<fmi3LogMessageCallback>,
+) -> fmi3Instance {
+    let refusal = || {
+        continuous_states::<M>().is_empty().then(|| {
+            format!(
+                "{} is a Co-Simulation FMU only: it has no <ModelExchange> interface (use fmi3InstantiateCoSimulation)",
+                M::MODEL_IDENTIFIER
+            )
+        })
+    };
+    unsafe {
+        instantiate::<M>(
+            "fmi3InstantiateModelExchange",
+            instance_name,
+            token,
+            logging_on,
+            env,
+            log_message,
+            true,
+            refusal,
+        )
+    }
+}
+
+/// `fmi3InstantiateScheduledExecution`: NULL, with the reason logged when a logger is given.
+pub unsafe fn instantiate_scheduled_execution<M: Model>(
     instance_name: fmi3String,
     env: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
 ) -> fmi3Instance {
+    const F: &str = "fmi3InstantiateScheduledExecution";
     let _ = catch_unwind(|| {
         let name = unsafe { c_str(instance_name) }.unwrap_or(M::MODEL_IDENTIFIER);
         let logger = Logger {
@@ -139,10 +200,10 @@ pub unsafe fn instantiate_other<M: Model>(
             instance_name: CString::new(name).unwrap_or_default(),
             events: false,
             calls: false,
-            fmi3_function: Some(function),
+            fmi3_function: Some(F),
         };
         logger.error(&format!(
-            "{function}: {} is an FMI 3.0 Co-Simulation FMU only (use fmi3InstantiateCoSimulation)",
+            "{F}: {} has no Scheduled Execution interface (use fmi3InstantiateCoSimulation)",
             M::MODEL_IDENTIFIER
         ));
     });
@@ -226,7 +287,7 @@ pub unsafe fn reset<M: Model>(c: fmi3Instance) -> Status {
 
 /// Mark the instance behind `c` as called through `function`, for an FMI 2.0 function that
 /// does the work: the logger then names `function` and the FMI 3.0 names in its messages.
-unsafe fn as_fmi3<M: Model>(c: fmi3Instance, function: &'static str) {
+pub(crate) unsafe fn as_fmi3<M: Model>(c: fmi3Instance, function: &'static str) {
     if !c.is_null() {
         // SAFETY: `c` came from our fmi3Instantiate* (the importer's contract).
         unsafe { (*(c as *mut Instance<M>)).logger.fmi3_function = Some(function) };
@@ -353,8 +414,6 @@ pub mod reason {
     pub const OUTPUT_DERIVATIVES: &str = "not provided (maxOutputDerivativeOrder=\"0\")";
     pub const DEPENDENCIES: &str =
         "not provided: the dependencies are in modelDescription.xml <ModelStructure> (providesPerElementDependencies=\"false\")";
-    pub const MODEL_EXCHANGE: &str =
-        "not supported: this is a Co-Simulation FMU (no <ModelExchange> in its modelDescription.xml)";
     pub const SCHEDULED: &str =
         "not supported: this is a Co-Simulation FMU (no <ScheduledExecution> in its modelDescription.xml)";
 }

@@ -1,5 +1,6 @@
-//! FMI 3.0 Co-Simulation export of the same models: `abi` (the `fmi3*` C functions on the
-//! shared state machine), `access` (the get/set functions), `xml` (the FMI 3.0 modelDescription.xml), `names` (FMI 3.0 names
+//! FMI 3.0 Co-Simulation and Model Exchange export of the same models: `abi` (the `fmi3*`
+//! C functions on the shared state machine), `access` (the get/set functions), `me` (Model
+//! Exchange, for the models that declare continuous states), `xml` (the FMI 3.0 modelDescription.xml), `names` (FMI 3.0 names
 //! in the shared messages), `ffi` (the C types). `export_fmu!` exports the `fmi3*` symbols
 //! next to the `fmi2*` ones (the names differ, so one library serves both versions); the
 //! packager puts it into `<ModelIdentifier>.fmu` twice: FMI 2.0 and FMI 3.0.
@@ -7,6 +8,7 @@
 pub mod abi;
 pub mod access;
 pub mod ffi;
+pub mod me;
 pub mod names;
 pub mod xml;
 
@@ -71,15 +73,17 @@ macro_rules! __export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
                 name: fmi3String,
-                _token: fmi3String,
-                _resources: fmi3String,
-                _visible: fmi3Boolean,
-                _logging_on: fmi3Boolean,
+                token: fmi3String,
+                resources: fmi3String,
+                visible: fmi3Boolean,
+                logging_on: fmi3Boolean,
                 env: fmi3InstanceEnvironment,
                 log: Option<fmi3LogMessageCallback>,
             ) -> fmi3Instance {
                 unsafe {
-                    abi::instantiate_other::<M>("fmi3InstantiateModelExchange", name, env, log)
+                    abi::instantiate_model_exchange::<M>(
+                        name, token, resources, visible, logging_on, env, log,
+                    )
                 }
             }
             #[no_mangle]
@@ -95,9 +99,7 @@ macro_rules! __export_fmi3 {
                 _lock: Option<fmi3PreemptionCallback>,
                 _unlock: Option<fmi3PreemptionCallback>,
             ) -> fmi3Instance {
-                unsafe {
-                    abi::instantiate_other::<M>("fmi3InstantiateScheduledExecution", name, env, log)
-                }
+                unsafe { abi::instantiate_scheduled_execution::<M>(name, env, log) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
@@ -217,32 +219,8 @@ macro_rules! __export_fmi3 {
             $crate::__fmi3_unsupported!(M; fmi3ActivateModelPartition(
                 _clock: fmi3ValueReference, _time: f64) => SCHEDULED);
 
-            // Model Exchange
-            $crate::__fmi3_unsupported!(M; fmi3EnterEventMode() => EVENT_MODE);
-            $crate::__fmi3_unsupported!(M; fmi3EnterContinuousTimeMode() => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3UpdateDiscreteStates(
-                _discrete_states_need_update: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean, _nominals_changed: *mut fmi3Boolean,
-                _values_changed: *mut fmi3Boolean, _next_event_time_defined: *mut fmi3Boolean,
-                _next_event_time: *mut f64) => EVENT_MODE);
-            $crate::__fmi3_unsupported!(M; fmi3CompletedIntegratorStep(
-                _no_set_prior: fmi3Boolean, _enter_event_mode: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3SetTime(_time: f64) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3SetContinuousStates(
-                _values: *const f64, _n: usize) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3GetContinuousStateDerivatives(
-                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3GetEventIndicators(
-                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3GetContinuousStates(
-                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3GetNominalsOfContinuousStates(
-                _values: *mut f64, _n: usize) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3GetNumberOfEventIndicators(
-                _n: *mut usize) => MODEL_EXCHANGE);
-            $crate::__fmi3_unsupported!(M; fmi3GetNumberOfContinuousStates(
-                _n: *mut usize) => MODEL_EXCHANGE);
+            // Model Exchange (refused at instantiation for a model without continuous states)
+            $crate::__export_fmi3_model_exchange!(M);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(

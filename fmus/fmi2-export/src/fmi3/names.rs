@@ -4,6 +4,23 @@
 /// FMI 2.0 names and what an FMI 3.0 importer knows them as (longest first, so that a name
 /// is never replaced by a shorter one that is its prefix).
 const NAMES: &[(&str, &str)] = &[
+    (
+        "instantiated as fmi2CoSimulation",
+        "instantiated with fmi3InstantiateCoSimulation",
+    ),
+    (
+        "fmi2GetNominalsOfContinuousStates",
+        "fmi3GetNominalsOfContinuousStates",
+    ),
+    ("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode"),
+    ("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep"),
+    ("fmi2SetContinuousStates", "fmi3SetContinuousStates"),
+    ("fmi2GetContinuousStates", "fmi3GetContinuousStates"),
+    ("fmi2GetEventIndicators", "fmi3GetEventIndicators"),
+    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+    ("fmi2EnterEventMode", "fmi3EnterEventMode"),
+    ("fmi2SetTime", "fmi3SetTime"),
     ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
     ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
     ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),

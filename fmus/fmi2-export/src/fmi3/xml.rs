@@ -5,11 +5,13 @@
 //! `Int32`, `Boolean`, `String` with a `<Start>` child, `Enumeration`), `EnumerationType`
 //! type definitions, the independent variable `time` (value reference 0, which FMI 3.0
 //! requires), and `<ModelStructure>` naming value references (`<Output>`,
-//! `<InitialUnknown>`). Value references are those of FMI 2.0.
+//! `<ContinuousStateDerivative>`, `<InitialUnknown>`). Value references are those of FMI 2.0.
+//! A model with continuous states has `<ModelExchange>` too, its derivatives the
+//! `derivative` attribute, as in FMI 2.0.
 
 use super::abi::TIME_VR;
 use crate::model::Model;
-use crate::variables::{StartValue, VarType};
+use crate::variables::{continuous_states, StartValue, VarType};
 use crate::xml::{
     bound, check_variable, enum_types, escape, hash_token, initial_unknowns, output_dependencies,
     outputs, real, start_value, units, write_common_attributes, write_default_experiment,
@@ -31,6 +33,7 @@ fn element(ty: &VarType) -> &'static str {
 /// The XML with `token` as instantiationToken (the token is a hash of the text without it).
 fn body<M: Model>(token: &str) -> String {
     let vars = M::variables();
+    let states = continuous_states::<M>();
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
@@ -40,6 +43,15 @@ fn body<M: Model>(token: &str) -> String {
         desc = escape(M::DESCRIPTION),
         ver = env!("CARGO_PKG_VERSION"),
     );
+    // The models whose variables declare derivatives are ODEs the importer may integrate
+    // (as in FMI 2.0): no event indicators, no event mode of their own, no time events.
+    if !states.is_empty() {
+        let _ = writeln!(
+            x,
+            "  <ModelExchange\n    modelIdentifier=\"{}\"\n    needsExecutionTool=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canGetAndSetFMUState=\"true\"\n    canSerializeFMUState=\"true\"\n    providesDirectionalDerivatives=\"false\"\n    providesAdjointDerivatives=\"false\"\n    providesPerElementDependencies=\"false\"\n    needsCompletedIntegratorStep=\"false\"\n    providesEvaluateDiscreteStates=\"false\"/>",
+            M::MODEL_IDENTIFIER
+        );
+    }
     // Capabilities: what the FMI 2.0 export has, and no event mode, early return,
     // intermediate update or clocks.
     let _ = writeln!(
@@ -117,6 +129,10 @@ fn body<M: Model>(token: &str) -> String {
                 let _ = write!(x, " {key}=\"{}\"", bound(v, n));
             }
         }
+        if let Some(state) = v.derivative_of {
+            let j = M::index_of(state).expect("checked by derive");
+            let _ = write!(x, " derivative=\"{}\"", j + 1);
+        }
         // A String's start is a child element.
         match start_value(v) {
             Some(StartValue::Real(s)) => {
@@ -139,13 +155,21 @@ fn body<M: Model>(token: &str) -> String {
     x.push_str("  <ModelStructure>\n");
     for i in outputs::<M>() {
         let _ = write!(x, "    <Output valueReference=\"{}\"", i + 1);
-        if let Some(idx) = output_dependencies::<M>(i, &[]) {
+        if let Some(idx) = output_dependencies::<M>(i, &states) {
             let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
             let _ = write!(x, " dependencies=\"{}\"", idx.join(" "));
         }
         x.push_str("/>\n");
     }
-    for i in initial_unknowns::<M>(&[]) {
+    // No `dependencies`: each derivative may depend on every state and input.
+    for s in &states {
+        let _ = writeln!(
+            x,
+            "    <ContinuousStateDerivative valueReference=\"{}\"/>",
+            s.derivative + 1
+        );
+    }
+    for i in initial_unknowns::<M>(&states) {
         let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", i + 1);
     }
     x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");

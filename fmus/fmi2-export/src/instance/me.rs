@@ -49,14 +49,25 @@ impl<M: Model> Instance<M> {
         self.continuous.len()
     }
 
-    /// The Model Exchange functions need an instance made with `fmi2ModelExchange`.
-    fn check_me(&self, function: &str, allowed: &[State]) -> Result<(), Status> {
-        if !self.model_exchange {
-            return Err(self.refuse(
+    /// Instantiated as `fmi2ModelExchange` (or with `fmi3InstantiateModelExchange`).
+    pub(crate) fn is_model_exchange(&self) -> bool {
+        self.model_exchange
+    }
+
+    /// The Model Exchange functions need an instance made for Model Exchange.
+    pub(crate) fn check_model_exchange(&self, function: &str) -> Result<(), Status> {
+        if self.model_exchange {
+            Ok(())
+        } else {
+            Err(self.refuse(
                 function,
                 "a Model Exchange function, but this instance was instantiated as fmi2CoSimulation",
-            ));
+            ))
         }
+    }
+
+    fn check_me(&self, function: &str, allowed: &[State]) -> Result<(), Status> {
+        self.check_model_exchange(function)?;
         self.check_state(function, allowed)
     }
 
