@@ -1,5 +1,5 @@
-"""Minimal, independent ctypes binding of the FMI 3.0 Co-Simulation C API (signatures from
-fmpy's copy of fmi3FunctionTypes.h). Every call returns the raw ``fmi3Status``, so tests can
+"""Minimal, independent ctypes binding of the FMI 3.0 Co-Simulation and Model Exchange C API
+(signatures from fmpy's copy of fmi3FunctionTypes.h). Every call returns the raw ``fmi3Status``, so tests can
 check the exact return code of illegal calls; a Python log callback records every message."""
 
 from __future__ import annotations
@@ -51,6 +51,17 @@ SIGNATURES = {
     "fmi3SerializedFMUStateSize": (fmi3Status, [_I, c_void_p, POINTER(c_size_t)]),
     "fmi3SerializeFMUState": (fmi3Status, [_I, c_void_p, POINTER(c_uint8), c_size_t]),
     "fmi3DeserializeFMUState": (fmi3Status, [_I, POINTER(c_uint8), c_size_t, POINTER(c_void_p)]),
+    # Model Exchange
+    "fmi3EnterContinuousTimeMode": (fmi3Status, [_I]),
+    "fmi3CompletedIntegratorStep": (fmi3Status, [_I, c_bool, POINTER(c_bool), POINTER(c_bool)]),
+    "fmi3SetTime": (fmi3Status, [_I, c_double]),
+    "fmi3SetContinuousStates": (fmi3Status, [_I, POINTER(c_double), c_size_t]),
+    "fmi3GetContinuousStates": (fmi3Status, [_I, POINTER(c_double), c_size_t]),
+    "fmi3GetContinuousStateDerivatives": (fmi3Status, [_I, POINTER(c_double), c_size_t]),
+    "fmi3GetEventIndicators": (fmi3Status, [_I, POINTER(c_double), c_size_t]),
+    "fmi3GetNominalsOfContinuousStates": (fmi3Status, [_I, POINTER(c_double), c_size_t]),
+    "fmi3GetNumberOfContinuousStates": (fmi3Status, [_I, POINTER(c_size_t)]),
+    "fmi3GetNumberOfEventIndicators": (fmi3Status, [_I, POINTER(c_size_t)]),
     "fmi3DoStep": (
         fmi3Status,
         [_I, c_double, c_double, c_bool, POINTER(c_bool), POINTER(c_bool), POINTER(c_bool), POINTER(c_double)],
@@ -76,13 +87,20 @@ class Library:
 
 
 class Instance:
-    """One CS instance; ``messages`` holds (status, category, message) of each logged line."""
+    """One CS instance (ME with ``model_exchange=True``); ``log`` holds (status, category,
+    message) of each logged line."""
 
-    def __init__(self, lib, token, name="inst", event_mode=False, early_return=False, n_required=0):
+    def __init__(self, lib, token, name="inst", event_mode=False, early_return=False, n_required=0,
+                 model_exchange=False):
         self.lib = lib
         self.log = []
         self._cb = fmi3LogMessageCallback(
             lambda env, status, cat, msg: self.log.append((status, cat.decode(), msg.decode())))
+        if model_exchange:
+            self.c = lib.fmi3InstantiateModelExchange(
+                name.encode() if name is not None else None, token.encode(), b"", False, False, None,
+                self._cb)
+            return
         required = (fmi3ValueReference * max(n_required, 1))(*range(1, n_required + 1))
         self.c = lib.fmi3InstantiateCoSimulation(
             name.encode() if name is not None else None, token.encode(), b"", False, False,
@@ -105,6 +123,19 @@ class Instance:
         vr = (fmi3ValueReference * len(vrs))(*vrs)
         v = (c_double * len(vrs))(*values)
         return self.lib.fmi3SetFloat64(self.c, vr, len(vrs), v, len(vrs))
+
+    def states(self, n, function="fmi3GetContinuousStates"):
+        """(status, values) of an ME array getter with n elements."""
+        out = (c_double * max(n, 1))()
+        status = getattr(self.lib, function)(self.c, out, n)
+        return status, list(out)[:n]
+
+    def derivatives(self, n):
+        return self.states(n, "fmi3GetContinuousStateDerivatives")
+
+    def set_states(self, x):
+        v = (c_double * max(len(x), 1))(*x)
+        return self.lib.fmi3SetContinuousStates(self.c, v, len(x))
 
     def do_step(self, t, h):
         event, term, early, last = c_bool(), c_bool(), c_bool(), c_double()

@@ -1,6 +1,6 @@
 """The Model Exchange interface of the continuous lab FMUs (MassSpringDamper, QuarterCar,
 ActiveSuspension, Derivative), integrated by fmpy's CVODE: equal to the closed forms and to
-the same FMU run as Co-Simulation within 1e-6. The other FMUs stay Co-Simulation only and
+the same FMU run as Co-Simulation within 1e-6, as FMI 2.0 and as FMI 3.0 FMUs. The other FMUs stay Co-Simulation only and
 refuse fmi2ModelExchange.
 
 The closed forms: tests/reference_models.py (MSD, quarter car) and, for the active
@@ -18,15 +18,31 @@ import scipy.linalg as sla
 
 import fmi2_ctypes as fmi2
 import reference_models as ref
-from conftest import all_fmus, fmu_path
+from conftest import BUILD_HINT, FMU_DIR, all_fmus, fmu_path
 
 ME_MODELS = ["MassSpringDamper", "QuarterCar", "ActiveSuspension", "Derivative"]
 TOL = 1e-6
 RTOL = 1e-10  # CVODE's relative tolerance (fmpy sets atol = rtol * nominal)
 
 
-def simulate(name, fmi_type, stop, dt, start_values, output):
-    res = fmpy.simulate_fmu(str(fmu_path(name)), fmi_type=fmi_type, start_time=0.0, stop_time=stop,
+@pytest.fixture(params=["2.0", "3.0"])
+def version(request):
+    """Each closed-form case through the FMI 2.0 FMU and through the FMI 3.0 one (the same
+    declaration exports both)."""
+    return request.param
+
+
+def path_of(name, version):
+    if version == "2.0":
+        return fmu_path(name)
+    path = FMU_DIR / "fmi3" / f"{name}.fmu"
+    if not path.is_file():
+        pytest.fail(f"FMU not found: {path}\n{BUILD_HINT}", pytrace=False)
+    return path
+
+
+def simulate(name, fmi_type, stop, dt, start_values, output, version="2.0"):
+    res = fmpy.simulate_fmu(str(path_of(name, version)), fmi_type=fmi_type, start_time=0.0, stop_time=stop,
                             output_interval=dt, start_values=dict(start_values), output=list(output),
                             solver="CVode", relative_tolerance=RTOL)
     n = int(round(stop / dt))
@@ -39,11 +55,13 @@ def max_err(res, want):
     return {k: float(np.max(np.abs(res[k] - v))) for k, v in want.items()}
 
 
-def check_me_against(name, stop, dt, start, want, scale=None):
-    """ME by CVODE against the closed form `want` (name -> array) and against CS."""
+def check_me_against(name, stop, dt, start, want, scale=None, version="2.0"):
+    """ME by CVODE against the closed form `want` (name -> array) and against CS, both of
+    FMI `version`."""
     scale = scale or {}
-    me = simulate(name, "ModelExchange", stop, dt, start, want)
-    cs = simulate(name, "CoSimulation", stop, dt, start, want)
+    me = simulate(name, "ModelExchange", stop, dt, start, want, version)
+    cs = simulate(name, "CoSimulation", stop, dt, start, want, version)
+    name = f"{name} FMI {version}"  # in the messages
     errors = []
     for label, res in (("ME", me), ("CS", cs)):
         for k, e in max_err(res, {k: np.asarray(v) for k, v in want.items()}).items():
@@ -61,30 +79,30 @@ def check_me_against(name, stop, dt, start, want, scale=None):
 
 
 @pytest.mark.parametrize("c", [1000.0, 15000.0])
-def test_mass_spring_damper_me_base_step(c):
+def test_mass_spring_damper_me_base_step(c, version):
     t = np.arange(2001) * 1e-3
     x, v, a = ref.msd_step(t, 0.05, ref.MSD_LAB["m"], ref.MSD_LAB["k"], c)
     check_me_against("MassSpringDamper", 2.0, 1e-3, {"x_base": 0.05, "c": c},
-                     {"x": x, "v": v, "a": a}, scale={"a": 100.0})
+                     {"x": x, "v": v, "a": a}, scale={"a": 100.0}, version=version)
 
 
-def test_mass_spring_damper_me_initial_deviation():
+def test_mass_spring_damper_me_initial_deviation(version):
     t = np.arange(2001) * 1e-3
     p = ref.MSD_LAB
     x, v, a = ref.msd_response(t, p["m"], p["k"], p["c"], x0=0.02, v0=-0.3)
     check_me_against("MassSpringDamper", 2.0, 1e-3, {"x0": 0.02, "v0": -0.3},
-                     {"x": x, "v": v, "a": a}, scale={"a": 100.0})
+                     {"x": x, "v": v, "a": a}, scale={"a": 100.0}, version=version)
 
 
 @pytest.mark.parametrize("u,x0", [((0.05, 0.0), (0.0, 0.0, 0.0, 0.0)),
                                   ((0.02, -0.3), (0.01, -0.1, 0.005, 0.3))])
-def test_quarter_car_me_constant_road(u, x0):
+def test_quarter_car_me_constant_road(u, x0, version):
     t = np.arange(2001) * 1e-3
     want = ref.qc_constant_input(t, u, x0=x0, **ref.QC_LAB)
     start = {"zr": u[0], "zr_dot": u[1], "zs0": x0[0], "vs0": x0[1], "zu0": x0[2], "vu0": x0[3]}
     outs = ["zs", "zu", "vs", "vu", "acc_s", "acc_u", "susp_travel"]
     check_me_against("QuarterCar", 2.0, 1e-3, start, {k: want[k] for k in outs},
-                     scale={"acc_s": 100.0, "acc_u": 1000.0})
+                     scale={"acc_s": 100.0, "acc_u": 1000.0}, version=version)
 
 
 def ase_closed_form(t, zr, fc, Ms=2.45, Mus=1.0, Ks=900.0, Kus=2500.0, Bs=7.5, Bus=5.0):
@@ -104,22 +122,22 @@ def ase_closed_form(t, zr, fc, Ms=2.45, Mus=1.0, Ks=900.0, Kus=2500.0, Bs=7.5, B
     return ys
 
 
-def test_active_suspension_me_road_step_and_force():
+def test_active_suspension_me_road_step_and_force(version):
     t = np.arange(1001) * 2e-3
     zr, fc = 0.01, 2.0
     y = ase_closed_form(t, zr, fc)
     want = {"zs": y[:, 0], "x2": y[:, 1], "zus": y[:, 2], "x4": y[:, 3],
             "x1": y[:, 0] - y[:, 2], "x3": y[:, 2] - zr}
-    check_me_against("ActiveSuspension", 2.0, 2e-3, {"zr": zr, "Fc": fc}, want)
+    check_me_against("ActiveSuspension", 2.0, 2e-3, {"zr": zr, "Fc": fc}, want, version=version)
 
 
-def test_derivative_me_lag_from_an_initial_state():
+def test_derivative_me_lag_from_an_initial_state(version):
     k, T, U = 2.0, 0.05, 0.7
     t = np.arange(501) * 1e-3
     # initType InitialState (3), x_start = 0, u = U held: x = U (1 - e^(-t/T)), y = k U/T e^(-t/T)
     want = {"x": U * (1 - np.exp(-t / T)), "y": k * U / T * np.exp(-t / T)}
     start = {"k": k, "T": T, "initType": 3, "x_start": 0.0, "u": U}
-    check_me_against("Derivative", 0.5, 1e-3, start, want, scale={"y": 10.0})
+    check_me_against("Derivative", 0.5, 1e-3, start, want, scale={"y": 10.0}, version=version)
 
 
 def test_only_the_continuous_models_declare_model_exchange():
