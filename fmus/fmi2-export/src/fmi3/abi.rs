@@ -30,6 +30,11 @@ pub fn get_version() -> *const c_char {
 
 /// Run `f` on the instance behind `c` as `function`: a panic becomes `fmi3Error` with a
 /// logged message and leaves the instance in the Error state (as for FMI 2.0).
+///
+/// Inlined into each `fmi3*` function (each closure makes its own copy anyway): otherwise the
+/// arguments travel through a closure environment on the stack, which cost `fmi3DoStep` 27
+/// instructions a step (callgrind, `scripts/bench_fmi3_callgrind.sh`).
+#[inline(always)]
 pub unsafe fn with_instance<M: Model>(
     c: fmi3Instance,
     function: &'static str,
