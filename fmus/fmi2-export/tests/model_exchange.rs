@@ -95,7 +95,7 @@ fn an_importer_integrating_the_derivatives_gets_the_closed_form() {
         let mut event = fmi2True;
         let mut terminate = fmi2True;
         let s = unsafe {
-            abi::me::completed_integrator_step::<Lag>(f.c, fmi2True, &mut event, &mut terminate)
+            abi::me::completed_integrator_step::<Lag, _>(f.c, fmi2True, &mut event, &mut terminate)
         };
         assert_eq!((s, event, terminate), (Status::Ok, fmi2False, fmi2False));
     }
@@ -168,7 +168,7 @@ fn bad_me_arguments_are_refused_with_a_message() {
     assert_eq!(s, Status::Error);
     assert!(f.last_error().contains("x is NULL"));
     let s = unsafe {
-        abi::me::completed_integrator_step::<Lag>(
+        abi::me::completed_integrator_step::<Lag, fmi2Boolean>(
             f.c,
             fmi2True,
             std::ptr::null_mut(),

@@ -60,11 +60,12 @@ pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> Status {
     }
 }
 
-pub unsafe fn completed_integrator_step<M: Model>(
+/// `fmi2CompletedIntegratorStep`, and `fmi3CompletedIntegratorStep` with `B` = C `bool`.
+pub unsafe fn completed_integrator_step<M: Model, B: From<bool>>(
     c: fmi2Component,
     _no_set_fmu_state_prior: fmi2Boolean,
-    enter_event_mode: *mut fmi2Boolean,
-    terminate_simulation: *mut fmi2Boolean,
+    enter_event_mode: *mut B,
+    terminate_simulation: *mut B,
 ) -> Status {
     const F: &str = "fmi2CompletedIntegratorStep";
     unsafe {
@@ -75,8 +76,8 @@ pub unsafe fn completed_integrator_step<M: Model>(
             match inst.completed_integrator_step() {
                 Ok((event, terminate)) => {
                     // SAFETY: both non-null, the importer's booleans.
-                    *enter_event_mode = boolean(event);
-                    *terminate_simulation = boolean(terminate);
+                    *enter_event_mode = B::from(event);
+                    *terminate_simulation = B::from(terminate);
                     Status::Ok
                 }
                 Err(s) => s,
@@ -182,7 +183,7 @@ macro_rules! __export_fmi2_model_exchange {
                 terminate_simulation: *mut fmi2Boolean,
             ) -> Status {
                 unsafe {
-                    me::completed_integrator_step::<M>(
+                    me::completed_integrator_step::<M, _>(
                         c,
                         no_set_prior,
                         enter_event_mode,

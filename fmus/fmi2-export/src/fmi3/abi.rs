@@ -292,7 +292,8 @@ pub unsafe fn reset<M: Model>(c: fmi3Instance) -> Status {
 
 /// Mark the instance behind `c` as called through `function`, for an FMI 2.0 function that
 /// does the work: the logger then names `function` and the FMI 3.0 names in its messages.
-pub(crate) unsafe fn as_fmi3<M: Model>(c: fmi3Instance, function: &'static str) {
+#[doc(hidden)]
+pub unsafe fn as_fmi3<M: Model>(c: fmi3Instance, function: &'static str) {
     if !c.is_null() {
         // SAFETY: `c` came from our fmi3Instantiate* (the importer's contract).
         unsafe { (*(c as *mut Instance<M>)).logger.fmi3_function = Some(function) };

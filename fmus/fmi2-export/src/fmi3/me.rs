@@ -84,29 +84,22 @@ pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> Status {
     }
 }
 
-/// `fmi3CompletedIntegratorStep`: never an event, the terminate flag when the model ended.
+/// `fmi3CompletedIntegratorStep`: FMI 2.0's, writing C `bool`s. Never an event, the
+/// terminate flag when the model ended.
 pub unsafe fn completed_integrator_step<M: Model>(
     c: fmi3Instance,
-    _no_set_fmu_state_prior: fmi3Boolean,
+    no_set_fmu_state_prior: fmi3Boolean,
     enter_event_mode: *mut fmi3Boolean,
     terminate_simulation: *mut fmi3Boolean,
 ) -> Status {
-    const F: &str = "fmi3CompletedIntegratorStep";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if enter_event_mode.is_null() || terminate_simulation.is_null() {
-                return inst.refuse(F, "enterEventMode or terminateSimulation is NULL");
-            }
-            match inst.completed_integrator_step() {
-                Ok((event, terminate)) => {
-                    // SAFETY: both non-null, the importer's booleans.
-                    *enter_event_mode = event;
-                    *terminate_simulation = terminate;
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        })
+        as_fmi3::<M>(c, "fmi3CompletedIntegratorStep");
+        fmi2_me::completed_integrator_step::<M, bool>(
+            c,
+            no_set_fmu_state_prior as _,
+            enter_event_mode,
+            terminate_simulation,
+        )
     }
 }
 
@@ -114,49 +107,6 @@ pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: f64) -> Status {
     unsafe {
         as_fmi3::<M>(c, "fmi3SetTime");
         fmi2_me::set_time::<M>(c, time)
-    }
-}
-
-pub unsafe fn set_continuous_states<M: Model>(c: fmi3Instance, x: *const f64, nx: usize) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3SetContinuousStates");
-        fmi2_me::set_continuous_states::<M>(c, x, nx)
-    }
-}
-
-pub unsafe fn get_continuous_states<M: Model>(c: fmi3Instance, x: *mut f64, nx: usize) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3GetContinuousStates");
-        fmi2_me::get_continuous_states::<M>(c, x, nx)
-    }
-}
-
-pub unsafe fn get_continuous_state_derivatives<M: Model>(
-    c: fmi3Instance,
-    dx: *mut f64,
-    nx: usize,
-) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3GetContinuousStateDerivatives");
-        fmi2_me::get_derivatives::<M>(c, dx, nx)
-    }
-}
-
-pub unsafe fn get_event_indicators<M: Model>(c: fmi3Instance, z: *mut f64, ni: usize) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3GetEventIndicators");
-        fmi2_me::get_event_indicators::<M>(c, z, ni)
-    }
-}
-
-pub unsafe fn get_nominals_of_continuous_states<M: Model>(
-    c: fmi3Instance,
-    nominals: *mut f64,
-    nx: usize,
-) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3GetNominalsOfContinuousStates");
-        fmi2_me::get_nominals_of_continuous_states::<M>(c, nominals, nx)
     }
 }
 
@@ -238,10 +188,10 @@ macro_rules! __export_fmi3_model_exchange {
         pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, time: f64) -> Status {
             unsafe { $crate::fmi3::me::set_time::<$m>(c, time) }
         }
+        // FMI 2.0's functions of the same signature (pointer, length) do the work
         $crate::__fmi3_states!($m; fmi3SetContinuousStates(*const f64) => set_continuous_states);
         $crate::__fmi3_states!($m; fmi3GetContinuousStates(*mut f64) => get_continuous_states);
-        $crate::__fmi3_states!($m;
-            fmi3GetContinuousStateDerivatives(*mut f64) => get_continuous_state_derivatives);
+        $crate::__fmi3_states!($m; fmi3GetContinuousStateDerivatives(*mut f64) => get_derivatives);
         $crate::__fmi3_states!($m; fmi3GetEventIndicators(*mut f64) => get_event_indicators);
         $crate::__fmi3_states!($m;
             fmi3GetNominalsOfContinuousStates(*mut f64) => get_nominals_of_continuous_states);
@@ -271,7 +221,8 @@ macro_rules! __export_fmi3_model_exchange {
     };
 }
 
-/// An `fmi3*` function taking one array of continuous-state values and its length.
+/// An `fmi3*` function taking one array and its length: the FMI 2.0 function `$f` of
+/// `crate::abi::me`, with the FMI 3.0 names in its messages.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_states {
@@ -282,7 +233,10 @@ macro_rules! __fmi3_states {
             values: $values,
             n: usize,
         ) -> $crate::fmi3::ffi::Status {
-            unsafe { $crate::fmi3::me::$f::<$m>(c, values, n) }
+            unsafe {
+                $crate::fmi3::abi::as_fmi3::<$m>(c, stringify!($name));
+                $crate::abi::me::$f::<$m>(c, values, n)
+            }
         }
     };
 }
