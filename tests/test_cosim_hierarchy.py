@@ -256,13 +256,44 @@ def test_nested_matches_fmpy_simulate_ssp_on_the_flat_system(nested_pair, tmp_pa
 def test_record_and_set_use_paths(nested_pair, tmp_path):
     nested, _ = nested_pair
     r = run(tmp_path, nested, "--record", "plant.meas.*", "--set", "plant.meas.gain.k=3", "--set", "sum.k2=0")
-    assert sorted(r.columns) == ["plant.meas.gain.k", "plant.meas.gain.u", "plant.meas.gain.y"]
+    # the sub-system's connectors are columns too (as OMSimulator records them), after the variables
+    assert r.columns[:3] == ["plant.meas.gain.k", "plant.meas.gain.u", "plant.meas.gain.y"]
+    assert sorted(r.columns[3:]) == ["plant.meas.u", "plant.meas.y"]
+    # each the value of the variable driving it: meas.u <- msd.x (which gain.u is given), meas.y <- gain.y
+    assert_equal(r.raw("plant.meas.y"), r.raw("plant.meas.gain.y"), "plant.meas.y = gain.y", r.time)
+    assert_equal(r.raw("plant.meas.u"), r.raw("plant.meas.gain.u"), "plant.meas.u = msd.x = gain.u", r.time)
     assert_close(r["plant.meas.gain.k"], [3.0] * len(r), 0.0, "gain.k (--set)")
     r2 = run(tmp_path, nested, "--set", "plant.meas.gain.k=3", "--set", "sum.k2=0", name="all")
     assert_close(r2["plant.meas.gain.y"], 3 * r2["plant.msd.x"], 1e-15, "gain.y = 3 x")
     assert_close(r2["sum.y"], r2["plant.meas.gain.y"], 0.0, "sum.y = plant.x = 3 x (k2 = 0)")
     proc = run_cosim(["run", nested, "--set", "plant.meas.nope.k=1", "--output", tmp_path / "x.csv"])
     assert_clean_error(proc, "plant.meas", "nope")
+
+
+def test_system_connectors_are_columns_with_their_transformations(cosim, tmp_path):
+    """plant.meas.y is driven by gain.y through a LinearTransformation (3 y + 0.5): the
+    connector's column is the transformed value, as sum.u1 (fed through plant.x) receives it.
+    Not recorded unless asked for: the default columns are the variables'."""
+    plain = '<ssd:Connection startElement="gain" startConnector="y" endConnector="y" />'
+    text = nested_ssd()
+    assert text.count(plain) == 1
+    text = text.replace(plain, '<ssd:Connection startElement="gain" startConnector="y" endConnector="y">'
+                               '<ssc:LinearTransformation factor="3" offset="0.5" /></ssd:Connection>')
+    ssp = make_ssp(tmp_path / "scaled.ssp", text, FMUS)
+    r = run(tmp_path, ssp, "--record", "plant.*", "--record", "sum.u1")
+    # the connectors come after the variables
+    assert sorted(r.columns[-5:]) == ["plant.a", "plant.meas.u", "plant.meas.y", "plant.u", "plant.x"], r.columns
+    y = r["plant.meas.gain.y"]
+    assert_close(r["plant.meas.y"], 3 * y + 0.5, 0.0, "plant.meas.y = 3 gain.y + 0.5", r.time)
+    assert_equal(r.raw("plant.x"), r.raw("plant.meas.y"), "plant.x = plant.meas.y", r.time)
+    assert_equal(r.raw("sum.u1"), r.raw("plant.x"), "sum.u1 is given plant.x", r.time)
+    assert_equal(r.raw("plant.u"), r.raw("plant.msd.x_base"), "plant.u = ramp.y = msd.x_base", r.time)
+    assert_equal(r.raw("plant.a"), r.raw("plant.msd.a"), "plant.a = msd.a", r.time)
+    default = run(tmp_path, ssp, name="default")
+    assert sorted(default.columns) == sorted(PATHS), default.columns
+    info = run_cosim(["info", ssp])
+    check_ok(info)
+    assert "plant.meas.y = plant.meas.gain.y" in info.stdout and "plant.u = ramp.y" in info.stdout, describe(info)
 
 
 # ------------------------------------------------------------------ parameters at every level

@@ -307,17 +307,49 @@ def test_a_step_size_not_a_multiple_of_the_base_step_is_refused(tmp_path, hint):
     assert not out.exists()
 
 
-def test_a_loop_through_a_multi_rate_component_is_refused_by_gauss_seidel(tmp_path):
-    d = add_loop(tmp_path, 0.5, hint=0.002)
-    proc, out = run(d, "--stop-time", "0.01", "--step-size", "0.001")
-    lines = [line for line in stderr_lines(proc) if not line.startswith("algebraic loop")]
-    assert proc.returncode == 1 and len(lines) == 1 and lines[0].startswith("error:"), describe(proc)
-    assert '"a1"' in lines[0] and "jacobi" in lines[0], describe(proc)
-    # jacobi runs it: the loop's inputs come from the previous communication point anyway
-    proc, out = run(d, "--stop-time", "0.01", "--step-size", "0.001", "--algorithm", "jacobi")
+def test_a_loop_through_a_multi_rate_component_holds_it_between_its_steps(tmp_path):
+    """a1 (its own step 2 ms, over a base step of 1 ms) and a2 in a loop, a ramp r(t) = t into
+    a1: y1 = 0.5 y2 + r, y2 = 0.5 y1 + 1. Gauss-Seidel iterates the whole loop where a1 steps
+    (every other base step): y1 = (0.5 + r) / 0.75 there. In between a1 keeps the inputs of
+    its last communication point, so its output is held (also while the ramp moves) and the
+    loop is solved for a2 alone: y2 = 0.5 y1 + 1 at every row."""
+    d = add_loop(tmp_path, 0.5, ramp_into_a1=True, hint=0.002)
+    proc, out = run(d, "--stop-time", "0.02", "--step-size", "0.001")
+    check_ok(proc)
+    assert "own communication points" in " ".join(notices(proc)), describe(proc)
+    res = Result(out)
+    t = res.time
+    assert len(t) == 21
+    held_t = np.floor(np.round(t / 0.002, 9)) * 0.002  # a1's last communication point
+    np.testing.assert_allclose(res["a1.y"], (0.5 + held_t) / 0.75, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(res["a2.y"], 0.5 * res["a1.y"] + 1.0, rtol=1e-9, atol=1e-12)
+    assert res["a1.y"][1] == res["a1.y"][0] and res["r.y"][1] != res["r.y"][0]  # held while r moves
+    # jacobi runs it too: the loop's inputs come from the previous communication point anyway
+    d2 = add_loop(tmp_path / "jacobi", 0.5, hint=0.002)
+    proc, out = run(d2, "--stop-time", "0.01", "--step-size", "0.001", "--algorithm", "jacobi")
     check_ok(proc)
     np.testing.assert_allclose(Result(out)["a2.y"], 2.0, atol=1e-9)
 
+
+def test_info_shows_the_loops_and_the_components_rates(tmp_path):
+    d = add_loop(tmp_path, 0.5, ramp_into_a1=True, hint=0.002)
+    proc = run_cosim(["info", d])
+    check_ok(proc)
+    out = proc.stdout
+    assert "a1: Add (resources/Add.fmu), step 0.002 s (every 2 base steps of 0.001 s by default)" in out, out
+    assert "    a2: Add (resources/Add.fmu)\n" in out, out  # no step of its own: nothing said
+    assert "algebraic loops (1; iterated, see --loop-tolerance):\n    a1.y -> a2.u1, a2.y -> a1.u1\n" in out, out
+    # a step size that is no multiple of the default base step is shown with the reason
+    bad = add_loop(tmp_path / "bad", 0.5, hint=0.0015)
+    proc = run_cosim(["info", bad])
+    check_ok(proc)
+    assert "step 0.0015 s (" in proc.stdout and "non-integer rate" in proc.stdout, proc.stdout
+    # a system without loops says nothing about them
+    proc = run_cosim(["info", rates_system(tmp_path / "rates")])
+    check_ok(proc)
+    assert "algebraic loops" not in proc.stdout, proc.stdout
+    assert "g_s: Gain (resources/Gain.fmu), step 0.005 s (every 5 base steps" in proc.stdout, proc.stdout
+    assert "r_s: Ramp (resources/Ramp.fmu), step 0.01 s (every 10 base steps" in proc.stdout, proc.stdout
 
 
 # ------------------------------------------------------------------ the lab case

@@ -211,12 +211,23 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
             .map_or("every step".to_string(), |dt| format!("every {dt} s"));
         let _ = writeln!(s, "  results: {recorded}, {every}");
     }
+    // the base step a run takes by default, and each instance's multiple of it
+    let base = cosim::algorithm::RunOptions::for_system(sys, Default::default()).step;
+    let factors = cosim::algorithm::factors(sys, base);
     let _ = writeln!(s, "  instances ({}):", sys.instances.len());
-    for d in &sys.instances {
+    for (i, d) in sys.instances.iter().enumerate() {
         let f = &sys.fmus[d.fmu];
+        let rate = match (d.step_size, &factors) {
+            (None, _) => String::new(),
+            (Some(h), Ok(k)) => format!(
+                ", step {h} s (every {} base steps of {base} s by default)",
+                k[i]
+            ),
+            (Some(h), Err(e)) => format!(", step {h} s ({e})"),
+        };
         let _ = writeln!(
             s,
-            "    {}: {} ({})",
+            "    {}: {} ({}){rate}",
             d.name,
             f.description().model_name,
             d.source
@@ -228,12 +239,44 @@ pub fn describe_system(path: &str, sys: &System) -> Result<String> {
         if l.factor != 1.0 || l.offset != 0.0 {
             t = format!("  (x {} + {})", l.factor, l.offset);
         }
+        if let Some(m) = &l.map {
+            let pairs: Vec<String> = match &m.map {
+                cosim::system::ValueMap::Boolean(p) => {
+                    p.iter().map(|(a, b)| format!("{a}->{b}")).collect()
+                }
+                cosim::system::ValueMap::Integer(p) => {
+                    p.iter().map(|(a, b)| format!("{a}->{b}")).collect()
+                }
+            };
+            t = format!("  (mapped: {})", pairs.join(", "));
+        }
         let _ = writeln!(
             s,
             "    {} -> {}{t}",
             sys.qualified(l.from),
             sys.qualified(l.to)
         );
+    }
+    let loops = cosim::algorithm::ordering(sys).loops;
+    if !loops.is_empty() {
+        let _ = writeln!(
+            s,
+            "  algebraic loops ({}; iterated, see --loop-tolerance):",
+            loops.len()
+        );
+        for lp in &loops {
+            let _ = writeln!(s, "    {}", cosim::algorithm::loop_name(sys, lp));
+        }
+    }
+    if !sys.connectors.is_empty() {
+        let _ = writeln!(
+            s,
+            "  system connectors ({}; columns with --record):",
+            sys.connectors.len()
+        );
+        for c in &sys.connectors {
+            let _ = writeln!(s, "    {} = {}", c.name, sys.qualified(c.source));
+        }
     }
     let _ = writeln!(s, "  parameter values ({}):", sys.start_values.len());
     for (e, v) in &sys.start_values {

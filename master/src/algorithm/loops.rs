@@ -77,6 +77,7 @@ struct DiscreteLink {
     from: (usize, u32),
     to: (usize, u32),
     ty: VarType,
+    map: Option<std::sync::Arc<crate::system::LinkMap>>,
 }
 
 /// The current value of output `vr` of `inst`, of type `ty`.
@@ -164,6 +165,7 @@ impl Loop {
                     from: (l.from.inst, sys.variable(l.from).value_reference),
                     to: (l.to.inst, sys.variable(l.to).value_reference),
                     ty: l.ty,
+                    map: l.map.clone(),
                 });
                 continue;
             }
@@ -242,6 +244,9 @@ impl Loop {
     /// next instance seeing them at once. The first sweep substitutes every input; later
     /// ones touch only the instances whose inputs are out of tolerance, and the loop is
     /// solved when a sweep finds none.
+    ///
+    /// The instances `held` names (multi-rate members between their own communication
+    /// points) keep their inputs: the rest of the loop is solved with their outputs held.
     pub(super) fn solve(
         &mut self,
         instances: &mut [Box<dyn Instance>],
@@ -249,6 +254,7 @@ impl Loop {
         t: f64,
         initializing: bool,
         limits: &LoopLimits,
+        held: &dyn Fn(usize) -> bool,
     ) -> Result<()> {
         let (rtol, atol) = (limits.tolerance, limits.tolerance * 1e-2);
         let mut omega = 1.0;
@@ -259,6 +265,9 @@ impl Loop {
             residual = 0.0;
             for d in 0..self.dests.len() {
                 let (inst, ref vrs, ref at) = self.dests[d];
+                if held(inst) {
+                    continue;
+                }
                 let mut within = true;
                 for &k in at {
                     let f = self.substitute(ports, k);
@@ -315,10 +324,17 @@ impl Loop {
                 }
             }
             for (k, l) in self.discrete.iter().enumerate() {
+                if held(l.to.0) {
+                    continue;
+                }
                 let v = read_value(instances[l.from.0].as_mut(), l.from.1, l.ty)?;
                 if self.last_discrete[k].as_ref() != Some(&v) {
                     converged = false;
-                    v.apply(instances[l.to.0].as_mut(), l.to.1)?;
+                    let mapped = match &l.map {
+                        Some(m) => m.value(v.clone(), t)?,
+                        None => v.clone(),
+                    };
+                    mapped.apply(instances[l.to.0].as_mut(), l.to.1)?;
                     if self.sources.contains(&l.to.0) {
                         ports.read_outputs(l.to.0, instances[l.to.0].as_mut())?;
                     }

@@ -184,34 +184,12 @@ pub struct Plan {
     pub limits: LoopLimits,
 }
 
-/// Plan a run of `sys`: an error for a non-integer rate, for bad loop limits, and (with
-/// Gauss-Seidel, which iterates loops at every base step) for a loop through a component
-/// with a step size of its own.
+/// Plan a run of `sys`: an error for a non-integer rate or bad loop limits.
 pub fn plan(sys: &System, opts: &RunOptions) -> Result<Plan> {
     let limits = opts.loop_limits();
     limits.check()?;
     let factors = factors(sys, opts.step)?;
     let ordering = ordering(sys);
-    if opts.algorithm == Algorithm::GaussSeidel {
-        for lp in &ordering.loops {
-            let slow = lp.iter().find_map(|&l| {
-                let link = &sys.links[l];
-                [link.from.inst, link.to.inst]
-                    .into_iter()
-                    .find(|&i| factors[i] > 1)
-            });
-            if let Some(i) = slow {
-                return Err(Error::invalid(format!(
-                    "the algebraic loop {} passes through component \"{}\", which has a step \
-                     size of its own: Gauss-Seidel iterates loops at every base step, which \
-                     would change its held inputs; give it the base step, or use --algorithm \
-                     jacobi",
-                    loop_name(sys, lp),
-                    sys.instances[i].name
-                )));
-            }
-        }
-    }
     Ok(Plan {
         ordering,
         factors,
@@ -225,7 +203,16 @@ pub fn check(sys: &System, opts: &RunOptions) -> Result<Plan> {
     let p = plan(sys, opts)?;
     let l = p.limits;
     for lp in &p.ordering.loops {
+        let multi_rate = lp.iter().any(|&l| {
+            let link = &sys.links[l];
+            p.factors[link.from.inst] > 1 || p.factors[link.to.inst] > 1
+        });
         let how = match opts.algorithm {
+            Algorithm::GaussSeidel if multi_rate => {
+                "iterated at initialization and at every base step; its members with a step \
+                 size of their own take its values at their own communication points only, \
+                 their outputs held in between"
+            }
             Algorithm::GaussSeidel => "iterated at initialization and at every communication point",
             Algorithm::Jacobi => {
                 "iterated at initialization; jacobi then takes every input from the previous \
@@ -244,18 +231,22 @@ pub fn check(sys: &System, opts: &RunOptions) -> Result<Plan> {
     Ok(p)
 }
 
-/// Copy one connection's current source value into its destination.
+/// Copy one connection's current source value (at time `t`) into its destination.
 fn transfer(
     sys: &System,
     instances: &mut [Box<dyn Instance>],
     l: &crate::system::Link,
+    t: f64,
 ) -> Result<()> {
     use crate::values::Value;
     let vr_from = sys.variable(l.from).value_reference;
     let vr_to = sys.variable(l.to).value_reference;
     let value = match loops::read_value(instances[l.from.inst].as_mut(), vr_from, l.ty)? {
         Value::Real(v) => Value::Real(l.factor * v + l.offset),
-        other => other,
+        other => match &l.map {
+            Some(m) => m.value(other, t)?,
+            None => other,
+        },
     };
     value.apply(instances[l.to.inst].as_mut(), vr_to)
 }
@@ -294,13 +285,20 @@ impl Run {
             .collect();
         for step in &plan.ordering.init {
             match *step {
-                InitStep::Link(i) => transfer(sys, &mut instances, &sys.links[i])?,
+                InitStep::Link(i) => transfer(sys, &mut instances, &sys.links[i], opts.start)?,
                 InitStep::Loop(k) => {
                     let lp = &mut lps[k];
                     for &s in lp.sources() {
                         ports.read_outputs(s, instances[s].as_mut())?;
                     }
-                    match lp.solve(&mut instances, &mut ports, opts.start, true, &plan.limits) {
+                    match lp.solve(
+                        &mut instances,
+                        &mut ports,
+                        opts.start,
+                        true,
+                        &plan.limits,
+                        &|_| false,
+                    ) {
                         Ok(()) => {}
                         // jacobi runs any system (as libcosim does): it goes on from there
                         Err(Error::Fmu(m)) if opts.algorithm == Algorithm::Jacobi => {
@@ -327,15 +325,17 @@ impl Run {
         } else {
             lps.clear();
         }
-        let mode = if !(lps.is_empty() && plan.factors.iter().all(|&d| d == 1)) {
-            Mode::General
-        } else if opts.algorithm == Algorithm::Jacobi {
-            Mode::Jacobi
-        } else if ports.all_real {
-            Mode::RealGaussSeidel
-        } else {
-            Mode::GaussSeidel
-        };
+        // mapped connections are set by the general step only
+        let mode =
+            if !(lps.is_empty() && plan.factors.iter().all(|&d| d == 1)) || ports.has_mapped() {
+                Mode::General
+            } else if opts.algorithm == Algorithm::Jacobi {
+                Mode::Jacobi
+            } else if ports.all_real {
+                Mode::RealGaussSeidel
+            } else {
+                Mode::GaussSeidel
+            };
         let n = instances.len();
         let mut run = Run {
             instances,

@@ -187,6 +187,21 @@ pub(super) struct PortTable {
     at: Vec<usize>,
     /// Every instance exchanges Reals only ([`PortTable::step_real_all`]).
     pub all_real: bool,
+    /// The connections through a mapping transformation (see [`Mapped`]).
+    mapped: Vec<Mapped>,
+}
+
+/// A connection through a mapping transformation (Integer, Enumeration or Boolean): not an
+/// input of the kind's table, but set by [`PortTable::write_mapped`] after the instance's
+/// other inputs, which only the general step calls (a system with one runs that step, so
+/// the other steps pay nothing for mappings).
+struct Mapped {
+    /// the destination's position, and its input's value reference
+    at: usize,
+    vr: u32,
+    /// the source in the Integer or Boolean bus
+    index: usize,
+    map: std::sync::Arc<crate::system::LinkMap>,
 }
 
 impl PortTable {
@@ -231,6 +246,31 @@ impl PortTable {
     pub fn note_real_input(&mut self, inst: usize, index: usize, v: f64) {
         let at = self.at[inst];
         self.real.ports[at].x.inputs[index] = v;
+    }
+
+    /// Whether any connection goes through a mapping transformation.
+    pub fn has_mapped(&self) -> bool {
+        !self.mapped.is_empty()
+    }
+
+    /// Set instance `i`'s inputs that arrive through mapping transformations, from the
+    /// cached outputs of their sources, at time `t` (for the message of a value the table
+    /// does not list).
+    pub fn write_mapped(&mut self, i: usize, inst: &mut dyn Instance, t: f64) -> Result<()> {
+        let at = self.at[i];
+        for m in self.mapped.iter().filter(|m| m.at == at) {
+            match &m.map.map {
+                crate::system::ValueMap::Integer(_) => {
+                    let v = m.map.integer(self.integer.bus[m.index], t)?;
+                    inst.set_integer(&[m.vr], &[v])?;
+                }
+                crate::system::ValueMap::Boolean(_) => {
+                    let v = m.map.boolean(self.boolean.bus[m.index], t)?;
+                    inst.set_boolean(&[m.vr], &[v])?;
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Read instance `i`'s cached outputs.
@@ -319,7 +359,10 @@ pub(super) fn build(sys: &System, order: &[usize]) -> PortTable {
         steps: order.iter().map(|&i| (i, Flags::default())).collect(),
         at,
         all_real: false,
+        mapped: Vec::new(),
     };
+    // mapped connections: (destination position, vr, source position, kind, local index)
+    let mut mapped = Vec::new();
     // per kind and destination position: the position of each input's source
     let mut from: [Vec<Vec<usize>>; 4] = std::array::from_fn(|_| vec![Vec::new(); n]);
     fn add<K: Transfer>(
@@ -344,6 +387,22 @@ pub(super) fn build(sys: &System, order: &[usize]) -> PortTable {
     for l in &sys.links {
         let vr_from = sys.variable(l.from).value_reference;
         let vr_to = sys.variable(l.to).value_reference;
+        if let Some(map) = &l.map {
+            let (src, dst) = (t.at[l.from.inst], t.at[l.to.inst]);
+            let local = match l.ty {
+                VarType::Boolean => t.boolean.output(src, vr_from),
+                _ => t.integer.output(src, vr_from),
+            };
+            mapped.push((
+                dst,
+                vr_to,
+                src,
+                l.ty == VarType::Boolean,
+                local,
+                map.clone(),
+            ));
+            continue;
+        }
         match l.ty {
             VarType::Real => add::<RealKind>(&mut t, &mut from[0], l, vr_from, vr_to),
             VarType::Integer | VarType::Enumeration => {
@@ -357,6 +416,19 @@ pub(super) fn build(sys: &System, order: &[usize]) -> PortTable {
     t.integer.lay_out(&from[1]);
     t.boolean.lay_out(&from[2]);
     t.string.lay_out(&from[3]);
+    for (at, vr, src, boolean, local, map) in mapped {
+        let start = if boolean {
+            t.boolean.ports[src].out_start
+        } else {
+            t.integer.ports[src].out_start
+        };
+        t.mapped.push(Mapped {
+            at,
+            vr,
+            index: start + local,
+            map,
+        });
+    }
     fn ins<V>(p: &Ports<V>) -> bool {
         !p.x.in_vr.is_empty()
     }
@@ -370,10 +442,11 @@ pub(super) fn build(sys: &System, order: &[usize]) -> PortTable {
             &t.boolean.ports[k],
             &t.string.ports[k],
         );
+        let mapped_in = t.mapped.iter().any(|m| m.at == k);
         t.steps[k].1 = Flags {
-            has_inputs: ins(r) || ins(i) || ins(b) || ins(s),
+            has_inputs: ins(r) || ins(i) || ins(b) || ins(s) || mapped_in,
             has_outputs: outs(r) || outs(i) || outs(b) || outs(s),
-            real_only: !(ins(i) || outs(i) || ins(b) || outs(b) || ins(s) || outs(s)),
+            real_only: !(ins(i) || outs(i) || ins(b) || outs(b) || ins(s) || outs(s) || mapped_in),
         };
     }
     t.all_real = t.steps.iter().all(|s| s.1.real_only);

@@ -67,7 +67,7 @@ impl Run {
                     let d = self.factors[i];
                     if d == 1 {
                         if self.ports.flags(i).has_inputs {
-                            self.write_inputs(i)?;
+                            self.write_inputs_at(i, t)?;
                         }
                         self.advance(i, t, h)?;
                         if self.ports.flags(i).has_outputs {
@@ -86,12 +86,20 @@ impl Run {
                                 continue;
                             }
                         }
+                        // a member with a step size of its own takes the loop's values at
+                        // its own communication points only, its outputs held in between
+                        let factors = &self.factors;
+                        let held = |i: usize| {
+                            let d = factors[i];
+                            d > 1 && !((j + 1).is_multiple_of(d) || last)
+                        };
                         self.loops[k].solve(
                             &mut self.instances,
                             &mut self.ports,
                             end,
                             false,
                             &self.limits,
+                            &held,
                         )?;
                     }
                 }
@@ -100,7 +108,7 @@ impl Run {
                 let n = self.instances.len();
                 for i in 0..n {
                     if self.factors[i] == 1 && self.ports.flags(i).has_inputs {
-                        self.write_inputs(i)?;
+                        self.write_inputs_at(i, t)?;
                     }
                 }
                 for i in 0..n {
@@ -140,10 +148,21 @@ impl Run {
     fn next_window(&mut self, i: usize, end: f64, ended: bool) -> Result<()> {
         self.window_start[i] = end;
         if !ended && self.ports.flags(i).has_inputs {
-            self.write_inputs(i)?;
+            self.write_inputs_at(i, end)?;
         }
         if self.ports.flags(i).has_outputs {
             self.read_outputs(i)?;
+        }
+        Ok(())
+    }
+
+    /// Set instance `i`'s inputs for a step from `t`, those through mapping transformations
+    /// too.
+    #[inline]
+    fn write_inputs_at(&mut self, i: usize, t: f64) -> Result<()> {
+        self.write_inputs(i)?;
+        if self.ports.has_mapped() {
+            self.ports.write_mapped(i, self.instances[i].as_mut(), t)?;
         }
         Ok(())
     }

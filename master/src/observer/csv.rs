@@ -279,6 +279,7 @@ mod tests {
             inst: 0,
             vr: 0,
             ty,
+            scale: None,
         }
     }
 

@@ -64,6 +64,7 @@ mod tests {
             inst: 0,
             vr: 0,
             ty,
+            scale: None,
         }
     }
 

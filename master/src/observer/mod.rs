@@ -29,6 +29,9 @@ pub struct Column {
     pub inst: usize,
     pub vr: u32,
     pub ty: VarType,
+    /// A Real column recorded as `factor * value + offset` (a system connector's value, see
+    /// [`crate::system::SystemConnector`]); None: as read.
+    pub scale: Option<(f64, f64)>,
 }
 
 /// The values of the recorded columns at one communication point.
@@ -115,6 +118,8 @@ pub struct Sampler {
     numbers: Vec<f64>,
     texts: Vec<String>,
     rows: usize,
+    /// The columns recorded scaled (column, factor, offset): usually none.
+    scaled: Vec<(usize, f64, f64)>,
 }
 
 impl Sampler {
@@ -141,6 +146,11 @@ impl Sampler {
             numbers: vec![f64::NAN; columns.len()],
             texts: vec![String::new(); columns.len()],
             rows: 0,
+            scaled: columns
+                .iter()
+                .enumerate()
+                .filter_map(|(k, c)| c.scale.map(|(f, o)| (k, f, o)))
+                .collect(),
         }
     }
 
@@ -199,6 +209,9 @@ impl Sampler {
                 texts[col].clear();
                 texts[col].push_str(v);
             })?;
+        }
+        for &(col, f, o) in &self.scaled {
+            numbers[col] = f * numbers[col] + o;
         }
         // the FMI calls are done: the observers may touch their buffers (see crate::crash)
         crate::crash::leave();

@@ -312,6 +312,7 @@ mod tests {
                 inst: 0,
                 vr: i as u32,
                 ty: crate::fmi::model_description::VarType::Real,
+                scale: None,
             })
             .collect();
         o.start(&cols).unwrap();

@@ -46,7 +46,8 @@ pub fn glob_match(pattern: &str, text: &str) -> bool {
 }
 
 /// The columns recorded: `patterns` (globs on `instance.variable`, or on `variable` when not
-/// `qualified`) or every output.
+/// `qualified`) or every output. Patterns also match the system connectors a variable drives
+/// (`sub.out`, see [`crate::system::SystemConnector`]), after the variables.
 pub fn columns(sys: &System, patterns: &[String], qualified: bool) -> Result<Vec<Column>> {
     let compiled: Vec<Pattern> = patterns
         .iter()
@@ -76,6 +77,32 @@ pub fn columns(sys: &System, patterns: &[String], qualified: bool) -> Result<Vec
                     inst: i,
                     vr: var.value_reference,
                     ty: var.ty,
+                    scale: None,
+                });
+            }
+        }
+    }
+    // system connectors (`sub.out`), only when a pattern names them (and qualified names
+    // are in use): a run records nothing for them otherwise
+    if qualified && !patterns.is_empty() {
+        for c in &sys.connectors {
+            let mut any = false;
+            for (k, p) in compiled.iter().enumerate() {
+                if p.matches(&c.name) {
+                    used[k] = true;
+                    any = true;
+                }
+            }
+            if any {
+                let var = sys.variable(c.source);
+                cols.push(Column {
+                    name: c.name.clone(),
+                    inst: c.source.inst,
+                    vr: var.value_reference,
+                    ty: var.ty,
+                    scale: (var.ty == crate::fmi::model_description::VarType::Real
+                        && (c.factor != 1.0 || c.offset != 0.0))
+                        .then_some((c.factor, c.offset)),
                 });
             }
         }

@@ -120,18 +120,21 @@ mod tests {
                 inst: 0,
                 vr: 1,
                 ty: VarType::Real,
+                scale: None,
             },
             Column {
                 name: "a.s".into(),
                 inst: 0,
                 vr: 2,
                 ty: VarType::String,
+                scale: None,
             },
             Column {
                 name: "a.n".into(),
                 inst: 0,
                 vr: 3,
                 ty: VarType::Integer,
+                scale: None,
             },
         ];
         s.start(&cols).unwrap();
@@ -164,6 +167,7 @@ mod tests {
             inst: 0,
             vr: 0,
             ty: VarType::Real,
+            scale: None,
         }])
         .unwrap();
         let x = s.summary("x").unwrap();

@@ -136,6 +136,7 @@ fn column_named(sys: &System, name: &str) -> Option<Column> {
                 inst: i,
                 vr: sv.value_reference,
                 ty: sv.ty,
+                scale: None,
             });
         }
     }

@@ -6,6 +6,7 @@
 //! apply first, so the outer ones win (SSP 1.0: higher in the hierarchy takes precedence).
 
 use super::flatten::{Flat, Owner, Port};
+use super::mapping::{lookup, map_parameter};
 use super::resolve::ConnectorUnits;
 use super::units::{base_of, unit_conversion};
 use super::{Endpoint, System};
@@ -256,7 +257,12 @@ impl System {
                 }
                 other => {
                     self.hop(flat, units, k, false, &mut cur, &ctx)?;
-                    other.clone()
+                    match &fc.conn.transformation {
+                        Some(t) if !matches!(t, Transformation::Linear { .. }) => {
+                            map_parameter(other, t, &ctx)?
+                        }
+                        _ => other.clone(),
+                    }
                 }
             };
             match &fc.to {
@@ -360,8 +366,4 @@ fn map_value(
         }
         (Some(t), _) => return Err(wrong(t)),
     })
-}
-
-fn lookup<T: PartialEq + Clone>(table: &[(T, T)], v: &T) -> Option<T> {
-    table.iter().find(|(s, _)| s == v).map(|(_, t)| t.clone())
 }

@@ -10,6 +10,7 @@
 
 mod bindings;
 mod flatten;
+mod mapping;
 mod resolve;
 mod units;
 
@@ -29,13 +30,33 @@ pub struct Endpoint {
     pub var: usize,
 }
 
+pub use mapping::{LinkMap, ValueMap};
+
 /// A resolved connection. Real values arrive as `factor * value + offset` (the connection's
-/// LinearTransformation followed by unit conversion); other types are copied.
+/// LinearTransformation followed by unit conversion); other types are copied, or looked up
+/// in the connection's mapping transformation (`map`).
 #[derive(Debug, Clone)]
 pub struct Link {
     pub from: Endpoint,
     pub to: Endpoint,
     pub ty: VarType,
+    pub factor: f64,
+    pub offset: f64,
+    /// an Integer, Enumeration or Boolean connection's mapping table (SSP 1.0's
+    /// `ssc:*MappingTransformation`), else None
+    pub map: Option<Arc<LinkMap>>,
+}
+
+/// A connector of a system (a nested one, or the root) that a variable drives, directly or
+/// through other connectors: recordable as a result column named by its path (`sub.out`;
+/// at the root the system's name, `Root.out`), as OMSimulator records system connectors.
+/// The column reads the source variable; nothing is computed for a connector not recorded.
+#[derive(Debug, Clone)]
+pub struct SystemConnector {
+    pub name: String,
+    pub source: Endpoint,
+    /// Real values arrive as `factor * source + offset` (the transformations and unit
+    /// conversions on the way to the connector)
     pub factor: f64,
     pub offset: f64,
 }
@@ -70,6 +91,8 @@ pub struct System {
     pub fmus: Vec<Arc<dyn Model>>,
     pub instances: Vec<InstanceDecl>,
     pub links: Vec<Link>,
+    /// The system connectors a variable drives (result columns when recorded).
+    pub connectors: Vec<SystemConnector>,
     /// The system's own values (parameter bindings), applied in order before
     /// initialization (later ones win).
     pub start_values: Vec<(Endpoint, Value)>,
@@ -133,6 +156,7 @@ impl System {
                 step_size: None,
             }],
             links: Vec::new(),
+            connectors: Vec::new(),
             start_values: Vec::new(),
             overrides: Vec::new(),
             default_experiment: de,

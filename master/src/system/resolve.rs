@@ -4,6 +4,7 @@
 //! (`bindings.rs`: inner levels first, the outer ones win).
 
 use super::flatten::{Flat, Port};
+use super::mapping::LinkMap;
 use super::units::{base_of, unit_conversion};
 use super::{Endpoint, InstanceDecl, Isolation, Link, System};
 use crate::error::{Error, Result};
@@ -13,6 +14,7 @@ use crate::ssp::{self, SspPackage, Transformation};
 use crate::values::with_article;
 use std::collections::{HashMap, HashSet};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Does a connector's `kind` agree with its FMU variable's causality?
 enum Agreement {
@@ -72,6 +74,7 @@ impl System {
             fmus: Vec::new(),
             instances: Vec::new(),
             links: Vec::new(),
+            connectors: Vec::new(),
             start_values: Vec::new(),
             overrides: Vec::new(),
             default_experiment: st.default_experiment,
@@ -82,7 +85,8 @@ impl System {
         let connector_units = sys.check_connectors(&flat)?;
         let assignments = sys.assignments(&flat)?;
         let bound: HashSet<&Port> = assignments.iter().map(|a| &a.target).collect();
-        sys.add_connections(&flat, &connector_units, &bound)?;
+        let driver = sys.add_connections(&flat, &connector_units, &bound)?;
+        sys.add_system_connectors(&flat, &connector_units, &driver);
         sys.apply_assignments(&flat, &connector_units, &assignments)?;
         Ok(sys)
     }
@@ -289,12 +293,19 @@ impl System {
                 }
                 (factor, offset) = (*f, *o);
             }
-            Some(t) => {
+            Some(Transformation::Other(name)) => {
                 return Err(Error::invalid(format!(
-                    "{ctx}: {} is not supported in connections (only ssc:LinearTransformation; the mapping transformations work in parameter mappings)",
-                    t.element_name()
+                    "{ctx}: ssc:{name} is not a transformation of SSP 1.0"
                 )))
             }
+            Some(t) if real => {
+                let what = t.element_name();
+                return Err(Error::invalid(format!(
+                    "{ctx}: ssc:{what} does not apply to Real connectors (ssc:LinearTransformation does)"
+                )));
+            }
+            // a mapping table: resolved by the caller with the variables at both ends
+            Some(_) => {}
         }
         if real {
             let target = self.port_unit(flat, units, &fc.to);
@@ -347,12 +358,13 @@ impl System {
 
     /// The connections: followed through system connectors from variable to variable, then
     /// checked for causality, types, transformations and units.
-    fn add_connections(
+    /// Returns the connection that drives each system connector.
+    fn add_connections<'f>(
         &mut self,
-        flat: &Flat,
+        flat: &'f Flat,
         units: &ConnectorUnits,
         bound: &HashSet<&Port>,
-    ) -> Result<()> {
+    ) -> Result<HashMap<&'f Port, usize>> {
         // who drives each system connector, and who reads it
         let mut driver: HashMap<&Port, usize> = HashMap::new();
         let mut read: HashSet<&Port> = HashSet::new();
@@ -466,6 +478,7 @@ impl System {
                 None
             };
             let (mut factor, mut offset) = (1.0, 0.0);
+            let mut map: Option<(usize, LinkMap)> = None;
             for &h in &chain.hops {
                 let hctx =
                     flat.connection_context(flat.connections[h].sys, flat.connections[h].conn);
@@ -476,6 +489,22 @@ impl System {
                     offset = f * offset + o;
                     factor *= f;
                 }
+                if let Some(t) = &flat.connections[h].conn.transformation {
+                    if matches!(t, Transformation::Linear { .. }) {
+                        continue;
+                    }
+                    if let Some((first, _)) = &map {
+                        let fc0 = &flat.connections[*first];
+                        return Err(Error::invalid(format!(
+                            "{hctx}: a second mapping transformation on the way from {} to {} (the first: {}); give the value one table",
+                            self.qualified(from),
+                            self.qualified(to),
+                            flat.connection_context(fc0.sys, fc0.conn)
+                        )));
+                    }
+                    let lm = LinkMap::new(t, self.variable(from), self.variable(to), &hctx)?;
+                    map = Some((h, lm));
+                }
             }
             self.links.push(Link {
                 from,
@@ -483,9 +512,72 @@ impl System {
                 ty: fv.ty,
                 factor,
                 offset,
+                map: map.map(|(_, m)| Arc::new(m)),
             });
         }
-        Ok(())
+        Ok(driver)
+    }
+
+    /// The system connectors a variable drives, as recordable columns (see
+    /// [`super::SystemConnector`]). A connector whose value passes a mapping transformation,
+    /// or that a name of a variable column already names, is left out.
+    fn add_system_connectors(
+        &mut self,
+        flat: &Flat,
+        units: &ConnectorUnits,
+        driver: &HashMap<&Port, usize>,
+    ) {
+        let mut ports: Vec<(&Port, usize)> = driver.iter().map(|(p, &k)| (*p, k)).collect();
+        ports.sort_by_key(|&(_, k)| k);
+        for (port, k) in ports {
+            let ctx = flat.connection_context(flat.connections[k].sys, flat.connections[k].conn);
+            let Ok(chain) = System::chain(flat, driver, k, &ctx) else {
+                continue;
+            };
+            let Port::Var(i, v) = &chain.source else {
+                continue;
+            };
+            let Ok(source) = self.var_endpoint(*i, v, &ctx) else {
+                continue;
+            };
+            let real = self.variable(source).ty == VarType::Real;
+            let mut cur = if real {
+                self.port_unit(flat, units, &chain.source)
+            } else {
+                None
+            };
+            let (mut factor, mut offset) = (1.0, 0.0);
+            let mut ok = true;
+            for &h in &chain.hops {
+                let t = &flat.connections[h].conn.transformation;
+                if t.as_ref()
+                    .is_some_and(|t| !matches!(t, Transformation::Linear { .. }))
+                {
+                    ok = false;
+                    break;
+                }
+                match self.hop(flat, units, h, real, &mut cur, &ctx) {
+                    Ok((f, o)) => {
+                        offset = f * offset + o;
+                        factor *= f;
+                    }
+                    Err(_) => {
+                        ok = false;
+                        break;
+                    }
+                }
+            }
+            let name = flat.port_name(port);
+            if !ok || self.qualified_endpoint(&name, "").is_ok() {
+                continue;
+            }
+            self.connectors.push(super::SystemConnector {
+                name,
+                source,
+                factor,
+                offset,
+            });
+        }
     }
 
     /// SSP 1.0 connects declared connectors; tools (OMSimulator, fmpy) also accept a variable
