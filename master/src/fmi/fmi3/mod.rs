@@ -9,6 +9,8 @@
 
 mod ffi;
 mod instance;
+mod log;
+mod values;
 
 pub use instance::Fmi3Instance;
 
