@@ -388,7 +388,7 @@ impl Fmu {
         Ok(match self.interface {
             Interface::CoSimulation => Box::new(inner),
             Interface::ModelExchange => Box::new(crate::fmi::me::MeInstance::new(
-                inner,
+                Box::new(inner),
                 &self.md,
                 &self.me_options,
             )?),

@@ -1,11 +1,12 @@
-//! Events of a Model Exchange FMU (FMI 2.0 3.1 and 3.2.2): which event indicators changed
-//! sign over a step, the bracketing root finder that locates the first crossing, and the
-//! event iteration (fmi2NewDiscreteStates until the FMU needs no more).
+//! Events of a Model Exchange FMU (FMI 2.0 3.1 and 3.2.2, FMI 3.0 3.1): which event indicators
+//! changed sign over a step, the bracketing root finder that locates the first crossing, and
+//! the event iteration (fmi2NewDiscreteStates / fmi3UpdateDiscreteStates until the FMU needs
+//! no more).
 
 use crate::error::{Error, Result};
-use crate::fmi::fmi2::Fmi2Instance;
+use crate::fmi::me::fmu::MeFmu;
 
-/// The most fmi2NewDiscreteStates calls of one event; more is a model whose discrete states
+/// The most fmi2NewDiscreteStates (fmi3UpdateDiscreteStates) calls of one event; more is a model whose discrete states
 /// never settle (an error).
 pub const MAX_EVENT_ITERATIONS: usize = 100;
 
@@ -90,27 +91,28 @@ pub struct EventOutcome {
     pub next_time_event: Option<f64>,
 }
 
-/// The event iteration at time `t` of an FMU in event mode: fmi2NewDiscreteStates until
-/// newDiscreteStatesNeeded is false or the simulation is to end, at most
+/// The event iteration at time `t` of an FMU in event mode: fmi2NewDiscreteStates
+/// (fmi3UpdateDiscreteStates) until no more are needed or the simulation is to end, at most
 /// [`MAX_EVENT_ITERATIONS`] calls.
-pub(crate) fn iterate(fmu: &mut Fmi2Instance, t: f64) -> Result<EventOutcome> {
+pub(crate) fn iterate(fmu: &mut dyn MeFmu, t: f64) -> Result<EventOutcome> {
     let mut out = EventOutcome::default();
     for _ in 0..MAX_EVENT_ITERATIONS {
-        let info = fmu.new_discrete_states()?;
-        out.states_changed |= info.valuesOfContinuousStatesChanged != 0;
-        out.nominals_changed |= info.nominalsOfContinuousStatesChanged != 0;
-        out.next_time_event = (info.nextEventTimeDefined != 0).then_some(info.nextEventTime);
-        if info.terminateSimulation != 0 {
+        let info = fmu.update_discrete_states()?;
+        out.states_changed |= info.values_changed;
+        out.nominals_changed |= info.nominals_changed;
+        out.next_time_event = info.next_event_time;
+        if info.terminate {
             out.terminate = true;
             return Ok(out);
         }
-        if info.newDiscreteStatesNeeded == 0 {
+        if !info.needed {
             return Ok(out);
         }
     }
     Err(Error::Fmu(format!(
-        "{}: the event iteration at t = {t} did not settle: fmi2NewDiscreteStates still needed new discrete states after {MAX_EVENT_ITERATIONS} calls",
-        crate::fmi::Instance::name(fmu)
+        "{}: the event iteration at t = {t} did not settle: {} still needed new discrete states after {MAX_EVENT_ITERATIONS} calls",
+        fmu.name(),
+        fmu.update_call()
     )))
 }
 

@@ -1,11 +1,13 @@
 //! The FMI 2.0 Model Exchange functions (fmi2FunctionTypes.h, section 3.2.1): their C types,
-//! loaded with the common functions' loader (`fmi2_api!` in fmi2.rs), and safe calls on an
-//! [`Fmi2Instance`] of a Model Exchange FMU, whose status checks they share.
+//! loaded with the common functions' loader (`fmi2_api!` in fmi2.rs), and the integrator's
+//! calls ([`MeFmu`]) on an [`Fmi2Instance`] of a Model Exchange FMU, whose status checks they
+//! share.
 
 #![allow(non_camel_case_types, non_snake_case)]
 
 use crate::error::{Error, Result};
 use crate::fmi::fmi2::{fmi2_api, Component, Fmi2Instance};
+use crate::fmi::me::fmu::{DiscreteUpdate, MeFmu, StepEvent};
 use std::ffi::c_int;
 
 type Status = c_int;
@@ -54,13 +56,6 @@ fmi2_api! {
     }
 }
 
-/// What fmi2CompletedIntegratorStep says.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct StepEvent {
-    pub enter_event_mode: bool,
-    pub terminate_simulation: bool,
-}
-
 impl Fmi2Instance {
     fn me(&self) -> Result<&MeFunctions> {
         self.api.me.as_ref().ok_or_else(|| {
@@ -74,31 +69,47 @@ impl Fmi2Instance {
     fn name_str(&self) -> &str {
         crate::fmi::Instance::name(self)
     }
+}
 
-    pub(crate) fn enter_event_mode(&mut self) -> Result<()> {
+impl MeFmu for Fmi2Instance {
+    fn enter_event_mode(&mut self) -> Result<()> {
         let f = self.me()?.enter_event_mode;
         // SAFETY: valid instance.
         let s = unsafe { f(self.c) };
         self.check("fmi2EnterEventMode", s).map(drop)
     }
 
-    pub(crate) fn new_discrete_states(&mut self) -> Result<fmi2EventInfo> {
+    fn update_discrete_states(&mut self) -> Result<DiscreteUpdate> {
         let f = self.me()?.new_discrete_states;
         let mut info = fmi2EventInfo::default();
         // SAFETY: valid instance; `info` is a valid fmi2EventInfo to write.
         let s = unsafe { f(self.c, &mut info) };
         self.check("fmi2NewDiscreteStates", s)?;
-        Ok(info)
+        Ok(DiscreteUpdate {
+            needed: info.newDiscreteStatesNeeded != 0,
+            terminate: info.terminateSimulation != 0,
+            nominals_changed: info.nominalsOfContinuousStatesChanged != 0,
+            values_changed: info.valuesOfContinuousStatesChanged != 0,
+            next_event_time: (info.nextEventTimeDefined != 0).then_some(info.nextEventTime),
+        })
     }
 
-    pub(crate) fn enter_continuous_time_mode(&mut self) -> Result<()> {
+    fn update_call(&self) -> &'static str {
+        "fmi2NewDiscreteStates"
+    }
+
+    fn step_site(&self) -> Option<&crate::crash::Site> {
+        Some(&self.sites[crate::crash::DO_STEP as usize])
+    }
+
+    fn enter_continuous_time_mode(&mut self) -> Result<()> {
         let f = self.me()?.enter_continuous_time_mode;
         // SAFETY: valid instance.
         let s = unsafe { f(self.c) };
         self.check("fmi2EnterContinuousTimeMode", s).map(drop)
     }
 
-    pub(crate) fn completed_integrator_step(&mut self) -> Result<StepEvent> {
+    fn completed_integrator_step(&mut self) -> Result<StepEvent> {
         let f = self.me()?.completed_integrator_step;
         let (mut enter, mut terminate): (Boolean, Boolean) = (0, 0);
         // SAFETY: valid instance; both flags are valid fmi2Booleans to write. The master
@@ -111,28 +122,28 @@ impl Fmi2Instance {
         })
     }
 
-    pub(crate) fn set_time(&mut self, t: f64) -> Result<()> {
+    fn set_time(&mut self, t: f64) -> Result<()> {
         let f = self.me()?.set_time;
         // SAFETY: valid instance; a plain value.
         let s = unsafe { f(self.c, t) };
         self.check("fmi2SetTime", s).map(drop)
     }
 
-    pub(crate) fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
         let f = self.me()?.set_continuous_states;
         // SAFETY: `x` holds x.len() values.
         let s = unsafe { f(self.c, x.as_ptr(), x.len()) };
         self.check("fmi2SetContinuousStates", s).map(drop)
     }
 
-    pub(crate) fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<()> {
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<()> {
         let f = self.me()?.get_derivatives;
         // SAFETY: `dx` holds dx.len() values to write.
         let s = unsafe { f(self.c, dx.as_mut_ptr(), dx.len()) };
         self.check("fmi2GetDerivatives", s).map(drop)
     }
 
-    pub(crate) fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<()> {
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<()> {
         if z.is_empty() {
             return Ok(());
         }
@@ -142,14 +153,14 @@ impl Fmi2Instance {
         self.check("fmi2GetEventIndicators", s).map(drop)
     }
 
-    pub(crate) fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<()> {
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<()> {
         let f = self.me()?.get_continuous_states;
         // SAFETY: `x` holds x.len() values to write.
         let s = unsafe { f(self.c, x.as_mut_ptr(), x.len()) };
         self.check("fmi2GetContinuousStates", s).map(drop)
     }
 
-    pub(crate) fn get_nominals_of_continuous_states(&mut self, x: &mut [f64]) -> Result<()> {
+    fn get_nominals_of_continuous_states(&mut self, x: &mut [f64]) -> Result<()> {
         let f = self.me()?.get_nominals_of_continuous_states;
         // SAFETY: `x` holds x.len() values to write.
         let s = unsafe { f(self.c, x.as_mut_ptr(), x.len()) };
@@ -157,12 +168,12 @@ impl Fmi2Instance {
     }
 
     /// Whether fmi2GetDirectionalDerivative is there (and the FMU says it provides it).
-    pub(crate) fn has_directional_derivative(&self) -> bool {
+    fn has_directional_derivative(&self) -> bool {
         self.api.opt.directional_derivative.is_some()
     }
 
     /// `dv_unknown = (d unknowns / d knowns) · dv_known` (fmi2GetDirectionalDerivative).
-    pub(crate) fn get_directional_derivative(
+    fn get_directional_derivative(
         &mut self,
         unknowns: &[u32],
         knowns: &[u32],

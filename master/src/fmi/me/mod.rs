@@ -1,8 +1,10 @@
-//! FMI 2.0 Model Exchange import: an ME FMU integrated by the master, so that it looks like a
-//! Co-Simulation component to the rest of it ([`MeInstance`] is an [`Instance`]: `do_step`
-//! integrates from `t` to `t + h` with the inputs held).
+//! Model Exchange import (FMI 2.0 and 3.0): an ME FMU integrated by the master, so that it looks
+//! like a Co-Simulation component to the rest of it ([`MeInstance`] is an [`Instance`]:
+//! `do_step` integrates from `t` to `t + h` with the inputs held).
 //!
-//! - [`functions`]: the ME functions of the binary (loaded with the common ones in fmi2.rs);
+//! - [`fmu`]: what the integrator asks of the FMU ([`MeFmu`]), whatever its FMI version;
+//! - [`functions`]: the FMI 2.0 ME functions of the binary (loaded with the common ones in
+//!   fmi2.rs), the FMI 2.0 [`MeFmu`] (the FMI 3.0 one is in `fmi/fmi3/me.rs`);
 //! - [`ode`]: the FMU as an ODE (right-hand side, Jacobian-vector product, event indicators);
 //! - [`solver`]: the solvers (diffsol's BDF and Tsit5(4), forward Euler);
 //! - [`events`]: state-event location and the event iteration.
@@ -17,15 +19,16 @@
 //! ([`StepResult::Terminated`]).
 
 pub mod events;
+pub mod fmu;
 pub mod functions;
 pub mod ode;
 pub mod rows;
 pub mod solver;
 
+pub use fmu::MeFmu;
 pub use solver::Solver;
 
 use crate::error::{Error, Result};
-use crate::fmi::fmi2::Fmi2Instance;
 use crate::fmi::instance::{Instance, StepOutcome, StepResult};
 use crate::fmi::model_description::ModelDescription;
 use ode::Ode;
@@ -55,7 +58,7 @@ pub struct Statistics {
 
 /// A Model Exchange FMU instance, integrated by the master.
 pub struct MeInstance {
-    fmu: Fmi2Instance,
+    fmu: Box<dyn MeFmu>,
     options: MeOptions,
     /// value references of the continuous states and their derivatives, in the order of the
     /// states vector (`<ModelStructure><Derivatives>`)
@@ -83,10 +86,9 @@ pub struct MeInstance {
     pub stats: Statistics,
 }
 
-// SAFETY-free: the solver history holds plain vectors; Fmi2Instance is Send.
 impl MeInstance {
-    /// Wrap an FMI 2.0 instance of a Model Exchange FMU described by `md`.
-    pub fn new(fmu: Fmi2Instance, md: &ModelDescription, options: &MeOptions) -> Result<Self> {
+    /// Wrap an instance (FMI 2.0 or 3.0) of a Model Exchange FMU described by `md`.
+    pub fn new(fmu: Box<dyn MeFmu>, md: &ModelDescription, options: &MeOptions) -> Result<Self> {
         let me = md.model_exchange.as_ref().ok_or_else(|| {
             Error::invalid(format!(
                 "{}: the FMU has no <ModelExchange> element",
@@ -163,7 +165,7 @@ impl MeInstance {
 
     /// The event iteration (the FMU in event mode), then back to continuous-time mode.
     fn settle(&mut self) -> Result<()> {
-        let out = events::iterate(&mut self.fmu, self.time)?;
+        let out = events::iterate(&mut *self.fmu, self.time)?;
         self.stats.events += 1;
         self.saved = None;
         if out.terminate {
@@ -173,8 +175,9 @@ impl MeInstance {
         if let Some(te) = out.next_time_event {
             if te.is_nan() || te <= self.time {
                 return Err(Error::Fmu(format!(
-                    "{}: fmi2NewDiscreteStates gave nextEventTime = {te}, not after the event at t = {}",
+                    "{}: {} gave nextEventTime = {te}, not after the event at t = {}",
                     self.fmu.name(),
+                    self.fmu.update_call(),
                     self.time
                 )));
             }
@@ -194,13 +197,13 @@ impl MeInstance {
             self.fmu.set_continuous_states(&self.x)?;
         }
         if let Some(rows) = self.event_rows.as_mut() {
-            rows.take(&mut self.fmu, self.time)?;
+            rows.take(&mut *self.fmu, self.time)?;
         }
         self.fmu.enter_event_mode()?;
         self.settle()?;
         if self.terminated.is_none() {
             if let Some(rows) = self.event_rows.as_mut() {
-                rows.take(&mut self.fmu, self.time)?;
+                rows.take(&mut *self.fmu, self.time)?;
             }
         }
         Ok(())
@@ -281,7 +284,7 @@ impl MeInstance {
         let saved = self.saved.take();
         let z0 = self.z.clone();
         let ode = RefCell::new(Ode::new(
-            &mut self.fmu,
+            &mut *self.fmu,
             &self.state_vrs,
             &self.derivative_vrs,
             self.directional,
@@ -468,9 +471,14 @@ impl Instance for MeInstance {
         if let Some(tt) = self.terminated {
             return Ok(StepResult::Terminated(tt));
         }
-        crate::crash::at_time(&self.fmu.sites[crate::crash::DO_STEP as usize], t);
+        let site = self.fmu.step_site().is_some();
+        if let Some(site) = self.fmu.step_site() {
+            crate::crash::at_time(site, t);
+        }
         let r = self.advance(t, t + h);
-        crate::crash::leave();
+        if site {
+            crate::crash::leave();
+        }
         r.map_err(Box::new)
     }
 }

@@ -4,11 +4,11 @@
 //! here (and NaN returned, which makes the solver give up) and reported by the caller.
 
 use crate::error::{Error, Result};
-use crate::fmi::fmi2::Fmi2Instance;
+use crate::fmi::me::fmu::MeFmu;
 
 /// The ODE of one instance during one integration segment.
 pub(crate) struct Ode<'m> {
-    pub fmu: &'m mut Fmi2Instance,
+    pub fmu: &'m mut dyn MeFmu,
     /// value references of the states and of their derivatives (in the states vector order),
     /// for fmi2GetDirectionalDerivative
     pub state_vrs: &'m [u32],
@@ -25,7 +25,7 @@ pub(crate) struct Ode<'m> {
 
 impl<'m> Ode<'m> {
     pub fn new(
-        fmu: &'m mut Fmi2Instance,
+        fmu: &'m mut dyn MeFmu,
         state_vrs: &'m [u32],
         derivative_vrs: &'m [u32],
         directional: bool,
@@ -125,7 +125,7 @@ impl<'m> Ode<'m> {
             Some(e) => e,
             None => Error::Fmu(format!(
                 "{}: the solver failed at t = {t}: {solver_said}",
-                crate::fmi::Instance::name(&*self.fmu)
+                self.fmu.name()
             )),
         }
     }

@@ -4,9 +4,8 @@
 //! ([`crate::fmi::Instance::extra_rows`]).
 
 use crate::error::Result;
-use crate::fmi::fmi2::Fmi2Instance;
+use crate::fmi::me::fmu::MeFmu;
 use crate::fmi::model_description::{ModelDescription, VarType};
-use crate::fmi::Instance;
 use std::collections::HashMap;
 
 /// The values of one row.
@@ -65,7 +64,7 @@ impl EventRows {
     }
 
     /// A row of the FMU's values now, at `time`.
-    pub fn take(&mut self, fmu: &mut Fmi2Instance, time: f64) -> Result<()> {
+    pub fn take(&mut self, fmu: &mut dyn MeFmu, time: f64) -> Result<()> {
         let mut s = Snapshot {
             time,
             real: vec![0.0; self.real_vrs.len()],
