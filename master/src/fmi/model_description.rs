@@ -407,10 +407,11 @@ impl ModelDescription {
     }
 }
 
-/// A `modelIdentifier`: FMI 2.0 (2.2.1) requires a C identifier, since it names the binary
-/// and prefixes its functions. Anything else (`../x`, `/abs/lib`) would let the description
-/// choose a library outside the FMU, so it is refused here, before any path is built.
-fn model_identifier(cx: &Ctx, el: &Element, what: &str) -> Result<String> {
+/// A `modelIdentifier`: FMI 2.0 (2.2.1) and FMI 3.0 (2.4.1) require a C identifier, since it
+/// names the binary and prefixes its functions. Anything else (`../x`, `/abs/lib`) would let
+/// the description choose a library outside the FMU, so it is refused here, before any path is
+/// built. `fmi` is the version that requires it ("2.0", "3.0"), for the message.
+fn model_identifier(cx: &Ctx, el: &Element, what: &str, fmi: &str) -> Result<String> {
     let id = cx.required(el, "modelIdentifier", what)?;
     let mut chars = id.chars();
     let valid = chars
@@ -420,7 +421,7 @@ fn model_identifier(cx: &Ctx, el: &Element, what: &str) -> Result<String> {
     if !valid {
         return Err(cx.error(
             el,
-            format!("{what} modelIdentifier \"{id}\" is not a C identifier (letters, digits and _, not starting with a digit), as FMI 2.0 requires"),
+            format!("{what} modelIdentifier \"{id}\" is not a C identifier (letters, digits and _, not starting with a digit), as FMI {fmi} requires"),
         ));
     }
     Ok(id.to_string())
@@ -430,7 +431,7 @@ fn parse_model_exchange(cx: &Ctx, el: &Element) -> Result<ModelExchange> {
     let what = "<ModelExchange>";
     let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
     Ok(ModelExchange {
-        model_identifier: model_identifier(cx, el, what)?,
+        model_identifier: model_identifier(cx, el, what, "2.0")?,
         needs_execution_tool: flag("needsExecutionTool")?,
         completed_integrator_step_not_needed: flag("completedIntegratorStepNotNeeded")?,
         can_be_instantiated_only_once_per_process: flag("canBeInstantiatedOnlyOncePerProcess")?,
@@ -445,7 +446,7 @@ fn parse_co_simulation(cx: &Ctx, el: &Element) -> Result<CoSimulation> {
     let what = "<CoSimulation>";
     let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
     Ok(CoSimulation {
-        model_identifier: model_identifier(cx, el, what)?,
+        model_identifier: model_identifier(cx, el, what, "2.0")?,
         needs_execution_tool: flag("needsExecutionTool")?,
         can_handle_variable_communication_step_size: flag(
             "canHandleVariableCommunicationStepSize",

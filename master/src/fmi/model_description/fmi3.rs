@@ -10,161 +10,33 @@
 //! value reference of an FMI 3.0 variable is its position in [`ModelDescription::variables`];
 //! the FMU's own is in [`Fmi3Var::vr`].
 //!
-//! Refused, each with one line naming the feature: clocks, Scheduled Execution, an FMU without
-//! Co-Simulation (FMI 3.0 Model Exchange), dimensions that are not fixed.
+//! Model Exchange: `<ModelExchange>`, the `derivative` attributes and `<ModelStructure>`'s
+//! `<ContinuousStateDerivative>` and `<EventIndicator>` fill the same fields as FMI 2.0's
+//! (`model_exchange`, `ScalarVariable::derivative`, `derivatives`,
+//! `number_of_event_indicators`), element by element for arrays.
+//!
+//! Refused, each with one line naming the feature: clocks, Scheduled Execution, dimensions that
+//! are not fixed.
 
 use std::collections::HashMap;
 use std::sync::Arc;
 
+mod connect;
+mod interfaces;
+mod types;
+
+pub use connect::connectable;
+use interfaces::{parse_co_simulation, parse_model_exchange, parse_unit};
+pub use types::{Fmi3Capabilities, Fmi3Extra, Fmi3Type, Fmi3Var};
+
 use super::{
-    parse_base_unit, Causality, CoSimulation, DefaultExperiment, Initial, ModelDescription,
-    ScalarVariable, StartValue, Unit, Unknown, VarType, Variability,
+    model_identifier, parse_base_unit, Causality, CoSimulation, DefaultExperiment, Initial,
+    ModelDescription, ModelExchange, ScalarVariable, StartValue, Unit, Unknown, VarType,
+    Variability,
 };
 use crate::error::{Error, Result};
 use crate::xml::{Ctx, Element};
 use strum::VariantNames;
-
-/// The value types of FMI 3.0 (section 2.4.7), as the XML spells them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Fmi3Type {
-    Float32,
-    Float64,
-    Int8,
-    UInt8,
-    Int16,
-    UInt16,
-    Int32,
-    UInt32,
-    Int64,
-    UInt64,
-    Boolean,
-    String,
-    Binary,
-    Enumeration,
-}
-
-impl Fmi3Type {
-    pub const ALL: [Fmi3Type; 14] = [
-        Fmi3Type::Float32,
-        Fmi3Type::Float64,
-        Fmi3Type::Int8,
-        Fmi3Type::UInt8,
-        Fmi3Type::Int16,
-        Fmi3Type::UInt16,
-        Fmi3Type::Int32,
-        Fmi3Type::UInt32,
-        Fmi3Type::Int64,
-        Fmi3Type::UInt64,
-        Fmi3Type::Boolean,
-        Fmi3Type::String,
-        Fmi3Type::Binary,
-        Fmi3Type::Enumeration,
-    ];
-
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Fmi3Type::Float32 => "Float32",
-            Fmi3Type::Float64 => "Float64",
-            Fmi3Type::Int8 => "Int8",
-            Fmi3Type::UInt8 => "UInt8",
-            Fmi3Type::Int16 => "Int16",
-            Fmi3Type::UInt16 => "UInt16",
-            Fmi3Type::Int32 => "Int32",
-            Fmi3Type::UInt32 => "UInt32",
-            Fmi3Type::Int64 => "Int64",
-            Fmi3Type::UInt64 => "UInt64",
-            Fmi3Type::Boolean => "Boolean",
-            Fmi3Type::String => "String",
-            Fmi3Type::Binary => "Binary",
-            Fmi3Type::Enumeration => "Enumeration",
-        }
-    }
-
-    fn from_name(name: &str) -> Option<Fmi3Type> {
-        Fmi3Type::ALL.into_iter().find(|t| t.as_str() == name)
-    }
-
-    /// The master's kind that holds every value of this type exactly.
-    pub fn carrier(self) -> VarType {
-        match self {
-            Fmi3Type::Float32 | Fmi3Type::Float64 => VarType::Real,
-            Fmi3Type::Int8
-            | Fmi3Type::UInt8
-            | Fmi3Type::Int16
-            | Fmi3Type::UInt16
-            | Fmi3Type::Int32 => VarType::Integer,
-            Fmi3Type::Enumeration => VarType::Enumeration,
-            Fmi3Type::UInt32 | Fmi3Type::Int64 | Fmi3Type::UInt64 => VarType::String,
-            Fmi3Type::Boolean => VarType::Boolean,
-            Fmi3Type::String | Fmi3Type::Binary => VarType::String,
-        }
-    }
-
-    /// The range of an integer type (Enumeration: FMI 3.0's Int64 base, narrowed to the
-    /// master's Integer), else None.
-    pub fn int_range(self) -> Option<(i128, i128)> {
-        Some(match self {
-            Fmi3Type::Int8 => (i8::MIN as i128, i8::MAX as i128),
-            Fmi3Type::UInt8 => (0, u8::MAX as i128),
-            Fmi3Type::Int16 => (i16::MIN as i128, i16::MAX as i128),
-            Fmi3Type::UInt16 => (0, u16::MAX as i128),
-            Fmi3Type::Int32 | Fmi3Type::Enumeration => (i32::MIN as i128, i32::MAX as i128),
-            Fmi3Type::UInt32 => (0, u32::MAX as i128),
-            Fmi3Type::Int64 => (i64::MIN as i128, i64::MAX as i128),
-            Fmi3Type::UInt64 => (0, u64::MAX as i128),
-            _ => return None,
-        })
-    }
-
-    /// Whether values travel as decimal text (the integers wider than the master's Integer).
-    pub fn is_wide_integer(self) -> bool {
-        matches!(self, Fmi3Type::UInt32 | Fmi3Type::Int64 | Fmi3Type::UInt64)
-    }
-}
-
-impl std::fmt::Display for Fmi3Type {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-/// One master variable of an FMI 3.0 FMU: a scalar, or one element of an array.
-#[derive(Debug, Clone)]
-pub struct Fmi3Var {
-    pub ty: Fmi3Type,
-    /// The FMU's value reference.
-    pub vr: u32,
-    /// 0-based element and the number of elements of its array (None: a scalar).
-    pub element: Option<(usize, usize)>,
-    /// `causality="structuralParameter"` (mapped to `Parameter` in the variable).
-    pub structural: bool,
-    /// For a structural parameter: the arrays whose dimension it gives.
-    pub sizes: Vec<String>,
-}
-
-/// The `<CoSimulation>` capabilities of FMI 3.0 that FMI 2.0 has no word for.
-#[derive(Debug, Clone, Default)]
-pub struct Fmi3Capabilities {
-    pub has_event_mode: bool,
-    pub provides_intermediate_update: bool,
-    pub might_return_early_from_do_step: bool,
-    pub can_return_early_after_intermediate_update: bool,
-    pub provides_evaluate_discrete_states: bool,
-    pub fixed_internal_step_size: Option<f64>,
-    pub recommended_intermediate_input_smoothness: i32,
-    pub provides_adjoint_derivatives: bool,
-    pub has_model_exchange: bool,
-}
-
-/// What an FMI 3.0 description says beyond FMI 2.0's vocabulary.
-#[derive(Debug, Clone, Default)]
-pub struct Fmi3Extra {
-    /// Parallel to [`ModelDescription::variables`].
-    pub vars: Vec<Fmi3Var>,
-    pub capabilities: Fmi3Capabilities,
-    /// The number of arrays (variables with dimensions) among the FMU's variables.
-    pub arrays: usize,
-}
 
 /// The type definitions (`<Float64Type>`, `<EnumerationType>`, ...) a variable may declare.
 struct TypeDef {
@@ -203,25 +75,23 @@ pub(super) fn parse(
     };
     let co_simulation = match root.child("CoSimulation") {
         Some(el) => Some(parse_co_simulation(cx, el, &mut capabilities)?),
-        None => {
-            let offered = if root.child("ScheduledExecution").is_some() {
-                "Scheduled Execution only"
-            } else if capabilities.has_model_exchange {
-                "Model Exchange only"
-            } else {
-                "no interface"
-            };
-            return Err(refuse(
-                file,
-                &model_name,
-                format!("an FMI 3.0 FMU with {offered}; cosim imports FMI 3.0 Co-Simulation (Scheduled Execution and FMI 3.0 Model Exchange are not supported)"),
-            ));
-        }
+        None => None,
     };
-    // FMI 3.0 Model Exchange is not imported: an FMU offering it besides Co-Simulation runs as
-    // CS (the capabilities still say it offers ME)
-    if let Some(el) = root.child("ModelExchange") {
-        model_identifier(cx, el, "<ModelExchange>")?;
+    let model_exchange = match root.child("ModelExchange") {
+        Some(el) => Some(parse_model_exchange(cx, el, &mut capabilities)?),
+        None => None,
+    };
+    if co_simulation.is_none() && model_exchange.is_none() {
+        let offered = if root.child("ScheduledExecution").is_some() {
+            "Scheduled Execution only"
+        } else {
+            "no interface"
+        };
+        return Err(refuse(
+            file,
+            &model_name,
+            format!("an FMI 3.0 FMU with {offered}; cosim imports FMI 3.0 Co-Simulation and Model Exchange (Scheduled Execution is not supported)"),
+        ));
     }
 
     let mut units = Vec::new();
@@ -298,6 +168,7 @@ pub(super) fn parse(
         .flat_map(|v| v.children.iter())
         .collect();
     let mut by_vr: HashMap<u32, usize> = HashMap::new();
+    let mut decl_vrs = Vec::with_capacity(decls.len());
     for (k, el) in decls.iter().enumerate() {
         let name = cx.required(el, "name", &format!("<{}>", el.name))?;
         if el.name == "Clock" {
@@ -333,6 +204,7 @@ pub(super) fn parse(
                 format!("variable \"{name}\": valueReference {vr} is also \"{other}\"'s"),
             ));
         }
+        decl_vrs.push(vr);
     }
 
     let mut variables = Vec::new();
@@ -576,11 +448,15 @@ pub(super) fn parse(
 
     // <ModelStructure>: value references, mapped to the elements' 1-based indices
     let mut outputs = Vec::new();
+    let mut derivatives = Vec::new();
     let mut initial_unknowns = Vec::new();
+    let mut event_indicators = Vec::new();
     if let Some(structure) = root.child("ModelStructure") {
         for (tag, list) in [
             ("Output", &mut outputs),
+            ("ContinuousStateDerivative", &mut derivatives),
             ("InitialUnknown", &mut initial_unknowns),
+            ("EventIndicator", &mut event_indicators),
         ] {
             for el in structure.children_named(tag) {
                 let uwhat = format!("<{tag}>");
@@ -616,6 +492,51 @@ pub(super) fn parse(
         }
     }
 
+    // derivative="vr": each element of a derivative names the same element of its state
+    for (el, &vr) in decls.iter().zip(&decl_vrs) {
+        let Some(text) = el.attr("derivative") else {
+            continue;
+        };
+        let name = el.attr("name").unwrap_or("?");
+        let &(first, count) = first_of.get(&vr).expect("every declaration is mapped");
+        let state = text
+            .trim()
+            .parse::<u32>()
+            .ok()
+            .and_then(|s| first_of.get(&s).copied());
+        let Some((state_first, state_count)) = state else {
+            return Err(cx.error(
+                el,
+                format!(
+                    "variable \"{name}\": derivative=\"{text}\" is no variable's value reference"
+                ),
+            ));
+        };
+        if count == 0 && state_count == 0 {
+            continue;
+        }
+        if state_count != count || vars[state_first].ty.carrier() != VarType::Real {
+            return Err(cx.error(
+                el,
+                format!("variable \"{name}\": derivative=\"{text}\" names \"{}\", which is not a float variable of {count} element(s)", variables[state_first].name),
+            ));
+        }
+        for k in 0..count {
+            variables[first + k].derivative = Some((state_first + k + 1) as u32);
+        }
+    }
+    if model_exchange.is_some() {
+        for d in &derivatives {
+            if variables[d.index - 1].derivative.is_none() {
+                return Err(refuse(
+                    file,
+                    &model_name,
+                    format!("<ContinuousStateDerivative> \"{}\" has no derivative attribute naming its state", variables[d.index - 1].name),
+                ));
+            }
+        }
+    }
+
     let md = ModelDescription {
         fmi_version: version,
         model_name,
@@ -623,9 +544,9 @@ pub(super) fn parse(
         description,
         generation_tool,
         co_simulation,
-        model_exchange: None,
-        derivatives: Vec::new(),
-        number_of_event_indicators: 0,
+        model_exchange,
+        derivatives,
+        number_of_event_indicators: event_indicators.len(),
         default_experiment,
         units,
         variables,
@@ -687,86 +608,6 @@ fn start_value(cx: &Ctx, el: &Element, ty: Fmi3Type, s: &str, what: &str) -> Res
     })
 }
 
-fn model_identifier(cx: &Ctx, el: &Element, what: &str) -> Result<String> {
-    let id = cx.required(el, "modelIdentifier", what)?;
-    let mut chars = id.chars();
-    let valid = chars
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if !valid {
-        return Err(cx.error(
-            el,
-            format!("{what} modelIdentifier \"{id}\" is not a C identifier (letters, digits and _, not starting with a digit), as FMI 3.0 requires"),
-        ));
-    }
-    Ok(id.to_string())
-}
-
-fn parse_co_simulation(
-    cx: &Ctx,
-    el: &Element,
-    caps: &mut Fmi3Capabilities,
-) -> Result<CoSimulation> {
-    let what = "<CoSimulation>";
-    let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
-    caps.has_event_mode = flag("hasEventMode")?;
-    caps.provides_intermediate_update = flag("providesIntermediateUpdate")?;
-    caps.might_return_early_from_do_step = flag("mightReturnEarlyFromDoStep")?;
-    caps.can_return_early_after_intermediate_update =
-        flag("canReturnEarlyAfterIntermediateUpdate")?;
-    caps.provides_evaluate_discrete_states = flag("providesEvaluateDiscreteStates")?;
-    caps.fixed_internal_step_size = cx.real(el, "fixedInternalStepSize", what)?;
-    caps.recommended_intermediate_input_smoothness = cx
-        .number::<i32>(
-            el,
-            "recommendedIntermediateInputSmoothness",
-            what,
-            "an integer",
-        )?
-        .unwrap_or(0);
-    caps.provides_adjoint_derivatives = flag("providesAdjointDerivatives")?;
-    Ok(CoSimulation {
-        model_identifier: model_identifier(cx, el, what)?,
-        needs_execution_tool: flag("needsExecutionTool")?,
-        can_handle_variable_communication_step_size: flag(
-            "canHandleVariableCommunicationStepSize",
-        )?,
-        can_interpolate_inputs: false,
-        max_output_derivative_order: cx
-            .number::<u32>(el, "maxOutputDerivativeOrder", what, "an unsigned integer")?
-            .unwrap_or(0),
-        can_run_asynchronuously: false,
-        can_be_instantiated_only_once_per_process: flag("canBeInstantiatedOnlyOncePerProcess")?,
-        can_not_use_memory_management_functions: false,
-        can_get_and_set_fmu_state: flag("canGetAndSetFMUState")?,
-        can_serialize_fmu_state: flag("canSerializeFMUState")?,
-        provides_directional_derivative: flag("providesDirectionalDerivatives")?,
-    })
-}
-
-fn parse_unit(cx: &Ctx, el: &Element) -> Result<Unit> {
-    let name = cx.required(el, "name", "<Unit>")?.to_string();
-    let what = format!("unit \"{name}\"");
-    let base_unit = match el.child("BaseUnit") {
-        Some(b) => Some(parse_base_unit(cx, b, &format!("{what} <BaseUnit>"))?),
-        None => None,
-    };
-    let mut display_units = Vec::new();
-    for d in el.children_named("DisplayUnit") {
-        let dwhat = format!("{what} <DisplayUnit>");
-        let dname = cx.required(d, "name", &dwhat)?.to_string();
-        let factor = cx.real(d, "factor", &dwhat)?.unwrap_or(1.0);
-        let offset = cx.real(d, "offset", &dwhat)?.unwrap_or(0.0);
-        display_units.push((dname, factor, offset));
-    }
-    Ok(Unit {
-        name,
-        base_unit,
-        display_units,
-    })
-}
-
 /// Whether a modelDescription.xml's root element declares FMI 3 (a cheap look, no parse).
 pub fn declares_fmi3(xml: &str) -> bool {
     let Some(start) = xml.find("<fmiModelDescription") else {
@@ -778,62 +619,6 @@ pub fn declares_fmi3(xml: &str) -> bool {
         .iter()
         .any(|p| head.contains(p))
         || head.contains("fmiVersion = \"3.")
-}
-
-/// The exact type of variable `index` of `md`: its FMI 3.0 type, or its FMI 2.0 type spelled
-/// as FMI 3.0 would (Real -> Float64, Integer -> Int32).
-fn exact_type(md: &ModelDescription, index: usize) -> Fmi3Type {
-    if let Some(v) = md.fmi3.as_ref().and_then(|x| x.vars.get(index)) {
-        return v.ty;
-    }
-    match md.variables[index].ty {
-        VarType::Real => Fmi3Type::Float64,
-        VarType::Integer => Fmi3Type::Int32,
-        VarType::Boolean => Fmi3Type::Boolean,
-        VarType::String => Fmi3Type::String,
-        VarType::Enumeration => Fmi3Type::Enumeration,
-    }
-}
-
-/// Whether a connection from variable `from` of `fmd` to `to` of `tmd` can carry its values
-/// when either is an FMI 3.0 variable: floats to floats (Float64 -> Float32 rounds), integers
-/// to integers of the same kind (narrow ones: Int8..Int32, UInt8, UInt16 and FMI 2.0 Integer;
-/// wide ones: UInt32, Int64, UInt64; each value range-checked when set), and otherwise equal
-/// types. `Ok(Some(warning))`: it connects, but values may not fit the end's type.
-pub fn connectable(
-    fmd: &ModelDescription,
-    from: usize,
-    tmd: &ModelDescription,
-    to: usize,
-) -> std::result::Result<Option<String>, String> {
-    if fmd.fmi3.is_none() && tmd.fmi3.is_none() {
-        return Ok(None);
-    }
-    let (a, b) = (exact_type(fmd, from), exact_type(tmd, to));
-    let float = |t: Fmi3Type| matches!(t, Fmi3Type::Float32 | Fmi3Type::Float64);
-    let narrow =
-        |t: Fmi3Type| t.int_range().is_some() && !t.is_wide_integer() && t != Fmi3Type::Enumeration;
-    let ok = a == b
-        || (float(a) && float(b))
-        || (narrow(a) && narrow(b))
-        || (a.is_wide_integer() && b.is_wide_integer());
-    if !ok {
-        let why = if (narrow(a) || a.is_wide_integer()) && (narrow(b) || b.is_wide_integer()) {
-            format!("{a} to {b}: cosim moves UInt32, Int64 and UInt64 values as text, so they connect only to each other")
-        } else {
-            format!("{a} to {b}")
-        };
-        return Err(why);
-    }
-    Ok(match (a.int_range(), b.int_range()) {
-        (Some((alo, ahi)), Some((blo, bhi))) if alo < blo || ahi > bhi => Some(format!(
-            "{a} values outside {b}'s range {blo}..={bhi} will be refused when set"
-        )),
-        _ if a == Fmi3Type::Float64 && b == Fmi3Type::Float32 => {
-            Some("Float64 values are rounded to the nearest Float32".to_string())
-        }
-        _ => None,
-    })
 }
 
 #[cfg(test)]

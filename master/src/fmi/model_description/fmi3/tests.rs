@@ -192,3 +192,94 @@ fn declares_fmi3_looks_at_the_root_only() {
         r#"<fmiModelDescription fmiVersion="2.0"><!-- fmiVersion="3.0" -->"#
     ));
 }
+
+/// `<ModelExchange>`, `derivative` and `<ModelStructure>` fill the FMI 2.0 fields, element by
+/// element for an array state: der(p)[k] is the derivative of p[k].
+#[test]
+fn model_exchange_states_derivatives_and_indicators() {
+    let md = ModelDescription::parse(
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="B" instantiationToken="t">
+        <ModelExchange modelIdentifier="B" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="true"/>
+        <ModelVariables>
+          <Float64 name="time" valueReference="0" causality="independent"/>
+          <Float64 name="der(p)" valueReference="2" derivative="1"><Dimension start="2"/></Float64>
+          <Float64 name="p" valueReference="1" causality="output" initial="exact" start="1 2"><Dimension start="2"/></Float64>
+          <Float64 name="h" valueReference="3" causality="output" initial="exact" start="1"/>
+          <Float64 name="der(h)" valueReference="4" derivative="3"/>
+        </ModelVariables>
+        <ModelStructure>
+          <Output valueReference="1"/><Output valueReference="3"/>
+          <ContinuousStateDerivative valueReference="2"/>
+          <ContinuousStateDerivative valueReference="4"/>
+          <EventIndicator valueReference="3"/>
+        </ModelStructure></fmiModelDescription>"#,
+        "b.xml",
+    )
+    .unwrap();
+    assert!(md.co_simulation.is_none());
+    let me = md.model_exchange.as_ref().unwrap();
+    assert_eq!(me.model_identifier, "B");
+    assert!(me.provides_directional_derivative && !me.completed_integrator_step_not_needed);
+    let caps = &md.fmi3.as_ref().unwrap().capabilities;
+    assert!(caps.has_model_exchange && caps.me_provides_evaluate_discrete_states);
+    let names: Vec<&str> = md.variables.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "time",
+            "der(p)[1]",
+            "der(p)[2]",
+            "p[1]",
+            "p[2]",
+            "h",
+            "der(h)"
+        ]
+    );
+    // 1-based indices: der(p)[k] -> p[k], der(h) -> h
+    let derivatives: Vec<usize> = md.derivatives.iter().map(|d| d.index).collect();
+    assert_eq!(derivatives, [2, 3, 7]);
+    let states: Vec<Option<u32>> = derivatives
+        .iter()
+        .map(|&i| md.variables[i - 1].derivative)
+        .collect();
+    assert_eq!(states, [Some(4), Some(5), Some(6)]);
+    assert_eq!(md.number_of_event_indicators, 1);
+    // without <ModelExchange providesDirectionalDerivatives> and needsCompletedIntegratorStep
+    let md = ModelDescription::parse(
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="B" instantiationToken="t">
+        <ModelExchange modelIdentifier="B"/><ModelVariables/></fmiModelDescription>"#,
+        "b.xml",
+    )
+    .unwrap();
+    let me = md.model_exchange.as_ref().unwrap();
+    assert!(!me.provides_directional_derivative && me.completed_integrator_step_not_needed);
+}
+
+#[test]
+fn model_exchange_mistakes_are_named() {
+    let wrap = |body: &str| {
+        message(ModelDescription::parse(
+            &format!(
+                r#"<fmiModelDescription fmiVersion="3.0" modelName="B" instantiationToken="t"><ModelExchange modelIdentifier="B"/>{body}</fmiModelDescription>"#
+            ),
+            "b.xml",
+        ))
+    };
+    let m = wrap(
+        r#"<ModelVariables><Float64 name="der(x)" valueReference="2" derivative="9"/></ModelVariables>"#,
+    );
+    assert!(m.contains("derivative=\"9\" is no variable's"), "{m}");
+    let m = wrap(
+        r#"<ModelVariables><Float64 name="x" valueReference="1"><Dimension start="2"/></Float64><Float64 name="der(x)" valueReference="2" derivative="1"/></ModelVariables>"#,
+    );
+    assert!(m.contains("not a float variable of 1 element"), "{m}");
+    let m = wrap(
+        r#"<ModelVariables><Float64 name="y" valueReference="2"/></ModelVariables><ModelStructure><ContinuousStateDerivative valueReference="2"/></ModelStructure>"#,
+    );
+    assert!(m.contains("has no derivative attribute"), "{m}");
+    let m = message(ModelDescription::parse(
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="B" instantiationToken="t"><ModelExchange modelIdentifier="1B"/></fmiModelDescription>"#,
+        "b.xml",
+    ));
+    assert!(m.contains("as FMI 3.0 requires"), "{m}");
+}
