@@ -281,7 +281,7 @@ pub fn describe_variants(pkg: &cosim::ssp::SspPackage) -> String {
     s
 }
 
-/// The FMI 3.0 Co-Simulation capabilities, and what cosim does with them.
+/// The FMI 3.0 capabilities (Co-Simulation and Model Exchange), and what cosim does with them.
 fn fmi3_capabilities(s: &mut String, x: &cosim::fmi::model_description::fmi3::Fmi3Extra) {
     let c = &x.capabilities;
     let yes_no = |b: bool| if b { "yes" } else { "no" };
@@ -301,12 +301,15 @@ fn fmi3_capabilities(s: &mut String, x: &cosim::fmi::model_description::fmi3::Fm
     let structural = x.vars.iter().filter(|v| v.structural).count();
     let _ = writeln!(
         s,
-        "  FMI 3.0: {step}; {} arrays (one column per element, name[i]); {structural} structural parameter values; model exchange {}",
+        "  FMI 3.0: {step}; {} arrays (one column per element, name[i]); {structural} structural parameter values",
         x.arrays,
-        if c.has_model_exchange {
-            "also offered (cosim runs the Co-Simulation interface)"
-        } else {
-            "no"
-        }
     );
+    if c.has_model_exchange {
+        let _ = writeln!(
+            s,
+            "  FMI 3.0 model exchange: fmi3InstantiateModelExchange, integrated by cosim (fmi3UpdateDiscreteStates for events); evaluate discrete states {} (not used), adjoint derivatives {} (not used)",
+            yes_no(c.me_provides_evaluate_discrete_states),
+            yes_no(c.me_provides_adjoint_derivatives),
+        );
+    }
 }

@@ -1,6 +1,7 @@
 //! The imported-model abstraction: what the system holds for each FMU file, and what makes
-//! its instances. One implementation per FMI version and interface ([`Fmu`], FMI 2.0
-//! Co-Simulation or Model Exchange loaded in process; [`IsolatedModel`] in a server process);
+//! its instances. One implementation per FMI version ([`Fmu`], FMI 2.0 Co-Simulation or Model
+//! Exchange loaded in process; [`crate::fmi::fmi3::Fmi3Fmu`], FMI 3.0 Co-Simulation or Model
+//! Exchange; [`IsolatedModel`] in a server process);
 //! [`open`] chooses it.
 
 use crate::error::{Error, Result};
@@ -96,12 +97,7 @@ pub fn open_as(
         return Ok(Arc::new(IsolatedModel::open(path, label, options)?));
     }
     if is_fmi3(path, label)? {
-        if want == Some(Interface::ModelExchange) {
-            return Err(Error::invalid(format!(
-                "{label}: FMI 3.0 Model Exchange is not supported (--interface me): cosim imports FMI 3.0 Co-Simulation"
-            )));
-        }
-        let mut fmu = crate::fmi::fmi3::Fmi3Fmu::open_unloaded_as(path, label)?;
+        let mut fmu = crate::fmi::fmi3::Fmi3Fmu::open_unloaded_with(path, label, want, me)?;
         if load {
             fmu.load()?;
         }

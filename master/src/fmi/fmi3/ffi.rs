@@ -93,3 +93,45 @@ pub type SetBinary = unsafe extern "C" fn(
     *const *const u8,
     usize,
 ) -> Status;
+
+// Model Exchange (fmi3FunctionTypes.h, "Types for Functions for Model Exchange" and the
+// event-mode and derivative functions it uses). Booleans written by the FMU are read as bytes.
+pub type InstantiateModelExchange = unsafe extern "C" fn(
+    name: *const c_char,
+    token: *const c_char,
+    resource_path: *const c_char,
+    visible: bool,
+    logging_on: bool,
+    env: *mut c_void,
+    log: Option<LogMessage>,
+) -> Instance;
+pub type UpdateDiscreteStates = unsafe extern "C" fn(
+    Instance,
+    discrete_states_need_update: *mut u8,
+    terminate_simulation: *mut u8,
+    nominals_changed: *mut u8,
+    values_changed: *mut u8,
+    next_event_time_defined: *mut u8,
+    next_event_time: *mut f64,
+) -> Status;
+pub type CompletedIntegratorStep = unsafe extern "C" fn(
+    Instance,
+    no_set_state_prior: bool,
+    enter_event_mode: *mut u8,
+    terminate_simulation: *mut u8,
+) -> Status;
+pub type SetTime = unsafe extern "C" fn(Instance, time: f64) -> Status;
+pub type SetArray = unsafe extern "C" fn(Instance, *const f64, usize) -> Status;
+pub type GetArray = unsafe extern "C" fn(Instance, *mut f64, usize) -> Status;
+pub type GetNumber = unsafe extern "C" fn(Instance, *mut usize) -> Status;
+pub type GetDirectionalDerivative = unsafe extern "C" fn(
+    Instance,
+    unknowns: *const Vr,
+    n_unknowns: usize,
+    knowns: *const Vr,
+    n_knowns: usize,
+    seed: *const f64,
+    n_seed: usize,
+    sensitivity: *mut f64,
+    n_sensitivity: usize,
+) -> Status;

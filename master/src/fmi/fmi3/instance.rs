@@ -1,5 +1,6 @@
-//! One instance of an FMI 3.0 Co-Simulation FMU behind the master's [`Instance`]: its life
-//! cycle and fmi3DoStep (the values are in [`super::values`], the logger in [`super::log`]).
+//! One instance of an FMI 3.0 FMU behind the master's [`Instance`]: its life cycle and
+//! fmi3DoStep (the values are in [`super::values`], the logger in [`super::log`], the Model
+//! Exchange calls in [`super::me`]).
 
 use super::ffi::{self, Vr, DISCARD, FATAL, OK, WARNING};
 use super::log::{log_message, LogEnv};
@@ -11,7 +12,7 @@ use crate::fmi::model_description::ModelDescription;
 use std::ffi::{c_void, CStr, CString};
 use std::sync::{Arc, Mutex};
 
-/// One instance of an FMI 3.0 Co-Simulation FMU. Freed on drop.
+/// One instance of an FMI 3.0 FMU (Co-Simulation or Model Exchange). Freed on drop.
 pub struct Fmi3Instance {
     pub(super) api: Arc<Api>,
     pub(super) c: ffi::Instance,
@@ -50,27 +51,51 @@ impl Fmi3Instance {
             name: name.clone(),
             held: Mutex::new(Vec::new()),
         });
-        // SAFETY: valid NUL-terminated strings; the environment lives (boxed) as long as the
-        // instance; no intermediate variables, no intermediate-update callback.
-        let c = unsafe {
-            (api.f.instantiate)(
-                c_name.as_ptr(),
-                token.as_ptr(),
-                resources.as_ptr(),
-                false,
-                logging_on,
-                false,
-                false,
-                std::ptr::null(),
-                0,
-                &*env as *const LogEnv as *mut c_void,
-                Some(log_message),
-                None,
-            )
+        let env_ptr = &*env as *const LogEnv as *mut c_void;
+        let (c, call) = match (&api.cs, &api.me) {
+            // SAFETY: valid NUL-terminated strings; the environment lives (boxed) as long as
+            // the instance; no intermediate variables, no intermediate-update callback.
+            (Some(cs), _) => (
+                unsafe {
+                    (cs.instantiate)(
+                        c_name.as_ptr(),
+                        token.as_ptr(),
+                        resources.as_ptr(),
+                        false,
+                        logging_on,
+                        false,
+                        false,
+                        std::ptr::null(),
+                        0,
+                        env_ptr,
+                        Some(log_message),
+                        None,
+                    )
+                },
+                "fmi3InstantiateCoSimulation",
+            ),
+            // SAFETY: as above.
+            (None, Some(me)) => (
+                unsafe {
+                    (me.instantiate)(
+                        c_name.as_ptr(),
+                        token.as_ptr(),
+                        resources.as_ptr(),
+                        false,
+                        logging_on,
+                        env_ptr,
+                        Some(log_message),
+                    )
+                },
+                "fmi3InstantiateModelExchange",
+            ),
+            (None, None) => {
+                return Err(Error::invalid(format!("{name}: no interface loaded")));
+            }
         };
         if c.is_null() {
             return Err(Error::Fmu(format!(
-                "{name}: fmi3InstantiateCoSimulation failed{}",
+                "{name}: {call} failed{}",
                 env.take_held()
             )));
         }
@@ -250,10 +275,16 @@ impl Instance for Fmi3Instance {
     /// fmi3DoStep; only a status other than fmi3OK or a flag set leaves the fast path.
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
+        let Some(cs) = &self.api.cs else {
+            return Err(Box::new(Error::invalid(format!(
+                "{}: fmi3DoStep on a Model Exchange instance",
+                self.name
+            ))));
+        };
         let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t + h);
         // SAFETY: valid instance; the flags are valid places to write.
         let status = unsafe {
-            (self.api.f.do_step)(
+            (cs.do_step)(
                 self.c,
                 t,
                 h,
@@ -277,7 +308,7 @@ impl Instance for Fmi3Instance {
 impl Drop for Fmi3Instance {
     fn drop(&mut self) {
         if !self.api.fatal.load(std::sync::atomic::Ordering::Relaxed) {
-            // SAFETY: created by fmi3InstantiateCoSimulation, freed exactly once.
+            // SAFETY: created by fmi3InstantiateCoSimulation/ModelExchange, freed exactly once.
             unsafe { (self.api.f.free_instance)(self.c) };
         }
         let said = self.env.take_held();

@@ -1,41 +1,45 @@
-//! FMI 3.0 Co-Simulation import: unpack a `.fmu`, read its FMI 3.0 description
+//! FMI 3.0 import: unpack a `.fmu`, read its FMI 3.0 description
 //! ([`crate::fmi::model_description::fmi3`]), load the binary from `binaries/<arch>-<os>/` and
 //! drive instances through the `fmi3*` C API ([`Fmi3Instance`]).
 //!
-//! Instances are made with `fmi3InstantiateCoSimulation(eventModeUsed = false,
+//! Co-Simulation instances are made with `fmi3InstantiateCoSimulation(eventModeUsed = false,
 //! earlyReturnAllowed = false, intermediateUpdate = NULL)`: the FMU steps from communication
-//! point to communication point, as an FMI 2.0 one does. Clocks, Scheduled Execution and event
-//! mode are refused where the description is read.
+//! point to communication point, as an FMI 2.0 one does. Model Exchange instances
+//! (`fmi3InstantiateModelExchange`, [`me`]) are integrated by the master's
+//! [`crate::fmi::me::MeInstance`], as FMI 2.0 ones are. Clocks, Scheduled Execution and event
+//! mode in Co-Simulation are refused where the description is read.
 
 mod ffi;
 mod instance;
 mod log;
+mod me;
 mod values;
 
 pub use instance::Fmi3Instance;
 
 use crate::error::{Error, Result};
+use crate::fmi::model::Interface;
 use crate::fmi::model_description::ModelDescription;
-use crate::fmi::{platform, Instance, Model};
+use crate::fmi::{platform, Instance, MeOptions, Model};
 use libloading::Library;
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 macro_rules! fmi3_api {
-    ($($field:ident : $sym:literal : $ty:ty;)*) => {
-        /// The FMI 3.0 Co-Simulation functions of one loaded binary.
-        pub(crate) struct Functions {
+    ($(#[$doc:meta])* $name:ident { $($field:ident : $sym:literal : $ty:ty;)* }) => {
+        $(#[$doc])*
+        pub(crate) struct $name {
             $(pub(crate) $field: $ty,)*
         }
-        impl Functions {
+        impl $name {
             /// Resolve every function; a missing one is named in the error.
-            fn load(lib: &Library, file: &str) -> Result<Functions> {
+            fn load(lib: &Library, file: &str) -> Result<$name> {
                 // SAFETY: the symbols are FMI 3.0 functions with exactly these signatures
                 // (fmi3FunctionTypes.h, spelled in `ffi`); the library outlives the pointers
                 // (see `Api`).
                 unsafe {
-                    Ok(Functions {
+                    Ok($name {
                         $($field: *lib.get::<$ty>($sym)
                             .map_err(|_| Error::Fmu(format!(
                                 "{}: the binary does not export {}",
@@ -50,14 +54,14 @@ macro_rules! fmi3_api {
 }
 
 fmi3_api! {
+    /// The FMI 3.0 functions of both interfaces, of one loaded binary.
+    Functions {
     get_version: b"fmi3GetVersion\0": ffi::GetVersion;
-    instantiate: b"fmi3InstantiateCoSimulation\0": ffi::InstantiateCoSimulation;
     free_instance: b"fmi3FreeInstance\0": ffi::FreeInstance;
     enter_initialization_mode: b"fmi3EnterInitializationMode\0": ffi::EnterInitializationMode;
     exit_initialization_mode: b"fmi3ExitInitializationMode\0": ffi::Plain;
     terminate: b"fmi3Terminate\0": ffi::Plain;
     reset: b"fmi3Reset\0": ffi::Plain;
-    do_step: b"fmi3DoStep\0": ffi::DoStep;
     get_float32: b"fmi3GetFloat32\0": ffi::Get<f32>;
     get_float64: b"fmi3GetFloat64\0": ffi::Get<f64>;
     get_int8: b"fmi3GetInt8\0": ffi::Get<i8>;
@@ -84,12 +88,47 @@ fmi3_api! {
     set_boolean: b"fmi3SetBoolean\0": ffi::Set<u8>;
     set_string: b"fmi3SetString\0": ffi::Set<*const std::ffi::c_char>;
     set_binary: b"fmi3SetBinary\0": ffi::SetBinary;
+    }
+}
+
+fmi3_api! {
+    /// The FMI 3.0 Co-Simulation functions.
+    CsFunctions {
+    instantiate: b"fmi3InstantiateCoSimulation\0": ffi::InstantiateCoSimulation;
+    do_step: b"fmi3DoStep\0": ffi::DoStep;
+    }
+}
+
+fmi3_api! {
+    /// The FMI 3.0 Model Exchange functions (fmi3GetDirectionalDerivative is loaded apart,
+    /// when the FMU declares it).
+    MeFunctions {
+    instantiate: b"fmi3InstantiateModelExchange\0": ffi::InstantiateModelExchange;
+    enter_event_mode: b"fmi3EnterEventMode\0": ffi::Plain;
+    update_discrete_states: b"fmi3UpdateDiscreteStates\0": ffi::UpdateDiscreteStates;
+    enter_continuous_time_mode: b"fmi3EnterContinuousTimeMode\0": ffi::Plain;
+    completed_integrator_step: b"fmi3CompletedIntegratorStep\0": ffi::CompletedIntegratorStep;
+    set_time: b"fmi3SetTime\0": ffi::SetTime;
+    set_continuous_states: b"fmi3SetContinuousStates\0": ffi::SetArray;
+    get_derivatives: b"fmi3GetContinuousStateDerivatives\0": ffi::GetArray;
+    get_event_indicators: b"fmi3GetEventIndicators\0": ffi::GetArray;
+    get_continuous_states: b"fmi3GetContinuousStates\0": ffi::GetArray;
+    get_nominals: b"fmi3GetNominalsOfContinuousStates\0": ffi::GetArray;
+    get_number_of_event_indicators: b"fmi3GetNumberOfEventIndicators\0": ffi::GetNumber;
+    get_number_of_continuous_states: b"fmi3GetNumberOfContinuousStates\0": ffi::GetNumber;
+    }
 }
 
 /// A loaded binary. Field order matters: the library is unloaded before the unpacked
 /// directory is removed.
 pub(crate) struct Api {
     pub(crate) f: Functions,
+    /// The functions of the interface the FMU runs with.
+    pub(crate) cs: Option<CsFunctions>,
+    pub(crate) me: Option<MeFunctions>,
+    /// fmi3GetDirectionalDerivative, when the interface's element declares
+    /// providesDirectionalDerivatives and the binary exports it.
+    pub(crate) directional: Option<ffi::GetDirectionalDerivative>,
     /// Set when an instance returned fmi3Fatal: nothing of this FMU is called again.
     pub(crate) fatal: std::sync::atomic::AtomicBool,
     lib: std::mem::ManuallyDrop<Library>,
@@ -105,12 +144,15 @@ impl Drop for Api {
     }
 }
 
-/// An imported FMI 3.0 Co-Simulation FMU.
+/// An imported FMI 3.0 FMU, Co-Simulation or Model Exchange.
 pub struct Fmi3Fmu {
     md: Arc<ModelDescription>,
     path: PathBuf,
     label: String,
     model_identifier: String,
+    /// The interface this FMU is run with.
+    pub interface: Interface,
+    me_options: MeOptions,
     /// The resources folder as FMI 3.0 passes it: an absolute path ending in `/`.
     resource_path: String,
     platforms: Vec<String>,
@@ -121,6 +163,17 @@ pub struct Fmi3Fmu {
 impl Fmi3Fmu {
     /// Unpack an FMI 3.0 FMU and read its description, without loading the binary.
     pub fn open_unloaded_as(path: &Path, label: &str) -> Result<Fmi3Fmu> {
+        Fmi3Fmu::open_unloaded_with(path, label, None, MeOptions::default())
+    }
+
+    /// [`Fmi3Fmu::open_unloaded_as`] with the interface `want`ed (None: Co-Simulation when
+    /// the FMU offers it, else Model Exchange), Model Exchange integrated as `me_options` say.
+    pub fn open_unloaded_with(
+        path: &Path,
+        label: &str,
+        want: Option<Interface>,
+        me_options: MeOptions,
+    ) -> Result<Fmi3Fmu> {
         if !path.exists() {
             return Err(Error::invalid(format!("{label}: no such file")));
         }
@@ -150,12 +203,30 @@ impl Fmi3Fmu {
                 ))
             })?;
         let md = ModelDescription::parse(&xml, &format!("{label}/modelDescription.xml"))?;
-        let Some(cs) = &md.co_simulation else {
-            return Err(Error::invalid(format!(
-                "{label} has no FMI 3.0 Co-Simulation interface"
-            )));
+        let cs = md.co_simulation.as_ref().map(|cs| &cs.model_identifier);
+        let me = md.model_exchange.as_ref().map(|me| &me.model_identifier);
+        let (interface, model_identifier) = match (want, cs, me) {
+            (Some(Interface::ModelExchange), _, Some(me)) => (Interface::ModelExchange, me),
+            (Some(Interface::ModelExchange), _, None) => {
+                return Err(Error::invalid(format!(
+                    "{label} offers no FMI 3.0 Model Exchange interface (only Co-Simulation); it cannot run as ME"
+                )))
+            }
+            (Some(Interface::CoSimulation), None, _) => {
+                return Err(Error::invalid(format!(
+                    "{label} offers no FMI 3.0 Co-Simulation interface (only Model Exchange)"
+                )))
+            }
+            (_, Some(cs), _) => (Interface::CoSimulation, cs),
+            (None, None, Some(me)) => (Interface::ModelExchange, me),
+            // the description parser refuses a description with neither
+            (None, None, None) => {
+                return Err(Error::invalid(format!(
+                    "{label} offers neither FMI 3.0 Co-Simulation nor Model Exchange"
+                )))
+            }
         };
-        let model_identifier = cs.model_identifier.clone();
+        let model_identifier = model_identifier.clone();
         let resources = dir.path().join("resources");
         let resource_path = format!("{}/", resources.display());
         Ok(Fmi3Fmu {
@@ -163,6 +234,8 @@ impl Fmi3Fmu {
             path: path.to_path_buf(),
             label: label.to_string(),
             model_identifier,
+            interface,
+            me_options,
             resource_path,
             platforms,
             dir: Some(dir),
@@ -241,8 +314,36 @@ impl Fmi3Fmu {
                 "{label}: the binary implements FMI {version}, not 3.0"
             )));
         }
+        let (cs, me) = match self.interface {
+            Interface::CoSimulation => (Some(CsFunctions::load(&lib, label)?), None),
+            Interface::ModelExchange => (None, Some(MeFunctions::load(&lib, label)?)),
+        };
+        let declared = match self.interface {
+            Interface::CoSimulation => self
+                .md
+                .co_simulation
+                .as_ref()
+                .is_some_and(|c| c.provides_directional_derivative),
+            Interface::ModelExchange => self
+                .md
+                .model_exchange
+                .as_ref()
+                .is_some_and(|m| m.provides_directional_derivative),
+        };
+        // SAFETY: the symbol is fmi3GetDirectionalDerivative with this signature; the library
+        // outlives the pointer (see `Api`).
+        let directional = declared
+            .then(|| unsafe {
+                lib.get::<ffi::GetDirectionalDerivative>(b"fmi3GetDirectionalDerivative\0")
+                    .ok()
+                    .map(|s| *s)
+            })
+            .flatten();
         self.api = Some(Arc::new(Api {
             f,
+            cs,
+            me,
+            directional,
             fatal: std::sync::atomic::AtomicBool::new(false),
             lib: std::mem::ManuallyDrop::new(lib),
             _dir: self.dir.take().expect("checked above"),
@@ -272,14 +373,21 @@ impl Model for Fmi3Fmu {
             .map_err(|_| Error::invalid(format!("instance name {name:?} contains NUL")))?;
         let token = CString::new(self.md.guid.as_str()).unwrap_or_default();
         let resources = CString::new(self.resource_path.as_str()).unwrap_or_default();
-        Fmi3Instance::new(
+        let inner = Fmi3Instance::new(
             api.clone(),
             self.md.clone(),
             c_name,
             &token,
             &resources,
             logging_on,
-        )
-        .map(|i| Box::new(i) as Box<dyn Instance>)
+        )?;
+        Ok(match self.interface {
+            Interface::CoSimulation => Box::new(inner),
+            Interface::ModelExchange => Box::new(crate::fmi::me::MeInstance::new(
+                Box::new(inner),
+                &self.md,
+                &self.me_options,
+            )?),
+        })
     }
 }

@@ -384,10 +384,11 @@ impl Instance for MeInstance {
         self.fmu.enter_initialization_mode()
     }
 
-    /// FMI 2.0 ME: initialization ends in event mode; the event iteration there settles
-    /// the discrete states before integration starts.
+    /// FMI 2.0 and 3.0 ME: initialization ends in event mode; the event iteration there
+    /// settles the discrete states before integration starts.
     fn exit_initialization_mode(&mut self) -> Result<()> {
         self.fmu.exit_initialization_mode()?;
+        self.fmu.check_sizes(self.x.len(), self.nz)?;
         self.settle()?;
         self.stats.events -= 1; // the initial iteration is no event
         self.initialized = true;
