@@ -6,8 +6,9 @@ use super::ffi::{self, Vr, DISCARD, FATAL, OK, WARNING};
 use super::log::{log_message, LogEnv};
 use super::Api;
 use crate::error::{Error, Result};
+use crate::fmi::instance::Exchange;
 use crate::fmi::instance::{Instance, StepOutcome, StepResult};
-use crate::fmi::model_description::fmi3::Fmi3Extra;
+use crate::fmi::model_description::fmi3::{Fmi3Extra, Fmi3Type};
 use crate::fmi::model_description::ModelDescription;
 use std::ffi::{c_void, CStr, CString};
 use std::sync::{Arc, Mutex};
@@ -28,7 +29,16 @@ pub struct Fmi3Instance {
     pub(super) time: f64,
     /// FMU value references of the current all-Float64 call (reused).
     pub(super) vrs: Vec<Vr>,
+    /// Per master value reference: the FMU's, of a scalar non-structural Float64, else
+    /// [`NOT_FLOAT64`] (the fast path of get_real/set_real).
+    pub(super) float64_vr: Box<[Vr]>,
+    /// fmi3DoStep (a Co-Simulation instance), copied out of the API: one load on each step.
+    do_step: Option<ffi::DoStep>,
 }
+
+/// In [`Fmi3Instance::float64_vr`]: not a scalar Float64 (an FMU variable with this value
+/// reference takes the general path, which is as correct).
+pub(super) const NOT_FLOAT64: Vr = Vr::MAX;
 
 // SAFETY: an instance is used by one thread at a time; FMI 3.0 allows that from any thread.
 unsafe impl Send for Fmi3Instance {}
@@ -99,6 +109,18 @@ impl Fmi3Instance {
                 env.take_held()
             )));
         }
+        let float64_vr = extra
+            .vars
+            .iter()
+            .map(|v| {
+                if v.ty == Fmi3Type::Float64 && v.element.is_none() && !v.structural {
+                    v.vr
+                } else {
+                    NOT_FLOAT64
+                }
+            })
+            .collect();
+        let do_step = api.cs.as_ref().map(|cs| cs.do_step);
         Ok(Fmi3Instance {
             api,
             c,
@@ -112,6 +134,8 @@ impl Fmi3Instance {
             stop: None,
             time: 0.0,
             vrs: Vec::new(),
+            float64_vr,
+            do_step,
         })
     }
 
@@ -182,6 +206,63 @@ impl Fmi3Instance {
         }
         self.time = t + h;
         Ok(StepResult::Completed)
+    }
+}
+
+impl Fmi3Instance {
+    /// fmi3DoStep; only a status other than fmi3OK or a flag set leaves the fast path.
+    #[inline(always)]
+    fn step(&mut self, t: f64, h: f64) -> StepOutcome {
+        let Some(do_step) = self.do_step else {
+            return Err(Box::new(Error::invalid(format!(
+                "{}: fmi3DoStep on a Model Exchange instance",
+                self.name
+            ))));
+        };
+        let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t + h);
+        // SAFETY: valid instance; the flags are valid places to write.
+        let status = unsafe {
+            do_step(
+                self.c,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        if status == OK && terminate == 0 && early == 0 {
+            self.time = t + h;
+            Ok(StepResult::Completed)
+        } else {
+            self.step_outcome(status, t, h, terminate != 0, early != 0, last)
+                .map_err(Box::new)
+        }
+    }
+
+    /// A master's whole step of this instance (see [`Instance::step_real`]): the Float64
+    /// inputs, fmi3DoStep and the Float64 outputs with nothing between them but the status
+    /// checks (the same as the trait's default, inlined: one call through the trait object).
+    #[inline(always)]
+    fn real_step(
+        &mut self,
+        in_vr: &[u32],
+        inputs: &[f64],
+        t: f64,
+        h: f64,
+        out_vr: &[u32],
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        if !in_vr.is_empty() {
+            self.write_real(in_vr, inputs).map_err(Box::new)?;
+        }
+        let result = self.step(t, h)?;
+        if !out_vr.is_empty() {
+            self.read_real(out_vr, outputs).map_err(Box::new)?;
+        }
+        Ok(result)
     }
 }
 
@@ -275,33 +356,31 @@ impl Instance for Fmi3Instance {
     /// fmi3DoStep; only a status other than fmi3OK or a flag set leaves the fast path.
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
-        let Some(cs) = &self.api.cs else {
-            return Err(Box::new(Error::invalid(format!(
-                "{}: fmi3DoStep on a Model Exchange instance",
-                self.name
-            ))));
-        };
-        let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t + h);
-        // SAFETY: valid instance; the flags are valid places to write.
-        let status = unsafe {
-            (cs.do_step)(
-                self.c,
-                t,
-                h,
-                true,
-                &mut event,
-                &mut terminate,
-                &mut early,
-                &mut last,
-            )
-        };
-        if status == OK && terminate == 0 && early == 0 {
-            self.time = t + h;
-            Ok(StepResult::Completed)
-        } else {
-            self.step_outcome(status, t, h, terminate != 0, early != 0, last)
-                .map_err(Box::new)
-        }
+        self.step(t, h)
+    }
+
+    #[inline]
+    fn step_real(
+        &mut self,
+        in_vr: &[u32],
+        inputs: &[f64],
+        t: f64,
+        h: f64,
+        out_vr: &[u32],
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        self.real_step(in_vr, inputs, t, h, out_vr, outputs)
+    }
+
+    #[inline]
+    fn step_exchange(
+        &mut self,
+        x: &Exchange<f64>,
+        t: f64,
+        h: f64,
+        outputs: &mut [f64],
+    ) -> StepOutcome {
+        self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
     }
 }
 

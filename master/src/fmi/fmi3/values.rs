@@ -9,6 +9,7 @@
 
 use super::ffi;
 use super::instance::Fmi3Instance;
+use super::instance::NOT_FLOAT64;
 use crate::error::{Error, Result};
 use crate::fmi::model_description::fmi3::{Fmi3Type, Fmi3Var};
 use crate::fmi::model_description::StartValue;
@@ -191,13 +192,14 @@ impl Fmi3Instance {
     }
 
     /// Whether every value reference is a scalar Float64 (the fast path: one call).
+    /// (Through [`Fmi3Instance::float64_vr`]: four bytes per variable rather than its
+    /// [`Fmi3Var`], on every step.)
+    #[inline]
     fn all_float64(&mut self, vr: &[u32]) -> bool {
         self.vrs.clear();
         for &r in vr {
-            match self.extra.vars.get(r as usize) {
-                Some(v) if v.ty == Fmi3Type::Float64 && v.element.is_none() && !v.structural => {
-                    self.vrs.push(v.vr)
-                }
+            match self.float64_vr.get(r as usize) {
+                Some(&v) if v != NOT_FLOAT64 => self.vrs.push(v),
                 _ => return false,
             }
         }
@@ -220,6 +222,12 @@ impl Fmi3Instance {
             };
             return self.check("fmi3GetFloat64", s).map(drop);
         }
+        self.read_real_mixed(vr, out)
+    }
+
+    /// [`Fmi3Instance::read_real`] of anything but scalar Float64s only.
+    #[inline(never)]
+    fn read_real_mixed(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
         let f = &self.api.f;
         // the elements of one array come one after another: read the array once for them
         let mut array: Option<(u32, Vec<f64>)> = None;
@@ -264,6 +272,12 @@ impl Fmi3Instance {
             };
             return self.check("fmi3SetFloat64", s).map(drop);
         }
+        self.write_real_mixed(vr, values)
+    }
+
+    /// [`Fmi3Instance::write_real`] of anything but scalar Float64s only.
+    #[inline(never)]
+    fn write_real_mixed(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
         let f = &self.api.f;
         for (&r, &v) in vr.iter().zip(values) {
             let var = self.var(r)?;
