@@ -111,7 +111,7 @@ pub fn describe_fmu(path: &str, md: &ModelDescription) -> String {
     };
     let _ = writeln!(s, "  runs as      {runs_as}");
     if let Some(x) = &md.fmi3 {
-        fmi3_capabilities(&mut s, x);
+        fmi3_capabilities(&mut s, x, md.co_simulation.is_some());
     }
     let de = &md.default_experiment;
     let _ = writeln!(
@@ -282,18 +282,24 @@ pub fn describe_variants(pkg: &cosim::ssp::SspPackage) -> String {
 }
 
 /// The FMI 3.0 capabilities (Co-Simulation and Model Exchange), and what cosim does with them.
-fn fmi3_capabilities(s: &mut String, x: &cosim::fmi::model_description::fmi3::Fmi3Extra) {
+fn fmi3_capabilities(
+    s: &mut String,
+    x: &cosim::fmi::model_description::fmi3::Fmi3Extra,
+    co_simulation: bool,
+) {
     let c = &x.capabilities;
     let yes_no = |b: bool| if b { "yes" } else { "no" };
-    let _ = writeln!(
-        s,
-        "  FMI 3.0: event mode {} (not used: instantiated with eventModeUsed = false), early return {} (not allowed), intermediate update {} (not used), evaluate discrete states {}, adjoint derivatives {}",
-        yes_no(c.has_event_mode),
-        yes_no(c.might_return_early_from_do_step),
-        yes_no(c.provides_intermediate_update),
-        yes_no(c.provides_evaluate_discrete_states),
-        yes_no(c.provides_adjoint_derivatives),
-    );
+    if co_simulation {
+        let _ = writeln!(
+            s,
+            "  FMI 3.0: event mode {} (not used: instantiated with eventModeUsed = false), early return {} (not allowed), intermediate update {} (not used), evaluate discrete states {}, adjoint derivatives {}",
+            yes_no(c.has_event_mode),
+            yes_no(c.might_return_early_from_do_step),
+            yes_no(c.provides_intermediate_update),
+            yes_no(c.provides_evaluate_discrete_states),
+            yes_no(c.provides_adjoint_derivatives),
+        );
+    }
     let step = c
         .fixed_internal_step_size
         .map(|h| format!("fixed internal step {h}"))
