@@ -91,6 +91,17 @@ def compare(a, b, label, scale_floor=1.0):
     return worst
 
 
+# The Vehicle's communication step is 2^-10 s, a binary fraction. fmi-sim calls
+# fmi2DoStep(n h, h), while cosim (as fmpy) calls fmi2DoStep(t_n, t_(n+1) - t_n) with
+# t_n = n h: at h = 1e-3 the two differ in the last bit for most n (n h + h != (n + 1) h),
+# so the FMU's own adaptive integrator (rtol 1e-6, atol 1e-6) ends its communication steps an
+# ulp apart, its step-size decisions then part, and the results differ at its tolerance:
+# accelerating from rest, 1.5e-5 rad/s of front wheel speed, which the tyres' slip
+# stiffness at 2 m/s turns into 0.15 N of a 70 N force (2e-3 relative; measured by driving
+# the FMU both ways with fmpy's FMU2Slave). Either convention is FMI; with h = 2^-10 both give
+# the same points and step sizes, and the results are the same to the last bit.
+VEHICLE_H = 2.0 ** -10
+
 # The experiment of each FMU: its default step, at most 2 s (Vehicle and Driver: 3 s of the
 # default maneuver), and start values that make it move.
 CASES = {
@@ -98,8 +109,8 @@ CASES = {
     "QuarterCar": (2.0, 1e-3, {"zr": 0.05}),
     "ActiveSuspension": (2.0, 1e-3, {"zr": 0.01, "Fc": 2.0}),
     "Derivative": (0.5, 1e-3, {"u": 0.7, "initType": 3}),
-    # coasting while steering; accelerating from rest (throttle) differs by 1.5e-3 (README: open)
-    "Vehicle": (2.0, 1e-3, {"v0": 20.0, "steer": 0.03}),
+    # coasting while steering (accelerating from rest: the test after the next)
+    "Vehicle": (2.0, VEHICLE_H, {"v0": 20.0, "steer": 0.03}),
     "Gain": (2.0, 1e-3, {"u": 1.5}),
     "Add": (2.0, 1e-3, {"u1": 1.5, "u2": -0.25}),
     "SuspensionController": (2.0, 1e-3, {"x1": 0.01, "x2": -0.1}),
@@ -120,6 +131,18 @@ def test_fmi_sim_co_simulation_equals_cosim(fmi_sim, name, tmp_path):
     compare(a, b, f"{name} CS fmi-sim vs cosim")
     # the comparison is of something: some output is not zero throughout
     assert any(np.any(b[k] != 0.0) for k in a if k in b and k != "time"), f"{name}: every output is 0"
+
+
+def test_fmi_sim_vehicle_accelerating_from_rest_equals_cosim(fmi_sim, tmp_path):
+    """The Vehicle from rest at throttle 0.4 (static friction, tyre slip at low speed): fmi-sim
+    and cosim on the binary step (VEHICLE_H) within 1e-9."""
+    stop, h, start = 2.0, VEHICLE_H, {"throttle": 0.4}
+    fmu = fmu_path("Vehicle")
+    a = run_fmi_sim(fmi_sim, fmu, "co-simulation", stop, h, tmp_path / "fmi_sim.csv", start)
+    b = run_cosim_simulate(fmu, stop, h, tmp_path / "cosim.csv", start)
+    compare(a, b, "Vehicle accelerating CS fmi-sim vs cosim")
+    # it does accelerate from rest
+    assert b["Car.v"][0] == 0.0 and b["Car.v"][-1] > 3.0, b["Car.v"][[0, -1]]
 
 
 def euler(f, x0, h, n):
