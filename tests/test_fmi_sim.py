@@ -98,8 +98,9 @@ def compare(a, b, label, scale_floor=1.0):
 # ulp apart, its step-size decisions then part, and the results differ at its tolerance:
 # accelerating from rest, 1.5e-5 rad/s of front wheel speed, which the tyres' slip
 # stiffness at 2 m/s turns into 0.15 N of a 70 N force (2e-3 relative; measured by driving
-# the FMU both ways with fmpy's FMU2Slave). Either convention is FMI; with h = 2^-10 both give
-# the same points and step sizes, and the results are the same to the last bit.
+# the FMU both ways with fmpy's FMU2Slave, fmi-sim's way equal to the fmi-sim binary to the
+# last bit). Either convention is FMI; with h = 2^-10 both give the same points and step
+# sizes, and the results are the same to the last bit.
 VEHICLE_H = 2.0 ** -10
 
 # The experiment of each FMU: its default step, at most 2 s (Vehicle and Driver: 3 s of the
