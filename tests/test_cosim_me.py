@@ -353,6 +353,28 @@ def test_van_der_pol_cosim_bdf_matches_radau_in_few_steps(me, tmp_path, van_der_
     assert res["njac"][-1] > 0, "fmi2GetDirectionalDerivative was never called"
 
 
+def test_the_solver_steps_past_communication_points(me, tmp_path, van_der_pol):
+    """With its inputs held the BDF steps past the communication points and interpolates
+    there: 100 times the points cost hardly more derivative evaluations (fmi2GetDerivatives
+    calls, counted by the FMU itself), and the states at the common points agree with the
+    coarse run's and with Radau's."""
+    res = {}
+    for h in (100, 1):
+        proc, out = simulate(me["VanDerPol"], tmp_path, "--stop-time", 1500, "--step-size", h, "--solver", "bdf",
+                             "--tolerance", 1e-10, name=f"h{h}.csv")
+        check_ok(proc)
+        res[h] = Result(out)
+    coarse, fine = res[100], res[1]
+    assert_close(fine.time, grid(0, 1500, 1), 1e-9, "time")
+    nfev = coarse["nfev"][-1], fine["nfev"][-1]
+    assert nfev[1] < 1.25 * nfev[0], f"derivative evaluations with 15 and 1500 points: {nfev}"
+    # the common points (every 100 s: all on slow phases, see above)
+    at = fine.time[::100]
+    assert_close(at, coarse.time, 1e-9, "common times")
+    assert_relative(fine["x1"][::100], coarse["x1"], 1e-6, "x1 (1 s vs 100 s points)", at)
+    assert_relative(fine["x1"][::100], van_der_pol(at)[0], 1e-6, "x1 (1 s points vs Radau)", at)
+
+
 @pytest.mark.parametrize("solver", ["bdf", "rk45", "euler"])
 def test_solvers_on_the_lag(me, tmp_path, solver):
     h = 0.01
@@ -432,7 +454,12 @@ def test_solver_failure_names_the_time_and_the_reason(me, tmp_path, solver):
     # no finite value is right there) and fail just after it; the rows before it are checked
     assert len(res) >= 90 and res.time[-1] <= 1.0
     before = res.time < 1.0 - 1e-9
-    assert_relative(res["x"][before], 1 / (1 - res.time[before]), 1e-5, "x", res.time[before])
+    # the ODE amplifies errors: e' = 2 x e, so a relative error grows like 1 / (1 - t), and
+    # the solver's own steps (it steps past the points) carry 1e-7 at t = 0.5 to 2e-5 at 0.99
+    t = res.time[before]
+    rel = np.abs(res["x"][before] - 1 / (1 - t)) * (1 - t)
+    i = int(np.argmax(rel * (1 - t)))
+    assert rel[i] * (1 - t[i]) <= 1e-6, f"x: relative error {rel[i]:.3e} > 1e-6 / (1 - t) at t = {t[i]}"
 
 
 # ------------------------------------------------------------------ an ME component in an SSP

@@ -15,6 +15,18 @@
 //! restarts from the (possibly changed) states, since the right-hand side is discontinuous
 //! there and a multistep history across it would be wrong. terminateSimulation ends the run
 //! ([`StepResult::Terminated`]).
+//!
+//! Communication points do not stop the adaptive solvers (BDF, Tsit5(4)): with its inputs
+//! held, the solver steps past a point and the states there are its own interpolation (the
+//! step's dense output, kept in a `solver::Dense`, so that the next points inside the same
+//! step cost no solver work); the FMU is set to those states, so the outputs read at the
+//! point are the integrator's, and the part of the step after the point is committed to the
+//! FMU (its state events, fmi2CompletedIntegratorStep) when the next communication step
+//! reaches it. What still stops the solver exactly: time events, the experiment's stop time
+//! (never stepped past), and inputs that changed value at a point (the solver restarts
+//! there, and stops at the next point, where they will likely change again, as in a system).
+//! Setting an input to the value it has changes nothing. Forward Euler's step is the
+//! communication step, as fmpy's and rust-fmi's.
 
 pub mod events;
 pub mod functions;
@@ -29,8 +41,16 @@ use crate::fmi::fmi2::Fmi2Instance;
 use crate::fmi::instance::{Instance, StepOutcome, StepResult};
 use crate::fmi::model_description::ModelDescription;
 use ode::Ode;
-use solver::{Saved, Segment};
+use solver::{Dense, Saved, Segment};
 use std::cell::RefCell;
+use std::collections::VecDeque;
+
+/// The steps a solver takes past a communication point before the segment ends (each kept
+/// as a [`Dense`]): diffsol's BDF, rebuilt from its history for each segment, changes its
+/// step size and order only after order + 1 steps of a size (its `n_equal_steps`), so a
+/// segment ending at the first step past each point would keep the step size below the
+/// communication step. The steps past the end of the run or an event are the waste.
+const LOOKAHEAD_STEPS: usize = 12;
 
 /// How Model Exchange FMUs are integrated.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -71,9 +91,16 @@ pub struct MeInstance {
     nominals: Vec<f64>,
     z: Vec<f64>,
     next_time_event: Option<f64>,
-    /// the solver history from the last segment, when no event or input change intervened
+    /// the solver history from the last segment, when no event or input change intervened;
+    /// it may be ahead of `time` (the solver stepped past the communication point)
     saved: Option<Saved>,
-    /// an input changed since the last step (the right-hand side jumped: restart the solver)
+    /// when the solver is ahead of `time`: its last steps, whose parts after `time` are not
+    /// yet committed to the FMU (events, fmi2CompletedIntegratorStep), oldest first
+    dense: VecDeque<Dense>,
+    /// the experiment's stop time, which the solver never steps past (FMI 2.0 2.1.6)
+    stop_time: Option<f64>,
+    /// an input changed value since the last step (the right-hand side jumped: restart the
+    /// solver)
     inputs_changed: bool,
     initialized: bool,
     /// the model asked to end the simulation, at this time
@@ -130,6 +157,8 @@ impl MeInstance {
             z: vec![0.0; nz],
             next_time_event: None,
             saved: None,
+            dense: VecDeque::new(),
+            stop_time: None,
             inputs_changed: false,
             initialized: false,
             terminated: None,
@@ -166,6 +195,7 @@ impl MeInstance {
         let out = events::iterate(&mut self.fmu, self.time)?;
         self.stats.events += 1;
         self.saved = None;
+        self.dense.clear();
         if out.terminate {
             self.terminated = Some(self.time);
             return Ok(());
@@ -216,9 +246,15 @@ impl MeInstance {
             )));
         }
         self.time = t;
+        // inputs that changed value at t: the right-hand side jumped there, so the solver
+        // restarts from the states at t (interpolated, when it had stepped past t), and it
+        // stops exactly at t_end, where they will likely change again (a component in a
+        // system); with inputs held, it steps past t_end and interpolates there
+        let stop_at_end = self.inputs_changed;
         if self.inputs_changed {
             self.inputs_changed = false;
             self.saved = None;
+            self.dense.clear();
         }
         loop {
             if let Some(te) = self.next_time_event {
@@ -237,7 +273,12 @@ impl MeInstance {
                 Some(te) if te < t_end => te,
                 _ => t_end,
             };
-            match self.segment(t_stop, t_end - t)? {
+            let end = if !self.dense.is_empty() {
+                self.rest_of_step(t_stop)?
+            } else {
+                self.segment(t_stop, t_end - t, stop_at_end)?
+            };
+            match end {
                 End::Reached => {}
                 End::Event => {
                     self.event()?;
@@ -262,12 +303,25 @@ impl MeInstance {
     }
 
     /// One integration segment from `self.time` towards `t_stop`, ending there or at the
-    /// first state or step event; `self.time` and `self.x` are where it ended.
-    fn segment(&mut self, t_stop: f64, h: f64) -> Result<End> {
+    /// first state or step event; `self.time` and `self.x` are where it ended. Unless
+    /// `stop_at_end`, the adaptive solvers step past `t_stop` (up to the next time event or
+    /// the stop time, which they land on) and the states at `t_stop` are the solver's
+    /// interpolation; the rest of that step, and [`LOOKAHEAD_STEPS`] in all, are kept in
+    /// `self.dense`.
+    fn segment(&mut self, t_stop: f64, h: f64, stop_at_end: bool) -> Result<End> {
         let n = self.x.len();
         let nz = self.nz;
         let atol: Vec<f64> = self.nominals.iter().map(|v| v * self.rtol).collect();
         let x0 = self.x.clone();
+        let t_limit = if stop_at_end {
+            Some(t_stop)
+        } else {
+            [self.next_time_event, self.stop_time]
+                .into_iter()
+                .flatten()
+                .reduce(f64::min)
+                .map(|l| l.max(t_stop))
+        };
         let seg = Segment {
             solver: self.options.solver,
             t0: self.time,
@@ -275,6 +329,7 @@ impl MeInstance {
             rtol: self.rtol,
             atol: &atol,
             t_stop,
+            t_limit,
             h,
         };
         let completed_needed = self.completed_step_needed;
@@ -286,9 +341,10 @@ impl MeInstance {
             &self.derivative_vrs,
             self.directional,
         ));
-        let ((end, t, x, z, steps), saved) = solver::integrate(&ode, &seg, saved, |s| {
+        let tol = 1e-12 * t_stop.abs().max(1.0);
+        let ((end, t, x, z, steps, dense), saved) = solver::integrate(&ode, &seg, saved, |s| {
+            let mut ahead = VecDeque::new();
             let mut x = vec![0.0; n];
-            let mut xi = vec![0.0; n];
             let mut z = vec![0.0; nz];
             let mut z_prev = z0;
             loop {
@@ -296,59 +352,185 @@ impl MeInstance {
                     Ok(r) => r,
                     Err(e) => return Err(ode.borrow_mut().failure_at(s.t(), &e)),
                 };
-                let t = s.t();
-                s.y(&mut x);
+                let (a, t) = (s.t_prev(), s.t());
                 let mut o = ode.borrow_mut();
                 if let Some(e) = o.failure.take() {
                     return Err(e);
                 }
-                if nz > 0 {
-                    o.indicators(t, &x, &mut z)?;
-                    if events::any_crossed(&z_prev, &z) {
-                        let (te, ze) = events::locate(s.t_prev(), &z_prev, t, &z, |tm, zm| {
-                            s.interpolate(tm, &mut xi).map_err(|e| {
-                                Error::Fmu(format!("interpolation at t = {tm}: {e}"))
-                            })?;
-                            o.indicators(tm, &xi, zm)
-                        })?;
-                        s.interpolate(te, &mut x)
-                            .map_err(|e| Error::Fmu(format!("interpolation at t = {te}: {e}")))?;
-                        o.set(te, &x)?;
-                        return Ok(((End::Event, te, x, ze, s.steps()), false));
+                if t > t_stop + tol {
+                    // past the point: the piece of the step up to it now, the rest later
+                    let d = Dense::of(s, n)
+                        .map_err(|e| Error::Fmu(format!("interpolation at t = {t_stop}: {e}")))?;
+                    d.eval(t_stop, &mut x);
+                    let (tb, end) = commit(
+                        &mut o,
+                        (completed_needed, a, z_prev.as_slice()),
+                        t_stop,
+                        &mut x,
+                        &mut z,
+                        |tm, out| {
+                            d.eval(tm, out);
+                            Ok(())
+                        },
+                    )?;
+                    if let Some(e) = end {
+                        return Ok(((e, tb, x, z, s.steps(), ahead), false));
                     }
+                    drop(o);
+                    ahead.push_back(d);
+                    // a few steps more, for the next points (committed when they are reached)
+                    let mut last = reached;
+                    while !last && ahead.len() < LOOKAHEAD_STEPS {
+                        last = match s.step() {
+                            Ok(r) => r,
+                            Err(e) => return Err(ode.borrow_mut().failure_at(s.t(), &e)),
+                        };
+                        if let Some(e) = ode.borrow_mut().failure.take() {
+                            return Err(e);
+                        }
+                        ahead.push_back(Dense::of(s, n).map_err(|e| {
+                            Error::Fmu(format!("interpolation at t = {}: {e}", s.t()))
+                        })?);
+                    }
+                    return Ok(((End::Reached, tb, x, z, s.steps(), ahead), true));
                 }
-                if completed_needed {
-                    if nz == 0 {
-                        o.set(t, &x)?;
-                    }
-                    let ev = o.fmu.completed_integrator_step()?;
-                    if ev.terminate_simulation {
-                        return Ok(((End::Terminated, t, x, z, s.steps()), false));
-                    }
-                    if ev.enter_event_mode {
-                        return Ok(((End::Event, t, x, z, s.steps()), false));
-                    }
+                s.y(&mut x);
+                let (tb, end) = commit(
+                    &mut o,
+                    (completed_needed, a, z_prev.as_slice()),
+                    t,
+                    &mut x,
+                    &mut z,
+                    |tm, out| {
+                        s.interpolate(tm, out)
+                            .map_err(|e| Error::Fmu(format!("interpolation at t = {tm}: {e}")))
+                    },
+                )?;
+                if let Some(e) = end {
+                    return Ok(((e, tb, x, z, s.steps(), ahead), false));
                 }
                 z_prev.copy_from_slice(&z);
-                if reached {
-                    return Ok(((End::Reached, t, x, z, s.steps()), true));
+                if reached || t >= t_stop - tol {
+                    return Ok(((End::Reached, t, x, z, s.steps(), ahead), true));
                 }
             }
         })?;
         self.stats.evaluations += ode.borrow().evaluations;
         self.stats.steps += steps;
         self.saved = saved;
+        self.dense = dense;
         self.time = t;
         self.x = x;
         self.z = z;
         Ok(end)
     }
 
-    fn input_set(&mut self) {
-        if self.initialized {
+    /// Commit the rest of the step the solver took past `self.time` (`self.dense`), up to
+    /// `t_stop` when the step goes beyond it: no solver is needed, the states come from the
+    /// step's dense output.
+    fn rest_of_step(&mut self, t_stop: f64) -> Result<End> {
+        let Some(d) = self.dense.front() else {
+            return Ok(End::Reached);
+        };
+        let whole = d.t1() <= t_stop + 1e-12 * t_stop.abs().max(1.0);
+        let b = if whole { d.t1() } else { t_stop };
+        let mut x = vec![0.0; self.x.len()];
+        let mut z = vec![0.0; self.nz];
+        d.eval(b, &mut x);
+        let mut ode = Ode::new(
+            &mut self.fmu,
+            &self.state_vrs,
+            &self.derivative_vrs,
+            self.directional,
+        );
+        let (tb, end) = commit(
+            &mut ode,
+            (self.completed_step_needed, self.time, self.z.as_slice()),
+            b,
+            &mut x,
+            &mut z,
+            |tm, out| {
+                d.eval(tm, out);
+                Ok(())
+            },
+        )?;
+        self.time = tb;
+        self.x = x;
+        self.z = z;
+        match end {
+            None => {
+                if whole {
+                    self.dense.pop_front();
+                }
+                Ok(End::Reached)
+            }
+            Some(e) => {
+                self.dense.clear();
+                self.saved = None;
+                Ok(e)
+            }
+        }
+    }
+
+    /// Note whether setting `values` changes an input (the right-hand side jumps: the solver
+    /// restarts). They are compared with the FMU's, so that an input set again to the value
+    /// it has (a system sets every connected input at every point) costs nothing.
+    fn input_set<T: PartialEq + Clone + Default>(
+        &mut self,
+        values: &[T],
+        get: impl FnOnce(&mut Fmi2Instance, &mut [T]) -> Result<()>,
+    ) {
+        if !self.initialized || self.inputs_changed {
+            return;
+        }
+        let mut now = vec![T::default(); values.len()];
+        if get(&mut self.fmu, &mut now).map_or(true, |()| now.as_slice() != values) {
             self.inputs_changed = true;
         }
     }
+}
+
+/// Commit the piece (a, b] of an accepted step to the FMU (FMI 2.0 3.2.2, after an
+/// integrator step): the state events in it, located on `interp` (the step's dense output),
+/// then fmi2CompletedIntegratorStep at its end. `x` holds the states at `b` and `z_a` the
+/// indicators at `a`; on return `x` and `z` are those where the piece ended (`b`, or just
+/// past a state event), the FMU is set there when an event or the FMU needs it, and the
+/// time is returned with why the piece ended early (None: it did not).
+fn commit(
+    o: &mut Ode<'_>,
+    (completed_needed, a, z_a): (bool, f64, &[f64]),
+    b: f64,
+    x: &mut [f64],
+    z: &mut [f64],
+    mut interp: impl FnMut(f64, &mut [f64]) -> Result<()>,
+) -> Result<(f64, Option<End>)> {
+    if !z.is_empty() {
+        o.indicators(b, x, z)?;
+        if events::any_crossed(z_a, z) {
+            let mut xi = vec![0.0; x.len()];
+            let (te, ze) = events::locate(a, z_a, b, z, |tm, zm| {
+                interp(tm, &mut xi)?;
+                o.indicators(tm, &xi, zm)
+            })?;
+            interp(te, x)?;
+            o.set(te, x)?;
+            z.copy_from_slice(&ze);
+            return Ok((te, Some(End::Event)));
+        }
+    }
+    if completed_needed {
+        if z.is_empty() {
+            o.set(b, x)?;
+        }
+        let ev = o.fmu.completed_integrator_step()?;
+        if ev.terminate_simulation {
+            return Ok((b, Some(End::Terminated)));
+        }
+        if ev.enter_event_mode {
+            return Ok((b, Some(End::Event)));
+        }
+    }
+    Ok((b, None))
 }
 
 /// How a segment ended.
@@ -369,6 +551,7 @@ impl Instance for MeInstance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<()> {
+        self.stop_time = stop;
         self.rtol = tolerance
             .or(self.model_tolerance)
             .filter(|t| t.is_finite() && *t > 0.0)
@@ -406,6 +589,7 @@ impl Instance for MeInstance {
     fn reset(&mut self) -> Result<()> {
         self.fmu.reset()?;
         self.saved = None;
+        self.dense.clear();
         self.initialized = false;
         self.terminated = None;
         self.next_time_event = None;
@@ -421,7 +605,7 @@ impl Instance for MeInstance {
         self.fmu.get_real(vr, out)
     }
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
-        self.input_set();
+        self.input_set(values, |f, now| f.get_real(vr, now));
         self.fmu.set_real(vr, values)
     }
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
@@ -431,7 +615,7 @@ impl Instance for MeInstance {
         self.fmu.get_integer(vr, out)
     }
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
-        self.input_set();
+        self.input_set(values, |f, now| f.get_integer(vr, now));
         self.fmu.set_integer(vr, values)
     }
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
@@ -441,14 +625,14 @@ impl Instance for MeInstance {
         self.fmu.get_boolean(vr, out)
     }
     fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
-        self.input_set();
+        self.input_set(values, |f, now| f.get_boolean(vr, now));
         self.fmu.set_boolean(vr, values)
     }
     fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<()> {
         self.fmu.get_string(vr, out)
     }
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()> {
-        self.input_set();
+        self.input_set(values, |f, now| f.get_string(vr, now));
         self.fmu.set_string(vr, values)
     }
 

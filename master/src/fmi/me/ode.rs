@@ -21,6 +21,10 @@ pub(crate) struct Ode<'m> {
     pub evaluations: u64,
     x_work: Vec<f64>,
     f_work: Vec<f64>,
+    /// the solver's last right-hand side (t, x, f(t, x)): the base point of the finite
+    /// differences, which diffsol asks for at a point it has just evaluated (n columns of
+    /// the Jacobian then cost n evaluations, not 2n)
+    base: Option<(f64, Vec<f64>, Vec<f64>)>,
 }
 
 impl<'m> Ode<'m> {
@@ -40,6 +44,7 @@ impl<'m> Ode<'m> {
             evaluations: 0,
             x_work: vec![0.0; n],
             f_work: vec![0.0; n],
+            base: None,
         }
     }
 
@@ -63,8 +68,20 @@ impl<'m> Ode<'m> {
 
     /// `dx = f(t, x)`; on an FMU error NaN (the error kept).
     pub fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
-        if let Err(e) = self.try_rhs(t, x, dx) {
-            self.fail(e, dx);
+        match self.try_rhs(t, x, dx) {
+            Ok(()) => self.keep_base(t, x, dx),
+            Err(e) => self.fail(e, dx),
+        }
+    }
+
+    fn keep_base(&mut self, t: f64, x: &[f64], f: &[f64]) {
+        match &mut self.base {
+            Some((bt, bx, bf)) => {
+                *bt = t;
+                bx.copy_from_slice(x);
+                bf.copy_from_slice(f);
+            }
+            None => self.base = Some((t, x.to_vec(), f.to_vec())),
         }
     }
 
@@ -74,7 +91,8 @@ impl<'m> Ode<'m> {
     }
 
     /// `y = (∂f/∂x)(t, x) · v`: from fmi2GetDirectionalDerivative when the FMU provides it,
-    /// else a forward difference along `v` (one evaluation more, step sqrt(ε)·(1 + |x|)/|v|).
+    /// else a forward difference along `v` (one evaluation, two when f(t, x) is not the last
+    /// one the solver made; step sqrt(ε)·(1 + |x|)/|v|).
     pub fn jac_vec(&mut self, t: f64, x: &[f64], v: &[f64], y: &mut [f64]) {
         let r = if self.directional {
             self.set(t, x).and_then(|()| {
@@ -102,9 +120,21 @@ impl<'m> Ode<'m> {
         for ((w, a), b) in xw.iter_mut().zip(x).zip(v) {
             *w = a + eps * b;
         }
-        let r = self
-            .try_rhs(t, &xw, y)
-            .and_then(|()| self.try_rhs(t, x, &mut fw));
+        let cached = match &self.base {
+            Some((bt, bx, bf)) if *bt == t && bx.as_slice() == x => {
+                fw.copy_from_slice(bf);
+                true
+            }
+            _ => false,
+        };
+        let r = self.try_rhs(t, &xw, y).and_then(|()| {
+            if cached {
+                return Ok(());
+            }
+            self.try_rhs(t, x, &mut fw)?;
+            self.keep_base(t, x, &fw);
+            Ok(())
+        });
         for (o, f0) in y.iter_mut().zip(&fw) {
             *o = (*o - f0) / eps;
         }

@@ -56,7 +56,8 @@ pub(crate) enum Saved {
 
 /// An integrator stepping towards a stop time.
 pub(crate) trait Stepper {
-    /// One accepted step; true when it ended at the stop time.
+    /// One accepted step; true when it ended at the time it must not pass (the adaptive
+    /// solvers' `t_limit`, Euler's `t_stop`).
     fn step(&mut self) -> std::result::Result<bool, String>;
     /// The time reached.
     fn t(&self) -> f64;
@@ -77,7 +78,12 @@ pub(crate) struct Segment<'s> {
     pub x0: &'s [f64],
     pub rtol: f64,
     pub atol: &'s [f64],
+    /// where the segment's results are wanted (a communication point or a time event)
     pub t_stop: f64,
+    /// the time the adaptive solvers must not step past (`t_stop` itself, or the next time
+    /// event, or the experiment's stop time; None: no bound). Euler and a model without
+    /// states always stop at `t_stop`.
+    pub t_limit: Option<f64>,
     /// the communication step: Euler's step, the adaptive solvers' first step bound
     pub h: f64,
 }
@@ -128,7 +134,7 @@ pub(crate) fn integrate<R>(
             }
             .map_err(|e| solver_error(ode, seg.t0, &e.to_string()))?;
             let mut s =
-                Diffsol::new(solver, seg.t_stop).map_err(|e| solver_error(ode, seg.t0, &e))?;
+                Diffsol::new(solver, seg.t_limit).map_err(|e| solver_error(ode, seg.t0, &e))?;
             let (r, keep) = body(&mut s)?;
             Ok((r, keep.then(|| Saved::Bdf(s.solver.into_state()))))
         }
@@ -139,7 +145,7 @@ pub(crate) fn integrate<R>(
             }
             .map_err(|e| solver_error(ode, seg.t0, &e.to_string()))?;
             let mut s =
-                Diffsol::new(solver, seg.t_stop).map_err(|e| solver_error(ode, seg.t0, &e))?;
+                Diffsol::new(solver, seg.t_limit).map_err(|e| solver_error(ode, seg.t0, &e))?;
             let (r, keep) = body(&mut s)?;
             Ok((r, keep.then(|| Saved::Rk(s.solver.into_state()))))
         }
@@ -163,9 +169,11 @@ where
     Eqn: diffsol::OdeEquations<T = f64, V = V> + 'a,
     S: OdeSolverMethod<'a, Eqn>,
 {
-    fn new(mut solver: S, t_stop: f64) -> std::result::Result<Self, String> {
+    fn new(mut solver: S, t_limit: Option<f64>) -> std::result::Result<Self, String> {
         let t_prev = solver.state().t;
-        solver.set_stop_time(t_stop).map_err(|e| e.to_string())?;
+        if let Some(t_limit) = t_limit {
+            solver.set_stop_time(t_limit).map_err(|e| e.to_string())?;
+        }
         Ok(Diffsol {
             solver,
             t_prev,
@@ -332,5 +340,179 @@ impl Stepper for Jump {
     }
     fn steps(&self) -> u64 {
         self.steps
+    }
+}
+
+/// The number of points a [`Dense`] samples its step at.
+const NODES: usize = 6;
+/// The barycentric weights of the Chebyshev-Lobatto points (Berrut and Trefethen 2004, 5.4).
+const WEIGHTS: [f64; NODES] = [0.5, -1.0, 1.0, -1.0, 1.0, -0.5];
+
+/// The dense output of one accepted step of a solver, kept after the solver is gone, so that
+/// the communication points inside a step taken past them are served without a solver (and
+/// without an FMU call). diffsol's interpolants are polynomials in t of degree at most 5
+/// (BDF's is of its order, at most 5; Tsitouras 5(4)'s of degree 4 in θ; Euler's linear), so
+/// their values at the step's 6 Chebyshev-Lobatto points determine them: the barycentric
+/// Lagrange form through those values is the solver's own interpolant, to rounding (the
+/// Lebesgue constant of these points is below 2.5), not an approximation of it.
+pub(crate) struct Dense {
+    nodes: [f64; NODES],
+    /// the states at the nodes, node after node
+    values: Vec<f64>,
+}
+
+impl Dense {
+    /// The last step of `s`, from `s.t_prev()` to `s.t()`.
+    pub fn of(s: &dyn Stepper, n: usize) -> std::result::Result<Dense, String> {
+        let (t0, t1) = (s.t_prev(), s.t());
+        let mut nodes = [0.0; NODES];
+        let mut values = vec![0.0; NODES * n];
+        for (j, (node, out)) in nodes
+            .iter_mut()
+            .zip(values.chunks_mut(n.max(1)))
+            .enumerate()
+        {
+            if j == 0 {
+                *node = t0;
+            } else if j == NODES - 1 {
+                *node = t1;
+            } else {
+                let c = -(std::f64::consts::PI * j as f64 / (NODES - 1) as f64).cos();
+                *node = 0.5 * (t0 + t1) + 0.5 * (t1 - t0) * c;
+            }
+            if n == 0 {
+                continue;
+            }
+            if j == NODES - 1 {
+                s.y(out);
+            } else {
+                s.interpolate(*node, out)?;
+            }
+        }
+        Ok(Dense { nodes, values })
+    }
+
+    /// Where the step starts.
+    #[cfg(test)]
+    pub fn t0(&self) -> f64 {
+        self.nodes[0]
+    }
+
+    /// Where the step ends (the solver's time).
+    pub fn t1(&self) -> f64 {
+        self.nodes[NODES - 1]
+    }
+
+    /// The states at `t` in [t0, t1].
+    pub fn eval(&self, t: f64, out: &mut [f64]) {
+        let n = out.len();
+        if n == 0 {
+            return;
+        }
+        if let Some(j) = self.nodes.iter().position(|&x| x == t) {
+            out.copy_from_slice(&self.values[j * n..(j + 1) * n]);
+            return;
+        }
+        out.fill(0.0);
+        let mut den = 0.0;
+        for (j, (&node, w)) in self.nodes.iter().zip(WEIGHTS).enumerate() {
+            let w = w / (t - node);
+            den += w;
+            for (o, v) in out.iter_mut().zip(&self.values[j * n..(j + 1) * n]) {
+                *o += w * v;
+            }
+        }
+        for o in out.iter_mut() {
+            *o /= den;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A stepper whose step is a given polynomial (what the solvers' interpolants are).
+    struct Poly {
+        t0: f64,
+        t1: f64,
+        f: fn(f64) -> [f64; 2],
+    }
+
+    impl Stepper for Poly {
+        fn step(&mut self) -> std::result::Result<bool, String> {
+            Ok(true)
+        }
+        fn t(&self) -> f64 {
+            self.t1
+        }
+        fn t_prev(&self) -> f64 {
+            self.t0
+        }
+        fn y(&self, out: &mut [f64]) {
+            out.copy_from_slice(&(self.f)(self.t1));
+        }
+        fn interpolate(&self, t: f64, out: &mut [f64]) -> std::result::Result<(), String> {
+            out.copy_from_slice(&(self.f)(t));
+            Ok(())
+        }
+        fn steps(&self) -> u64 {
+            1
+        }
+    }
+
+    #[test]
+    fn dense_output_reproduces_a_polynomial_of_degree_five() {
+        // degree 5 (BDF at order 5) and 4, on a step far from t = 0 as in a long run
+        let f = |t: f64| {
+            let u = t - 7.3;
+            [
+                1.0 - 2.0 * u + 3.0 * u.powi(2) - 40.0 * u.powi(3) + 500.0 * u.powi(4)
+                    - 6e3 * u.powi(5),
+                0.25 * u.powi(4) - u,
+            ]
+        };
+        let s = Poly {
+            t0: 7.3,
+            t1: 7.45,
+            f,
+        };
+        let d = Dense::of(&s, 2).unwrap();
+        assert_eq!((d.t0(), d.t1()), (7.3, 7.45));
+        let mut out = [0.0; 2];
+        for k in 0..=100 {
+            let t = 7.3 + 0.15 * k as f64 / 100.0;
+            d.eval(t, &mut out);
+            let want = f(t);
+            for (o, w) in out.iter().zip(want) {
+                assert!(
+                    (o - w).abs() <= 1e-13 * (1.0 + w.abs()),
+                    "t = {t}: {o} vs {w}"
+                );
+            }
+        }
+        // the end is the step's own value (to rounding: with optimization the compiler may
+        // fold the polynomial here differently from the call inside Dense::of)
+        let mut end = [0.0; 2];
+        s.y(&mut end);
+        d.eval(7.45, &mut out);
+        for (o, w) in out.iter().zip(end) {
+            assert!((o - w).abs() <= 1e-15 * (1.0 + w.abs()), "{o} vs {w}");
+        }
+    }
+
+    #[test]
+    fn dense_output_is_not_exact_beyond_degree_five() {
+        // the check above can fail: a degree-6 term is not reproduced
+        let f = |t: f64| [t.powi(6), 0.0];
+        let s = Poly {
+            t0: 0.0,
+            t1: 1.0,
+            f,
+        };
+        let d = Dense::of(&s, 2).unwrap();
+        let mut out = [0.0; 2];
+        d.eval(0.5, &mut out);
+        assert!((out[0] - 0.5f64.powi(6)).abs() > 1e-4, "{}", out[0]);
     }
 }
