@@ -536,3 +536,33 @@ def test_model_exchange_component_in_a_system_matches_co_simulation(me, tmp_path
         assert res.header == cs.header and np.array_equal(res.time, cs.time), case
         for col in ("lag.y", "gain.y"):
             assert_close(res[col], cs[col], 1e-6, f"{case}: {col}", cs.time)
+
+
+def test_a_held_input_in_a_system_does_not_restart_the_solver(me, tmp_path):
+    """Constant (CS, k = 1) -> Lag (ME): the system sets the lag's input at every point, to
+    the value it has; that changes nothing, so the BDF steps past the points as in `cosim
+    simulate`. 200 points cost less than 1.5 times the derivative evaluations of 20 (cosim's
+    own count, COSIM_LOG=debug), and y is the lag's closed form."""
+    const = fmu_path("Constant")
+    comps = [Comp("c", const, [("y", "output", "Real")], params={"k": 1.0}),
+             Comp("lag", me["Lag"], [("u", "input", "Real"), ("y", "output", "Real")])]
+    text = ssd_xml("held", comps, [Conn("c", "y", "lag", "u")])
+    head, tail = text.split('<ssd:Component name="lag"', 1)
+    body, rest = tail.split("</ssd:Component>", 1)
+    text = head + '<ssd:Component name="lag"' + body.rstrip(" ") + ME_ANNOTATION + "      </ssd:Component>" + rest
+    ssp = tmp_path / "held.ssp"
+    write_zip(ssp, {"SystemStructure.ssd": text, "resources/Constant.fmu": const,
+                    f"resources/{me['Lag'].name}": me["Lag"]})
+    evals = {}
+    for h in (0.1, 0.01):
+        out = tmp_path / f"held_{h}.csv"
+        proc = check_ok(run_cosim(["run", ssp, "-q", "--stop-time", 2, "--step-size", h, "--tolerance", 1e-9,
+                                   "--output", out], env_extra={"COSIM_LOG": "debug"}))
+        m = re.search(r"(\d+) derivative evaluations", proc.stderr)
+        assert m, f"no statistics in the debug log:\n{proc.stderr[-2000:]}"
+        evals[h] = int(m.group(1))
+        res = Result(out)
+    # u = 1 from t = 0 (the first step's input, set before it): the lag's step response
+    assert_close(res["lag.y"][1:], lag_reference(res.time[1:], 1.0), 1e-6, "lag.y", res.time[1:])
+    print(f"\nderivative evaluations with 20 and 200 points: {evals}")
+    assert evals[0.01] < 1.5 * evals[0.1], f"derivative evaluations with 20 and 200 points: {evals}"
