@@ -441,7 +441,7 @@ impl MeInstance {
         let mut z = vec![0.0; self.nz];
         d.eval(b, &mut x);
         let mut ode = Ode::new(
-            &mut self.fmu,
+            &mut *self.fmu,
             &self.state_vrs,
             &self.derivative_vrs,
             self.directional,
@@ -481,13 +481,13 @@ impl MeInstance {
     fn input_set<T: PartialEq + Clone + Default>(
         &mut self,
         values: &[T],
-        get: impl FnOnce(&mut Fmi2Instance, &mut [T]) -> Result<()>,
+        get: impl FnOnce(&mut dyn MeFmu, &mut [T]) -> Result<()>,
     ) {
         if !self.initialized || self.inputs_changed {
             return;
         }
         let mut now = vec![T::default(); values.len()];
-        if get(&mut self.fmu, &mut now).map_or(true, |()| now.as_slice() != values) {
+        if get(&mut *self.fmu, &mut now).map_or(true, |()| now.as_slice() != values) {
             self.inputs_changed = true;
         }
     }
