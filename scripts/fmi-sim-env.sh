@@ -46,9 +46,14 @@ fi
 
 log "cargo install fmi-sim $VERSION into $TOOLS (slow: once per clean clone)"
 start=$(date +%s)
-# its own target dir, so the workspace's build cache is untouched
-CARGO_TARGET_DIR="$TOOLS/build" cargo install fmi-sim --version "=$VERSION" --locked \
-    --root "$TOOLS" >&2
+# its own target dir, so the workspace's build cache is untouched. Built without optimization
+# (opt-level 0; release's other settings stay: no debug assertions, no overflow checks, so the
+# same behaviour and, Rust not reordering floating point, the same numbers): the tests run it
+# for a few thousand steps per FMU, where start-up dominates, while opt-level 3 took about 3.6
+# times the CPU to build (arrow, clap, bindgen; 513 against 142 CPU-s, 2026-12-24).
+# FMI_SIM_OPT_LEVEL overrides it.
+CARGO_PROFILE_RELEASE_OPT_LEVEL="${FMI_SIM_OPT_LEVEL:-0}" CARGO_TARGET_DIR="$TOOLS/build" \
+    cargo install fmi-sim --version "=$VERSION" --locked --root "$TOOLS" >&2
 rm -rf "$TOOLS/build"
 printf '%s\n' "$VERSION" > "$STAMP"
 log "installed in $(( $(date +%s) - start )) s"
