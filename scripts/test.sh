@@ -11,6 +11,8 @@ echo "== cargo fmt --check"
 cargo fmt --all --check
 echo "== cargo clippy"
 cargo clippy --workspace --all-targets --locked --quiet -- -D warnings
+echo "== the Python extension's build shares cosim's (scripts/check-shared-build.py)"
+python3 scripts/check-shared-build.py
 echo "== build (release): FMUs, cosim, systems"
 bash scripts/build.sh
 echo "== cargo test"
