@@ -25,4 +25,6 @@ echo "== fmi-sim (rust-fmi's simulator for tests/test_fmi_sim.py; installed once
 FMI_SIM="$(bash scripts/fmi-sim-env.sh)"
 export FMI_SIM
 echo "== pytest"
-"$PY" -m pytest tests -q -p no:cacheprovider
+# on 2 worker processes (pytest-xdist), one per core of CI's machine: the suite is mostly
+# single-threaded runs of cosim, fmpy and ctypes calls. PYTEST_WORKERS=0 runs it in one process.
+"$PY" -m pytest tests -q -p no:cacheprovider -n "${PYTEST_WORKERS:-2}"

@@ -41,6 +41,38 @@ def pytest_report_header(config):
     return f"FMUs in {FMU_DIR}: {found}"
 
 
+# The temporary directory the suite started with ($TMPDIR, else /tmp): tests that check that
+# nothing is left behind look there as well as in the worker's own (see pytest_configure).
+SYSTEM_TMPDIR = pathlib.Path(os.environ.get("PYTEST_SYSTEM_TMPDIR") or os.environ.get("TMPDIR") or "/tmp")
+
+
+def pytest_configure(config):
+    # Under pytest-xdist (scripts/test.sh runs `-n 2`) each worker gets a temporary directory of
+    # its own, for itself and every process it starts (cosim extracts FMUs there), so a test
+    # that checks that no temporary file is left behind sees only its own worker's files, not
+    # those of a run the other worker has in flight.
+    worker = os.environ.get("PYTEST_XDIST_WORKER")
+    if worker:
+        import tempfile
+
+        os.environ.setdefault("PYTEST_SYSTEM_TMPDIR", str(SYSTEM_TMPDIR))
+        mine = pathlib.Path(tempfile.mkdtemp(prefix=f"pytest-{worker}-tmp-", dir=SYSTEM_TMPDIR))
+        # open like /tmp (mkdtemp makes it 0700): the local Slurm cluster's daemons, run as other
+        # users, reach the directories tests/test_sweep_slurm.py makes in it
+        mine.chmod(0o1777)
+        os.environ["TMPDIR"] = str(mine)
+        tempfile.tempdir = None  # gettempdir() reads $TMPDIR again
+        config._worker_tmpdir = mine
+
+
+def pytest_unconfigure(config):
+    mine = getattr(config, "_worker_tmpdir", None)
+    if mine is not None:
+        import shutil
+
+        shutil.rmtree(mine, ignore_errors=True)
+
+
 @pytest.fixture(scope="session")
 def msd_fmu() -> str:
     return str(fmu_path(MSD))

@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
 
-from conftest import MSD, QC, fmu_path
+from conftest import MSD, QC, SYSTEM_TMPDIR, fmu_path
 from cosim_helpers import (
     Comp, Conn, Result, assert_close, assert_equal, assert_no_panic, check_ok, describe, grid,
     make_ssp, make_system_dir, repack_fmu, run_cosim, ssv_xml, stderr_lines, structured,
@@ -652,11 +652,13 @@ def test_temporary_files_are_removed(cosim, tp_fmus, tmp_path, case):
     extra = ["--set", "gain.nope=1"] if case == "setup-error" else []
     private = tmp_path / "tmpdir"
     private.mkdir()
-    shared = pathlib.Path(tempfile.gettempdir())
-    before = {p.name for p in shared.glob("cosim*")}
+    # the temporary directory cosim would use without $TMPDIR: the worker's own under
+    # pytest-xdist (conftest.py), and the one the suite started with
+    shared = {pathlib.Path(tempfile.gettempdir()), SYSTEM_TMPDIR}
+    before = {p for d in shared for p in d.glob("cosim*")}
     proc = run_cosim(["run", ssp, "--stop-time", "1", "--step-size", repr(1 / 64), "--output", tmp_path / "o.csv",
                       *extra], cwd=tmp_path, env_extra={"TMPDIR": str(private)})
     assert_no_panic(proc)
     assert (proc.returncode == 0) == (case == "success"), describe(proc)
     assert sorted(p.name for p in private.iterdir()) == [], "left in $TMPDIR"
-    assert sorted({p.name for p in shared.glob("cosim*")} - before) == [], f"left in {shared}"
+    assert sorted(str(p) for p in {p for d in shared for p in d.glob("cosim*")} - before) == [], "left behind"
