@@ -1,0 +1,227 @@
+//! An FMI 2.0 binary: loaded for this platform, its functions resolved once (the required
+//! ones as plain function pointers, the optional ones when present), the library kept while
+//! any instance lives.
+
+use super::Fmu;
+use crate::error::{Error, Result};
+use crate::fmi::me::functions::MeFunctions;
+use crate::fmi::model::Interface;
+use crate::fmi::platform;
+use fmi_standard::fmi2::ffi;
+use libloading::Library;
+use std::ffi::CStr;
+use std::sync::Arc;
+
+/// A struct of required FMI 2.0 functions and its `load`, which resolves every one and names
+/// a missing one (shared by the common, the CS and the ME functions).
+macro_rules! fmi2_api {
+    ($(#[$doc:meta])* $name:ident { $($field:ident : $sym:literal : $ty:path;)* }) => {
+        $(#[$doc])*
+        pub(crate) struct $name {
+            $(pub(crate) $field: $ty,)*
+        }
+        impl $name {
+            /// Resolve every function; a missing one is named in the error.
+            pub(crate) fn load(lib: &libloading::Library, file: &str) -> $crate::error::Result<$name> {
+                use $crate::error::Error;
+                // SAFETY: the symbols are FMI 2.0 functions with exactly these signatures
+                // (fmi2FunctionTypes.h, as fmi-standard spells them); the library outlives
+                // the pointers (see `Api`).
+                unsafe {
+                    Ok($name {
+                        $($field: *lib.get::<$ty>($sym)
+                            .map_err(|_| Error::Fmu(format!(
+                                "{}: the binary does not export {}",
+                                file,
+                                std::str::from_utf8(&$sym[..$sym.len() - 1]).unwrap_or("?")
+                            )))?,)*
+                    })
+                }
+            }
+        }
+    };
+}
+pub(crate) use fmi2_api;
+
+fmi2_api! {
+    /// The FMI 2.0 functions common to Co-Simulation and Model Exchange.
+    Functions {
+    get_version: b"fmi2GetVersion\0": ffi::fmi2GetVersionTYPE;
+    instantiate: b"fmi2Instantiate\0": ffi::fmi2InstantiateTYPE;
+    free_instance: b"fmi2FreeInstance\0": ffi::fmi2FreeInstanceTYPE;
+    setup_experiment: b"fmi2SetupExperiment\0": ffi::fmi2SetupExperimentTYPE;
+    enter_initialization_mode: b"fmi2EnterInitializationMode\0": ffi::fmi2EnterInitializationModeTYPE;
+    exit_initialization_mode: b"fmi2ExitInitializationMode\0": ffi::fmi2ExitInitializationModeTYPE;
+    terminate: b"fmi2Terminate\0": ffi::fmi2TerminateTYPE;
+    get_real: b"fmi2GetReal\0": ffi::fmi2GetRealTYPE;
+    get_integer: b"fmi2GetInteger\0": ffi::fmi2GetIntegerTYPE;
+    get_boolean: b"fmi2GetBoolean\0": ffi::fmi2GetBooleanTYPE;
+    get_string: b"fmi2GetString\0": ffi::fmi2GetStringTYPE;
+    set_real: b"fmi2SetReal\0": ffi::fmi2SetRealTYPE;
+    set_integer: b"fmi2SetInteger\0": ffi::fmi2SetIntegerTYPE;
+    set_boolean: b"fmi2SetBoolean\0": ffi::fmi2SetBooleanTYPE;
+    set_string: b"fmi2SetString\0": ffi::fmi2SetStringTYPE;
+    }
+}
+
+fmi2_api! {
+    /// The FMI 2.0 Co-Simulation functions used (besides the common ones).
+    CsFunctions {
+    do_step: b"fmi2DoStep\0": ffi::fmi2DoStepTYPE;
+    }
+}
+
+/// Optional functions: only used when present.
+pub(crate) struct Optional {
+    pub(super) get_boolean_status: Option<ffi::fmi2GetBooleanStatusTYPE>,
+    pub(super) get_real_status: Option<ffi::fmi2GetRealStatusTYPE>,
+    /// fmi2Reset (required by the standard, but some exporters leave it out)
+    pub(super) reset: Option<ffi::fmi2ResetTYPE>,
+    /// fmi2GetDirectionalDerivative, when the FMU says it provides it
+    pub(crate) directional_derivative: Option<ffi::fmi2GetDirectionalDerivativeTYPE>,
+}
+
+/// A loaded binary. Field order matters: the library is unloaded before the unpacked
+/// directory is removed.
+pub(crate) struct Api {
+    pub(super) f: Functions,
+    /// set for a Co-Simulation FMU
+    pub(super) cs: Option<CsFunctions>,
+    /// set for a Model Exchange FMU
+    pub(crate) me: Option<MeFunctions>,
+    pub(crate) opt: Optional,
+    /// Set when any instance returned fmi2Fatal: FMI 2.0 then forbids every further call to
+    /// every instance of this FMU, fmi2FreeInstance included, so nothing is freed or unloaded.
+    pub(super) fatal: std::sync::atomic::AtomicBool,
+    lib: std::mem::ManuallyDrop<Library>,
+    _dir: tempfile::TempDir,
+}
+
+impl Drop for Api {
+    fn drop(&mut self) {
+        if !self.fatal.load(std::sync::atomic::Ordering::Relaxed) {
+            // SAFETY: dropped once, after every instance (they hold the Arc).
+            unsafe { std::mem::ManuallyDrop::drop(&mut self.lib) };
+        }
+    }
+}
+
+impl Fmu {
+    /// Load the binary for this platform (once).
+    pub fn load(&mut self) -> Result<()> {
+        if self.api.is_some() {
+            return Ok(());
+        }
+        let Some(dir) = self.dir.as_ref().map(|d| d.path().to_path_buf()) else {
+            return Err(Error::invalid(format!(
+                "{}: unpacked files gone",
+                self.label
+            )));
+        };
+        let (label, id) = (&self.label, &self.model_identifier);
+        let binary = platform::binary_path(id);
+        let so = dir.join(&binary);
+        if !so.is_file() {
+            let platforms = &self.platforms;
+            let has = if platforms.is_empty() {
+                "it has no binaries".to_string()
+            } else {
+                format!("it has binaries for: {}", platforms.join(", "))
+            };
+            return Err(Error::invalid(format!(
+                "{} has no binary for {} ({binary}); {has}",
+                label,
+                platform::PLATFORM
+            )));
+        }
+        // The identifier is a C identifier (checked when the description was read); the
+        // binary must still be a file inside the unpacked FMU once symbolic links are resolved.
+        let so = so
+            .canonicalize()
+            .ok()
+            .zip(dir.canonicalize().ok())
+            .filter(|(so, dir)| so.starts_with(dir))
+            .map(|(so, _)| so)
+            .ok_or_else(|| {
+                Error::invalid(format!(
+                    "{label}: {binary} resolves outside the FMU; refusing to load it"
+                ))
+            })?;
+        // A truncated or foreign file would be mapped past its end (SIGBUS) or not at all.
+        #[cfg(target_os = "linux")]
+        crate::fmi::elf::check(&so, &format!("{label}: {binary}")).map_err(Error::Fmu)?;
+        // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
+        let lib = unsafe { Library::new(&so) }.map_err(|e| {
+            let e = e.to_string();
+            // pythonfmu binaries expect to live in a Python process (as in fmpy)
+            let hint = if e.contains("undefined symbol: _Py") || e.contains("undefined symbol: Py")
+            {
+                " (it needs libpython loaded, e.g. LD_PRELOAD=/path/to/libpython3.x.so)"
+            } else {
+                ""
+            };
+            Error::Fmu(format!(
+                "{label}: cannot load {id}{}: {e}{hint}",
+                platform::LIBRARY_SUFFIX
+            ))
+        })?;
+        let f = Functions::load(&lib, label)?;
+        let (cs, me) = match self.interface {
+            Interface::CoSimulation => (Some(CsFunctions::load(&lib, label)?), None),
+            Interface::ModelExchange => (None, Some(MeFunctions::load(&lib, label)?)),
+        };
+        let provides_directional = match self.interface {
+            Interface::CoSimulation => self
+                .md
+                .co_simulation
+                .as_ref()
+                .map(|c| c.provides_directional_derivative),
+            Interface::ModelExchange => self
+                .md
+                .model_exchange
+                .as_ref()
+                .map(|m| m.provides_directional_derivative),
+        } == Some(true);
+        // SAFETY: optional symbols with their FMI 2.0 signatures.
+        let opt = unsafe {
+            Optional {
+                get_boolean_status: lib.get(b"fmi2GetBooleanStatus\0").ok().map(|s| *s),
+                get_real_status: lib.get(b"fmi2GetRealStatus\0").ok().map(|s| *s),
+                reset: lib.get(b"fmi2Reset\0").ok().map(|s| *s),
+                directional_derivative: if provides_directional {
+                    lib.get(b"fmi2GetDirectionalDerivative\0").ok().map(|s| *s)
+                } else {
+                    None
+                },
+            }
+        };
+        // SAFETY: an FMI 2.0 function without arguments.
+        let version = unsafe { (f.get_version)() };
+        let version = if version.is_null() {
+            return Err(Error::invalid(format!(
+                "{label}: fmi2GetVersion returned NULL, not a version"
+            )));
+        } else {
+            // SAFETY: checked non-null; fmi2GetVersion returns a static NUL-terminated string.
+            unsafe { CStr::from_ptr(version) }
+                .to_string_lossy()
+                .into_owned()
+        };
+        if !version.starts_with("2.") {
+            return Err(Error::invalid(format!(
+                "{}: the binary implements FMI {version}, not 2.0",
+                label
+            )));
+        }
+        self.api = Some(Arc::new(Api {
+            f,
+            cs,
+            me,
+            opt,
+            fatal: std::sync::atomic::AtomicBool::new(false),
+            lib: std::mem::ManuallyDrop::new(lib),
+            _dir: self.dir.take().expect("checked above"),
+        }));
+        Ok(())
+    }
+}
