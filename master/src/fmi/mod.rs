@@ -13,6 +13,7 @@ pub mod me;
 pub mod model;
 pub mod model_description;
 pub mod platform;
+mod symbols;
 
 pub use fmi2::Fmu;
 pub use instance::{Exchange, Instance, StepOutcome, StepResult};

@@ -2,46 +2,14 @@
 //! ones as plain function pointers, the optional ones when present), the library kept while
 //! any instance lives.
 
-use super::Fmu;
+use super::{fmi2_api, Fmu};
 use crate::error::{Error, Result};
 use crate::fmi::me::functions::MeFunctions;
 use crate::fmi::model::Interface;
-use crate::fmi::platform;
+use crate::fmi::{platform, symbols};
 use fmi_standard::fmi2::ffi;
 use libloading::Library;
-use std::ffi::CStr;
 use std::sync::Arc;
-
-/// A struct of required FMI 2.0 functions and its `load`, which resolves every one and names
-/// a missing one (shared by the common, the CS and the ME functions).
-macro_rules! fmi2_api {
-    ($(#[$doc:meta])* $name:ident { $($field:ident : $sym:literal : $ty:path;)* }) => {
-        $(#[$doc])*
-        pub(crate) struct $name {
-            $(pub(crate) $field: $ty,)*
-        }
-        impl $name {
-            /// Resolve every function; a missing one is named in the error.
-            pub(crate) fn load(lib: &libloading::Library, file: &str) -> $crate::error::Result<$name> {
-                use $crate::error::Error;
-                // SAFETY: the symbols are FMI 2.0 functions with exactly these signatures
-                // (fmi2FunctionTypes.h, as fmi-standard spells them); the library outlives
-                // the pointers (see `Api`).
-                unsafe {
-                    Ok($name {
-                        $($field: *lib.get::<$ty>($sym)
-                            .map_err(|_| Error::Fmu(format!(
-                                "{}: the binary does not export {}",
-                                file,
-                                std::str::from_utf8(&$sym[..$sym.len() - 1]).unwrap_or("?")
-                            )))?,)*
-                    })
-                }
-            }
-        }
-    };
-}
-pub(crate) use fmi2_api;
 
 fmi2_api! {
     /// The FMI 2.0 functions common to Co-Simulation and Model Exchange.
@@ -134,37 +102,7 @@ impl Fmu {
                 platform::PLATFORM
             )));
         }
-        // The identifier is a C identifier (checked when the description was read); the
-        // binary must still be a file inside the unpacked FMU once symbolic links are resolved.
-        let so = so
-            .canonicalize()
-            .ok()
-            .zip(dir.canonicalize().ok())
-            .filter(|(so, dir)| so.starts_with(dir))
-            .map(|(so, _)| so)
-            .ok_or_else(|| {
-                Error::invalid(format!(
-                    "{label}: {binary} resolves outside the FMU; refusing to load it"
-                ))
-            })?;
-        // A truncated or foreign file would be mapped past its end (SIGBUS) or not at all.
-        #[cfg(target_os = "linux")]
-        crate::fmi::elf::check(&so, &format!("{label}: {binary}")).map_err(Error::Fmu)?;
-        // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
-        let lib = unsafe { Library::new(&so) }.map_err(|e| {
-            let e = e.to_string();
-            // pythonfmu binaries expect to live in a Python process (as in fmpy)
-            let hint = if e.contains("undefined symbol: _Py") || e.contains("undefined symbol: Py")
-            {
-                " (it needs libpython loaded, e.g. LD_PRELOAD=/path/to/libpython3.x.so)"
-            } else {
-                ""
-            };
-            Error::Fmu(format!(
-                "{label}: cannot load {id}{}: {e}{hint}",
-                platform::LIBRARY_SUFFIX
-            ))
-        })?;
+        let lib = symbols::open_library(&dir, &so, &binary, label, id)?;
         let f = Functions::load(&lib, label)?;
         let (cs, me) = match self.interface {
             Interface::CoSimulation => (Some(CsFunctions::load(&lib, label)?), None),
@@ -195,24 +133,7 @@ impl Fmu {
                 },
             }
         };
-        // SAFETY: an FMI 2.0 function without arguments.
-        let version = unsafe { (f.get_version)() };
-        let version = if version.is_null() {
-            return Err(Error::invalid(format!(
-                "{label}: fmi2GetVersion returned NULL, not a version"
-            )));
-        } else {
-            // SAFETY: checked non-null; fmi2GetVersion returns a static NUL-terminated string.
-            unsafe { CStr::from_ptr(version) }
-                .to_string_lossy()
-                .into_owned()
-        };
-        if !version.starts_with("2.") {
-            return Err(Error::invalid(format!(
-                "{}: the binary implements FMI {version}, not 2.0",
-                label
-            )));
-        }
+        symbols::check_version(f.get_version, "fmi2GetVersion", 2, label)?;
         self.api = Some(Arc::new(Api {
             f,
             cs,

@@ -2,7 +2,7 @@
 //! platform, and drive instances through the C API ([`Fmi2Instance`], a [`crate::fmi::Instance`]).
 //! Co-Simulation is driven here; a Model Exchange instance is the same [`Fmi2Instance`] (the
 //! functions common to both interfaces) that [`crate::fmi::me`] integrates. This folder,
-//! `me/functions.rs` and `logger_shim.c` are the only places in the master
+//! `me/functions.rs`, `fmi/symbols.rs` and `logger_shim.c` are the only places in the master
 //! that touch raw pointers.
 //!
 //! By concern: the archive and its description (here), the binary and its functions
@@ -32,7 +32,8 @@ use std::sync::Arc;
 
 pub(crate) use ffi::fmi2Component as Component;
 
-pub(crate) use load::fmi2_api;
+/// The loader of a set of required FMI 2.0 functions (the common, the CS and the ME ones).
+pub(crate) use crate::fmi::symbols::fmi_functions as fmi2_api;
 
 pub(crate) const OK: c_int = Status::Ok as c_int;
 const WARNING: c_int = Status::Warning as c_int;

@@ -14,40 +14,16 @@ pub use instance::Fmi3Instance;
 
 use crate::error::{Error, Result};
 use crate::fmi::model_description::ModelDescription;
+use crate::fmi::symbols::{self, fmi_functions};
 use crate::fmi::{platform, Instance, Model};
 use libloading::Library;
-use std::ffi::{CStr, CString};
+use std::ffi::CString;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-macro_rules! fmi3_api {
-    ($($field:ident : $sym:literal : $ty:ty;)*) => {
-        /// The FMI 3.0 Co-Simulation functions of one loaded binary.
-        pub(crate) struct Functions {
-            $(pub(crate) $field: $ty,)*
-        }
-        impl Functions {
-            /// Resolve every function; a missing one is named in the error.
-            fn load(lib: &Library, file: &str) -> Result<Functions> {
-                // SAFETY: the symbols are FMI 3.0 functions with exactly these signatures
-                // (fmi3FunctionTypes.h, spelled in `ffi`); the library outlives the pointers
-                // (see `Api`).
-                unsafe {
-                    Ok(Functions {
-                        $($field: *lib.get::<$ty>($sym)
-                            .map_err(|_| Error::Fmu(format!(
-                                "{}: the binary does not export {}",
-                                file,
-                                std::str::from_utf8(&$sym[..$sym.len() - 1]).unwrap_or("?")
-                            )))?,)*
-                    })
-                }
-            }
-        }
-    };
-}
-
-fmi3_api! {
+fmi_functions! {
+    /// The FMI 3.0 Co-Simulation functions of one loaded binary.
+    Functions {
     get_version: b"fmi3GetVersion\0": ffi::GetVersion;
     instantiate: b"fmi3InstantiateCoSimulation\0": ffi::InstantiateCoSimulation;
     free_instance: b"fmi3FreeInstance\0": ffi::FreeInstance;
@@ -82,6 +58,7 @@ fmi3_api! {
     set_boolean: b"fmi3SetBoolean\0": ffi::Set<u8>;
     set_string: b"fmi3SetString\0": ffi::Set<*const std::ffi::c_char>;
     set_binary: b"fmi3SetBinary\0": ffi::SetBinary;
+    }
 }
 
 /// A loaded binary. Field order matters: the library is unloaded before the unpacked
@@ -202,43 +179,9 @@ impl Fmi3Fmu {
                 platform::PLATFORM3
             )));
         }
-        let so = so
-            .canonicalize()
-            .ok()
-            .zip(dir.canonicalize().ok())
-            .filter(|(so, dir)| so.starts_with(dir))
-            .map(|(so, _)| so)
-            .ok_or_else(|| {
-                Error::invalid(format!(
-                    "{label}: {binary} resolves outside the FMU; refusing to load it"
-                ))
-            })?;
-        #[cfg(target_os = "linux")]
-        crate::fmi::elf::check(&so, &format!("{label}: {binary}")).map_err(Error::Fmu)?;
-        // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
-        let lib = unsafe { Library::new(&so) }.map_err(|e| {
-            Error::Fmu(format!(
-                "{label}: cannot load {id}{}: {e}",
-                platform::LIBRARY_SUFFIX
-            ))
-        })?;
+        let lib = symbols::open_library(&dir, &so, &binary, label, id)?;
         let f = Functions::load(&lib, label)?;
-        // SAFETY: an FMI 3.0 function without arguments.
-        let version = unsafe { (f.get_version)() };
-        if version.is_null() {
-            return Err(Error::invalid(format!(
-                "{label}: fmi3GetVersion returned NULL, not a version"
-            )));
-        }
-        // SAFETY: checked non-null; fmi3GetVersion returns a static NUL-terminated string.
-        let version = unsafe { CStr::from_ptr(version) }
-            .to_string_lossy()
-            .into_owned();
-        if !version.starts_with("3.") {
-            return Err(Error::invalid(format!(
-                "{label}: the binary implements FMI {version}, not 3.0"
-            )));
-        }
+        symbols::check_version(f.get_version, "fmi3GetVersion", 3, label)?;
         self.api = Some(Arc::new(Api {
             f,
             fatal: std::sync::atomic::AtomicBool::new(false),
