@@ -18,6 +18,7 @@ pub use order::{ordering, step_order, step_order_with, InitStep, Ordering};
 pub use rates::factors;
 
 use crate::error::{Error, Result};
+use crate::fmi::fmi2::Fmi2Instance;
 use crate::fmi::{Instance, StepResult};
 use crate::observer::{Column, Observer, Sampler};
 use crate::system::System;
@@ -601,17 +602,62 @@ impl Run {
         // the kind of step chosen once per chunk, not per step: the walk over the Real ports
         // then has its table at hand (in registers) for the whole chunk
         match (self.mode, manipulator) {
-            (Mode::RealGaussSeidel, None) => self.chunk_with(clock, k, until, t, |run, t, h| {
-                run.ports
-                    .step_real_all(&mut run.instances, t, h, &mut run.ended)
-                    .map_err(|e| *e)
-            }),
+            (Mode::RealGaussSeidel, None) => {
+                if until - k >= FAST_MIN_STEPS {
+                    if let Some(r) = self.chunk_fmi2(clock, k, until, t) {
+                        return r;
+                    }
+                }
+                self.chunk_with(clock, k, until, t, |run, t, h| {
+                    run.ports
+                        .step_real_all(&mut run.instances, t, h, &mut run.ended)
+                        .map_err(|e| *e)
+                })
+            }
             (_, None) => self.chunk_with(clock, k, until, t, |run, t, h| run.step(t, h)),
             (_, Some(m)) => self.chunk_with(clock, k, until, t, |run, t, h| {
                 m.apply(t, &mut run.instances)?;
                 run.step(t, h)
             }),
         }
+    }
+
+    /// [`Run::chunk`] of instances that are all FMI 2.0 Co-Simulation ones in this process
+    /// (None when they are not, or too many): their steps inlined in the loop, the same
+    /// calls in the same order ([`ports::PortTable::step_real_all_fmi2`]). Out of line, so
+    /// that the other kinds of chunk keep their registers.
+    #[inline(never)]
+    fn chunk_fmi2(
+        &mut self,
+        clock: &Clock,
+        mut k: usize,
+        until: usize,
+        mut t: f64,
+    ) -> Option<Result<(ChunkEnd, usize, f64)>> {
+        let mut fast: [Option<&mut Fmi2Instance>; FAST_MAX] = Default::default();
+        if !self.ports.fmi2_positions(&mut self.instances, &mut fast) {
+            return None;
+        }
+        let clock = *clock;
+        let (ports, ended) = (&mut self.ports, &mut self.ended);
+        Some(loop {
+            let next = clock.end_of(k);
+            if let Err(e) = ports.step_real_all_fmi2(&mut fast, t, next - t, ended) {
+                break Err(*e);
+            }
+            if let Some((instance, at)) = *ended {
+                break Ok((ChunkEnd::Ended { instance, at, next }, k, t));
+            }
+            t = next;
+            k += 1;
+            if k == until {
+                break Ok((ChunkEnd::Done, k, t));
+            }
+            let code = crate::crash::stop_requested();
+            if code != 0 {
+                break Ok((ChunkEnd::Stopped(code), k, t));
+            }
+        })
     }
 
     /// [`Run::chunk`] with `step` taking each step.
@@ -643,6 +689,15 @@ impl Run {
         }
     }
 }
+
+/// The most instances whose steps [`Run::chunk_fmi2`] inlines (their references in an array
+/// on the stack, filled once per chunk); a larger system steps through the trait objects.
+const FAST_MAX: usize = 8;
+
+/// The fewest steps of a chunk for which [`Run::chunk`] finds the FMI 2.0 instances (one
+/// call through the trait object each, and the array): with a row every step a chunk is one
+/// step, which steps through the trait objects as before.
+const FAST_MIN_STEPS: usize = 4;
 
 /// Steps between two progress reports to the observers.
 const PROGRESS_EVERY: usize = 4096;

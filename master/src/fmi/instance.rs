@@ -77,6 +77,13 @@ pub trait Instance: Send {
     }
     fn clear_extra_rows(&mut self) {}
 
+    /// This instance as an FMI 2.0 Co-Simulation instance in this process, if it is one: the
+    /// step loop then makes its calls without the trait object (one look per chunk of steps,
+    /// not one call through the vtable per step), the same calls in the same order.
+    fn as_fmi2_cs(&mut self) -> Option<&mut crate::fmi::fmi2::Fmi2Instance> {
+        None
+    }
+
     /// A master's whole step of an instance whose connections carry Reals only: set
     /// `inputs` on `in_vr`, step from `t` to `t + h`, read `out_vr` into `outputs` (a part
     /// with no value references is skipped). One call through the trait object per instance

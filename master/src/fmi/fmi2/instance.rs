@@ -76,7 +76,9 @@ impl Fmu {
             )));
         }
         Ok(Fmi2Instance {
-            do_step: api.cs.as_ref().map(|cs| cs.do_step),
+            set_real: api.f.set_real,
+            do_step: api.do_step,
+            get_real: api.f.get_real,
             api: api.clone(),
             c,
             name: name.to_string(),
@@ -94,8 +96,11 @@ impl Fmu {
 pub struct Fmi2Instance {
     pub(crate) api: Arc<Api>,
     pub(crate) c: Component,
-    /// fmi2DoStep (Co-Simulation only)
-    pub(super) do_step: Option<ffi::fmi2DoStepTYPE>,
+    /// The functions of a step, copied from the `Api` (resolved at load): one load each
+    /// on the hot path.
+    pub(super) set_real: ffi::fmi2SetRealTYPE,
+    pub(super) do_step: ffi::fmi2DoStepTYPE,
+    pub(super) get_real: ffi::fmi2GetRealTYPE,
     pub(super) name: String,
     /// The name for a crash report ([`crate::crash`]; the sites point into it), and the calls
     /// it names.
@@ -267,6 +272,14 @@ impl Instance for Fmi2Instance {
         outputs: &mut [f64],
     ) -> StepOutcome {
         self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
+    }
+
+    fn as_fmi2_cs(&mut self) -> Option<&mut Fmi2Instance> {
+        if self.api.me.is_none() {
+            Some(self)
+        } else {
+            None
+        }
     }
 
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.

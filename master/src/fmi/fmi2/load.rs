@@ -2,13 +2,15 @@
 //! ones as plain function pointers, the optional ones when present), the library kept while
 //! any instance lives.
 
-use super::{fmi2_api, Fmu};
+use super::{fmi2_api, Component, Fmu};
 use crate::error::{Error, Result};
 use crate::fmi::me::functions::MeFunctions;
 use crate::fmi::model::Interface;
 use crate::fmi::{platform, symbols};
 use fmi_standard::fmi2::ffi;
+use fmi_standard::fmi2::Status;
 use libloading::Library;
+use std::ffi::c_int;
 use std::sync::Arc;
 
 fmi2_api! {
@@ -39,6 +41,14 @@ fmi2_api! {
     }
 }
 
+/// fmi2DoStep of a Model Exchange FMU, which has none: an error status, which the step's
+/// out-of-line path reports as such ([`Fmi2Instance`] calls fmi2DoStep without looking).
+///
+/// [`Fmi2Instance`]: super::Fmi2Instance
+unsafe extern "C" fn no_do_step(_: Component, _: f64, _: f64, _: c_int) -> c_int {
+    Status::Error as c_int
+}
+
 /// Optional functions: only used when present.
 pub(crate) struct Optional {
     pub(super) get_boolean_status: Option<ffi::fmi2GetBooleanStatusTYPE>,
@@ -53,8 +63,8 @@ pub(crate) struct Optional {
 /// directory is removed.
 pub(crate) struct Api {
     pub(super) f: Functions,
-    /// set for a Co-Simulation FMU
-    pub(super) cs: Option<CsFunctions>,
+    /// fmi2DoStep, resolved at load: a Co-Simulation FMU's, else [`no_do_step`]
+    pub(super) do_step: ffi::fmi2DoStepTYPE,
     /// set for a Model Exchange FMU
     pub(crate) me: Option<MeFunctions>,
     pub(crate) opt: Optional,
@@ -104,9 +114,12 @@ impl Fmu {
         }
         let lib = symbols::open_library(&dir, &so, &binary, label, id)?;
         let f = Functions::load(&lib, label)?;
-        let (cs, me) = match self.interface {
-            Interface::CoSimulation => (Some(CsFunctions::load(&lib, label)?), None),
-            Interface::ModelExchange => (None, Some(MeFunctions::load(&lib, label)?)),
+        let (do_step, me) = match self.interface {
+            Interface::CoSimulation => (CsFunctions::load(&lib, label)?.do_step, None),
+            Interface::ModelExchange => (
+                no_do_step as ffi::fmi2DoStepTYPE,
+                Some(MeFunctions::load(&lib, label)?),
+            ),
         };
         let provides_directional = match self.interface {
             Interface::CoSimulation => self
@@ -136,7 +149,7 @@ impl Fmu {
         symbols::check_version(f.get_version, "fmi2GetVersion", 2, label)?;
         self.api = Some(Arc::new(Api {
             f,
-            cs,
+            do_step,
             me,
             opt,
             fatal: std::sync::atomic::AtomicBool::new(false),

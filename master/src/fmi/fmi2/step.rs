@@ -14,6 +14,12 @@ impl Fmi2Instance {
     #[cold]
     #[inline(never)]
     fn step_outcome(&mut self, status: c_int, t: f64, h: f64) -> Result<StepResult> {
+        if self.api.me.is_some() {
+            return Err(Error::invalid(format!(
+                "{}: a Model Exchange instance has no fmi2DoStep",
+                self.name
+            )));
+        }
         if self.check("fmi2DoStep", status)? != DISCARD {
             return Ok(StepResult::Completed);
         }
@@ -59,15 +65,9 @@ impl Fmi2Instance {
     /// fmi2DoStep; only a status other than fmi2OK leaves the fast path.
     #[inline(always)]
     pub(super) fn fmi2_do_step(&mut self, t: f64, h: f64) -> StepOutcome {
-        let Some(do_step) = self.do_step else {
-            return Err(Box::new(Error::invalid(format!(
-                "{}: a Model Exchange instance has no fmi2DoStep",
-                self.name
-            ))));
-        };
         crate::crash::at_time(&self.sites[crate::crash::DO_STEP as usize], t);
         // SAFETY: valid instance; plain values.
-        let status = unsafe { do_step(self.c, t, h, 1) };
+        let status = unsafe { (self.do_step)(self.c, t, h, 1) };
         if status == OK {
             Ok(StepResult::Completed)
         } else {
@@ -81,7 +81,7 @@ impl Fmi2Instance {
     /// fmi2DoStep and fmi2GetReal with nothing between them but the status checks; every
     /// status other than fmi2OK is handled out of line.
     #[inline(always)]
-    pub(super) fn real_step(
+    pub(crate) fn real_step(
         &mut self,
         in_vr: &[u32],
         inputs: &[f64],
@@ -94,22 +94,15 @@ impl Fmi2Instance {
         if !in_vr.is_empty() {
             crate::crash::at(&self.sites[crate::crash::SET_REAL as usize]);
             // SAFETY: both arrays hold in_vr.len() elements.
-            let s = unsafe {
-                (self.api.f.set_real)(self.c, in_vr.as_ptr(), in_vr.len(), inputs.as_ptr())
-            };
+            let s =
+                unsafe { (self.set_real)(self.c, in_vr.as_ptr(), in_vr.len(), inputs.as_ptr()) };
             if s != OK {
                 self.check("fmi2SetReal", s).map_err(Box::new)?;
             }
         }
-        let Some(do_step) = self.do_step else {
-            return Err(Box::new(Error::invalid(format!(
-                "{}: a Model Exchange instance has no fmi2DoStep",
-                self.name
-            ))));
-        };
         crate::crash::at_time(&self.sites[crate::crash::DO_STEP as usize], t);
         // SAFETY: valid instance; plain values.
-        let status = unsafe { do_step(self.c, t, h, 1) };
+        let status = unsafe { (self.do_step)(self.c, t, h, 1) };
         let result = if status == OK {
             StepResult::Completed
         } else {
@@ -119,7 +112,7 @@ impl Fmi2Instance {
             crate::crash::at(&self.sites[crate::crash::GET_REAL as usize]);
             // SAFETY: both arrays hold out_vr.len() elements.
             let s = unsafe {
-                (self.api.f.get_real)(self.c, out_vr.as_ptr(), out_vr.len(), outputs.as_mut_ptr())
+                (self.get_real)(self.c, out_vr.as_ptr(), out_vr.len(), outputs.as_mut_ptr())
             };
             if s != OK {
                 self.check("fmi2GetReal", s).map_err(Box::new)?;
