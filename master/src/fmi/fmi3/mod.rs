@@ -20,40 +20,14 @@ pub use instance::Fmi3Instance;
 use crate::error::{Error, Result};
 use crate::fmi::model::Interface;
 use crate::fmi::model_description::ModelDescription;
+use crate::fmi::symbols::{self, fmi_functions};
 use crate::fmi::{platform, Instance, MeOptions, Model};
 use libloading::Library;
-use std::ffi::{CStr, CString};
+use std::ffi::CString;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-macro_rules! fmi3_api {
-    ($(#[$doc:meta])* $name:ident { $($field:ident : $sym:literal : $ty:ty;)* }) => {
-        $(#[$doc])*
-        pub(crate) struct $name {
-            $(pub(crate) $field: $ty,)*
-        }
-        impl $name {
-            /// Resolve every function; a missing one is named in the error.
-            fn load(lib: &Library, file: &str) -> Result<$name> {
-                // SAFETY: the symbols are FMI 3.0 functions with exactly these signatures
-                // (fmi3FunctionTypes.h, spelled in `ffi`); the library outlives the pointers
-                // (see `Api`).
-                unsafe {
-                    Ok($name {
-                        $($field: *lib.get::<$ty>($sym)
-                            .map_err(|_| Error::Fmu(format!(
-                                "{}: the binary does not export {}",
-                                file,
-                                std::str::from_utf8(&$sym[..$sym.len() - 1]).unwrap_or("?")
-                            )))?,)*
-                    })
-                }
-            }
-        }
-    };
-}
-
-fmi3_api! {
+fmi_functions! {
     /// The FMI 3.0 functions of both interfaces, of one loaded binary.
     Functions {
     get_version: b"fmi3GetVersion\0": ffi::GetVersion;
@@ -91,7 +65,7 @@ fmi3_api! {
     }
 }
 
-fmi3_api! {
+fmi_functions! {
     /// The FMI 3.0 Co-Simulation functions.
     CsFunctions {
     instantiate: b"fmi3InstantiateCoSimulation\0": ffi::InstantiateCoSimulation;
@@ -99,7 +73,7 @@ fmi3_api! {
     }
 }
 
-fmi3_api! {
+fmi_functions! {
     /// The FMI 3.0 Model Exchange functions (fmi3GetDirectionalDerivative is loaded apart,
     /// when the FMU declares it).
     MeFunctions {
@@ -277,43 +251,9 @@ impl Fmi3Fmu {
                 platform::PLATFORM3
             )));
         }
-        let so = so
-            .canonicalize()
-            .ok()
-            .zip(dir.canonicalize().ok())
-            .filter(|(so, dir)| so.starts_with(dir))
-            .map(|(so, _)| so)
-            .ok_or_else(|| {
-                Error::invalid(format!(
-                    "{label}: {binary} resolves outside the FMU; refusing to load it"
-                ))
-            })?;
-        #[cfg(target_os = "linux")]
-        crate::fmi::elf::check(&so, &format!("{label}: {binary}")).map_err(Error::Fmu)?;
-        // SAFETY: loading runs the library's initializers; that is what importing an FMU means.
-        let lib = unsafe { Library::new(&so) }.map_err(|e| {
-            Error::Fmu(format!(
-                "{label}: cannot load {id}{}: {e}",
-                platform::LIBRARY_SUFFIX
-            ))
-        })?;
+        let lib = symbols::open_library(&dir, &so, &binary, label, id)?;
         let f = Functions::load(&lib, label)?;
-        // SAFETY: an FMI 3.0 function without arguments.
-        let version = unsafe { (f.get_version)() };
-        if version.is_null() {
-            return Err(Error::invalid(format!(
-                "{label}: fmi3GetVersion returned NULL, not a version"
-            )));
-        }
-        // SAFETY: checked non-null; fmi3GetVersion returns a static NUL-terminated string.
-        let version = unsafe { CStr::from_ptr(version) }
-            .to_string_lossy()
-            .into_owned();
-        if !version.starts_with("3.") {
-            return Err(Error::invalid(format!(
-                "{label}: the binary implements FMI {version}, not 3.0"
-            )));
-        }
+        symbols::check_version(f.get_version, "fmi3GetVersion", 3, label)?;
         let (cs, me) = match self.interface {
             Interface::CoSimulation => (Some(CsFunctions::load(&lib, label)?), None),
             Interface::ModelExchange => (None, Some(MeFunctions::load(&lib, label)?)),
