@@ -6,6 +6,8 @@ against the FMI 3.0 headers fmpy ships, packed with a modelDescription written h
   "clock"          Clocked3: the same binary, its description adds an input clock
   "wrong_platform" Types3 with its binary under binaries/linux64 (the FMI 2.0 folder name)
   "unknown_type"   Types3 whose description declares a <Float128> variable
+  "huge_binary"    Types3 with an output whose fmi3GetBinary claims 2^40 bytes
+  "null_binary"    Types3 with an output whose fmi3GetBinary gives NULL for 4 bytes
 """
 
 from __future__ import annotations
@@ -59,9 +61,9 @@ def _variables(extra: str = "") -> str:
     return "\n    ".join(v) + extra
 
 
-def _outputs() -> str:
+def _outputs(extra: tuple = ()) -> str:
     vrs = [11 + 4 * k + d for k in range(len(INT_TYPES)) for d in (0, 1, 2)]
-    vrs += [51, 52, 62, 71, 81, 91, 100, 111]
+    vrs += [51, 52, 62, 71, 81, 91, 100, 111, *extra]
     return "\n    ".join(f'<Output valueReference="{vr}"/>' for vr in sorted(vrs))
 
 
@@ -83,12 +85,18 @@ MODEL_DESCRIPTION = """<?xml version="1.0" encoding="UTF-8"?>
 
 
 def model_description(model_name: str, so: str, variant: str) -> str:
-    extra, types = "", ""
+    extra, types, extra_outputs = "", "", ()
     if variant == "clock":
         extra = '\n    <Clock name="tick" valueReference="200" causality="input" intervalVariability="triggered"/>'
     if variant == "unknown_type":
         extra = '\n    <Float128 name="huge" valueReference="201" causality="output"/>'
-    return MODEL_DESCRIPTION.format(id=model_name, so=so, types=types, variables=_variables(extra), outputs=_outputs())
+    if variant == "huge_binary":
+        extra = '\n    <Binary name="bin_huge" valueReference="92" causality="output"/>'
+        extra_outputs = (92,)
+    if variant == "null_binary":
+        extra = '\n    <Binary name="bin_null" valueReference="93" causality="output"/>'
+        extra_outputs = (93,)
+    return MODEL_DESCRIPTION.format(id=model_name, so=so, types=types, variables=_variables(extra), outputs=_outputs(extra_outputs))
 
 
 def build_fmi3_fmu(dest_dir, variant: str = "types") -> pathlib.Path:
@@ -104,7 +112,8 @@ def build_fmi3_fmu(dest_dir, variant: str = "types") -> pathlib.Path:
         subprocess.run([cc, "-shared", "-fPIC", "-O1", "-Wall", "-Werror", f"-I{HEADERS}", "-o", so, SOURCE],
                        check=True)
     name = {"types": "Types3", "clock": "Clocked3", "wrong_platform": "Types3Linux64",
-            "unknown_type": "Unknown3"}[variant]
+            "unknown_type": "Unknown3", "huge_binary": "HugeBinary3",
+            "null_binary": "NullBinary3"}[variant]
     folder = "linux64" if variant == "wrong_platform" else "x86_64-linux"
     fmu = dest_dir / f"{name}.fmu"
     with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:

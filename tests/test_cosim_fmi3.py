@@ -23,7 +23,8 @@ STOP, STEP = 0.5, 0.1
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory):
     d = tmp_path_factory.mktemp("fmi3")
-    return {v: build_fmi3_fmu(d, v) for v in ("types", "clock", "wrong_platform", "unknown_type")}
+    return {v: build_fmi3_fmu(d, v)
+            for v in ("types", "clock", "wrong_platform", "unknown_type", "huge_binary", "null_binary")}
 
 
 def simulate(fmu, tmp_path, starts: dict, name="out.csv") -> Result:
@@ -122,6 +123,18 @@ def test_clock_is_refused_naming_the_feature(fmus, tmp_path):
     assert_clean_error(proc, "clocks", "tick")
     assert proc.returncode == 1
     assert not (tmp_path / "x.csv").exists()
+
+
+def test_hostile_binary_answers_are_refused_before_reading(fmus, tmp_path):
+    """An FMU that claims 2^40 bytes of a Binary, or gives NULL for 4 bytes, gets one error
+    line (no crash, no read of its memory); the rows before the failing read stay whole."""
+    for variant, words in (("huge_binary", ("fmi3GetBinary", "1099511627776", "bin_huge", "16 MiB")),
+                           ("null_binary", ("fmi3GetBinary", "NULL", "4 bytes", "bin_null"))):
+        out = tmp_path / f"{variant}.csv"
+        proc = run_cosim(["simulate", fmus[variant], "--stop-time", STOP, "--step-size", STEP,
+                          "--output-file", out])
+        assert_clean_error(proc, *words)
+        assert proc.returncode == 1
 
 
 def test_bad_input_one_error_line(fmus, tmp_path):

@@ -202,6 +202,9 @@ fmi3Status fmi3GetBinary(fmi3Instance i, const fmi3ValueReference vr[], size_t n
         case 91:
             for (size_t e = 0; e < m->bin_size; e++) m->bin_out[e] = m->bin[m->bin_size - 1 - e];
             sizes[j] = m->bin_size; v[j] = m->bin_out; break;
+        /* hostile answers (declared only by the huge_binary / null_binary variants) */
+        case 92: sizes[j] = (size_t)1 << 40; v[j] = m->bin; break;
+        case 93: sizes[j] = 4; v[j] = NULL; break;
         default: say(m, fmi3Error, "fmi3GetBinary: bad value reference"); return fmi3Error; }
     return fmi3OK;
 }

@@ -15,6 +15,9 @@ use crate::fmi::model_description::fmi3::{Fmi3Type, Fmi3Var};
 use crate::fmi::model_description::StartValue;
 use std::ffi::{c_char, CStr, CString};
 
+/// The largest Binary value read from an FMU (its size is the FMU's word).
+const MAX_BINARY: usize = 16 << 20;
+
 /// `$body` with the getter, setter, their names and the Rust type of the integer FMI 3.0 type
 /// `$ty` (an Enumeration is an Int64); `$other` for the types that are not integers.
 macro_rules! with_int_type {
@@ -395,7 +398,26 @@ impl Fmi3Instance {
                     };
                     self.check("fmi3GetBinary", s)?;
                     let k = var.element.map_or(0, |(k, _)| k);
-                    if !ptrs[k].is_null() && sizes[k] > 0 {
+                    // The pointer and size come from the FMU: bounded and checked before
+                    // the bytes are read.
+                    if sizes[k] > MAX_BINARY {
+                        return Err(Error::Fmu(format!(
+                            "{}: fmi3GetBinary returned {} bytes for {}, more than the {} MiB cosim reads",
+                            self.name,
+                            sizes[k],
+                            self.var_name(r),
+                            MAX_BINARY >> 20
+                        )));
+                    }
+                    if ptrs[k].is_null() && sizes[k] > 0 {
+                        return Err(Error::Fmu(format!(
+                            "{}: fmi3GetBinary returned NULL for the {} bytes of {}",
+                            self.name,
+                            sizes[k],
+                            self.var_name(r)
+                        )));
+                    }
+                    if sizes[k] > 0 {
                         // SAFETY: the FMU returned sizes[k] bytes at ptrs[k], valid until its next call.
                         let bytes = unsafe { std::slice::from_raw_parts(ptrs[k], sizes[k]) };
                         o.push_str(&to_hex(bytes));
