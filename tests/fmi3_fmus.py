@@ -8,6 +8,8 @@ against the FMI 3.0 headers fmpy ships, packed with a modelDescription written h
   "unknown_type"   Types3 whose description declares a <Float128> variable
   "huge_binary"    Types3 with an output whose fmi3GetBinary claims 2^40 bytes
   "null_binary"    Types3 with an output whose fmi3GetBinary gives NULL for 4 bytes
+  "alias"          Alias3: Types3 whose description gives variables <Alias> names (ALIASES)
+  "alias_clash"    AliasClash3: Types3 with an alias of u named "y", another variable's name
 """
 
 from __future__ import annotations
@@ -61,6 +63,30 @@ def _variables(extra: str = "") -> str:
     return "\n    ".join(v) + extra
 
 
+# FMI 3.0 <Alias> children (variable -> its aliases), for the "alias" variant
+ALIASES = {
+    "u": '<Alias name="u_alias" description="u by another name"/>',
+    "y": '<Alias name="y_mm" description="y shown in mm" displayUnit="mm"/><Alias name="y2"/>',
+    "arr": '<Alias name="arr_alias"/>',
+    "Int8_in": '<Alias name="i8"/>',
+    "Int8_out": '<Alias name="i8_out"/>',
+    "s_in": '<Alias name="text"/>',
+}
+
+
+def _with_aliases(variables: str, aliases: dict) -> str:
+    """The variable elements of `variables` (one a line) with the aliases' XML inside them."""
+    lines = []
+    for line in variables.split("\n"):
+        tag = line.strip()[1:].split(" ", 1)[0]
+        for name, xml in aliases.items():
+            if f' name="{name}" ' in line:
+                line = (line[:-2] + f">{xml}</{tag}>" if line.endswith("/>")
+                        else line.replace(f"</{tag}>", f"{xml}</{tag}>"))
+        lines.append(line)
+    return "\n".join(lines)
+
+
 def _outputs(extra: tuple = ()) -> str:
     vrs = [11 + 4 * k + d for k in range(len(INT_TYPES)) for d in (0, 1, 2)]
     vrs += [51, 52, 62, 71, 81, 91, 100, 111, *extra]
@@ -96,7 +122,12 @@ def model_description(model_name: str, so: str, variant: str) -> str:
     if variant == "null_binary":
         extra = '\n    <Binary name="bin_null" valueReference="93" causality="output"/>'
         extra_outputs = (93,)
-    return MODEL_DESCRIPTION.format(id=model_name, so=so, types=types, variables=_variables(extra), outputs=_outputs(extra_outputs))
+    variables = _variables(extra)
+    if variant == "alias":
+        variables = _with_aliases(variables, ALIASES)
+    if variant == "alias_clash":
+        variables = _with_aliases(variables, {"u": '<Alias name="y"/>'})
+    return MODEL_DESCRIPTION.format(id=model_name, so=so, types=types, variables=variables, outputs=_outputs(extra_outputs))
 
 
 def build_fmi3_fmu(dest_dir, variant: str = "types") -> pathlib.Path:
@@ -113,7 +144,7 @@ def build_fmi3_fmu(dest_dir, variant: str = "types") -> pathlib.Path:
                        check=True)
     name = {"types": "Types3", "clock": "Clocked3", "wrong_platform": "Types3Linux64",
             "unknown_type": "Unknown3", "huge_binary": "HugeBinary3",
-            "null_binary": "NullBinary3"}[variant]
+            "null_binary": "NullBinary3", "alias": "Alias3", "alias_clash": "AliasClash3"}[variant]
     folder = "linux64" if variant == "wrong_platform" else "x86_64-linux"
     fmu = dest_dir / f"{name}.fmu"
     with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:

@@ -183,6 +183,28 @@ pub fn describe_fmu(path: &str, md: &ModelDescription) -> String {
         let cells: Vec<&str> = r.iter().map(String::as_str).collect();
         let _ = writeln!(s, "{}", line(&cells));
     }
+    // FMI 3.0 <Alias>: rows of their own above; which variable each stands for
+    let aliases: Vec<(usize, usize)> = md.fmi3.as_ref().map_or(Vec::new(), |x| {
+        x.vars
+            .iter()
+            .enumerate()
+            .filter_map(|(i, v)| v.alias_of.map(|of| (i, of)))
+            .collect()
+    });
+    if !aliases.is_empty() {
+        let _ = writeln!(
+            s,
+            "  aliases ({}; other names of the same variable):",
+            aliases.len()
+        );
+        for (i, of) in aliases {
+            let _ = writeln!(
+                s,
+                "    {} = {}",
+                md.variables[i].name, md.variables[of].name
+            );
+        }
+    }
     s
 }
 

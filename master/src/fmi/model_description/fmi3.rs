@@ -15,12 +15,16 @@
 //! (`model_exchange`, `ScalarVariable::derivative`, `derivatives`,
 //! `number_of_event_indicators`), element by element for arrays.
 //!
+//! `<Alias>` children: further names of a variable, appended as master variables of their own
+//! (see [`alias`]).
+//!
 //! Refused, each with one line naming the feature: clocks, Scheduled Execution, dimensions that
 //! are not fixed.
 
 use std::collections::HashMap;
 use std::sync::Arc;
 
+mod alias;
 mod connect;
 mod interfaces;
 mod types;
@@ -426,6 +430,7 @@ pub(super) fn parse(
                 element: (!dims.is_empty()).then_some((k, count)),
                 structural,
                 sizes: Vec::new(),
+                alias_of: None,
             });
         }
     }
@@ -536,6 +541,17 @@ pub(super) fn parse(
             }
         }
     }
+
+    alias::add_aliases(
+        cx,
+        &decls,
+        &decl_vrs,
+        &first_of,
+        &mut names,
+        &mut variables,
+        &mut vars,
+        [&mut outputs, &mut initial_unknowns, &mut derivatives],
+    )?;
 
     let md = ModelDescription {
         fmi_version: version,

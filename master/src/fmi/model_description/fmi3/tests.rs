@@ -283,3 +283,99 @@ fn model_exchange_mistakes_are_named() {
     ));
     assert!(m.contains("as FMI 3.0 requires"), "{m}");
 }
+
+#[test]
+fn an_alias_is_its_variable_under_another_name() {
+    let md = parse(
+        r#"<UnitDefinitions><Unit name="m"><DisplayUnit name="mm" factor="0.001"/></Unit></UnitDefinitions>
+        <ModelVariables>
+        <Float64 name="u" valueReference="1" causality="input" start="3" unit="m" description="the input">
+          <Alias name="u_alias"/></Float64>
+        <Float32 name="y" valueReference="2" causality="output" unit="m" displayUnit="m" description="y">
+          <Alias name="height" description="the height" displayUnit="mm"/><Alias name="h2"/></Float32>
+        <Int16 name="a" valueReference="3" causality="output"><Dimension start="2"/><Alias name="b"/></Int16>
+        </ModelVariables>
+        <ModelStructure><Output valueReference="2" dependencies="1"/><Output valueReference="3"/></ModelStructure>"#,
+    )
+    .unwrap();
+    let names: Vec<&str> = md.variables.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["u", "y", "a[1]", "a[2]", "u_alias", "height", "h2", "b[1]", "b[2]"]
+    );
+    let x = md.fmi3.as_ref().unwrap();
+    // the alias's master vr is its own position, its FMU vr and type are its variable's
+    for (alias, of) in [(4, 0), (5, 1), (6, 1), (7, 2), (8, 3)] {
+        let (a, v) = (&md.variables[alias], &md.variables[of]);
+        assert_eq!(a.value_reference, alias as u32);
+        assert_eq!(
+            (a.causality, a.variability, a.ty),
+            (v.causality, v.variability, v.ty)
+        );
+        assert_eq!((&a.unit, &a.start), (&v.unit, &v.start));
+        assert_eq!(x.vars[alias].vr, x.vars[of].vr);
+        assert_eq!(x.vars[alias].ty, x.vars[of].ty);
+        assert_eq!(x.vars[alias].element, x.vars[of].element);
+        assert_eq!(x.vars[alias].alias_of, Some(of));
+        assert_eq!(x.vars[of].alias_of, None);
+    }
+    // its own description and displayUnit where given, else the variable's
+    assert_eq!(md.variables[4].description.as_deref(), Some("the input"));
+    assert_eq!(md.variables[5].description.as_deref(), Some("the height"));
+    assert_eq!(md.variables[5].display_unit.as_deref(), Some("mm"));
+    assert_eq!(md.variables[6].display_unit.as_deref(), Some("m"));
+    // y's alias is an output depending on u and on u's alias; so are a's element aliases
+    let outputs: Vec<(usize, Option<Vec<usize>>)> = md
+        .outputs
+        .iter()
+        .map(|u| (u.index, u.dependencies.clone()))
+        .collect();
+    assert_eq!(
+        outputs,
+        [
+            (2, Some(vec![1, 5])),
+            (3, None),
+            (4, None),
+            (6, Some(vec![1, 5])),
+            (7, Some(vec![1, 5])),
+            (8, None),
+            (9, None)
+        ]
+    );
+    assert_eq!(md.output_dependencies(5), [0, 4]);
+    assert_eq!(md.variable_index("height"), Some(5));
+}
+
+#[test]
+fn an_alias_needs_a_name_of_its_own() {
+    for (body, taken) in [
+        (
+            r#"<Float64 name="u" valueReference="1"><Alias name="y"/></Float64><Float64 name="y" valueReference="2"/>"#,
+            "\"y\" is taken (declared on line 5)",
+        ),
+        (
+            r#"<Float64 name="u" valueReference="1"><Alias name="u"/></Float64>"#,
+            "\"u\" is taken (declared on line 5)",
+        ),
+        (
+            r#"<Float64 name="u" valueReference="1"><Alias name="x"/></Float64><Float64 name="v" valueReference="2"><Alias name="x"/></Float64>"#,
+            "\"x\" is taken (declared on line 5)",
+        ),
+        (
+            r#"<Float64 name="u" valueReference="1"><Dimension start="2"/><Alias name="w"/></Float64><Float64 name="w[2]" valueReference="2"/>"#,
+            "\"w[2]\" is taken (declared on line 5)",
+        ),
+    ] {
+        let m = message(parse(&format!(
+            "\n<ModelVariables>\n{body}</ModelVariables>"
+        )));
+        assert!(
+            m.contains("<Alias> of variable") && m.contains(taken),
+            "{m}"
+        );
+    }
+    let m = message(parse(
+        r#"<ModelVariables><Float64 name="u" valueReference="1"><Alias description="d"/></Float64></ModelVariables>"#,
+    ));
+    assert!(m.contains("missing the required attribute \"name\""), "{m}");
+}

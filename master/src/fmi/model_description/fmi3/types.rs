@@ -118,6 +118,8 @@ pub struct Fmi3Var {
     pub structural: bool,
     /// For a structural parameter: the arrays whose dimension it gives.
     pub sizes: Vec<String>,
+    /// An `<Alias>`: the master index of the variable (element) it is another name of.
+    pub alias_of: Option<usize>,
 }
 
 /// The `<CoSimulation>` and `<ModelExchange>` capabilities of FMI 3.0 that FMI 2.0 has no word
