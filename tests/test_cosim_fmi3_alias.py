@@ -109,3 +109,15 @@ def test_an_alias_with_another_variables_name_is_one_error_line(fmus, tmp_path):
         assert_clean_error(proc, "<Alias> of variable \"u\"", "\"y\" is taken")
         assert proc.returncode == 1
     assert not (tmp_path / "x.csv").exists()
+
+
+def test_driving_a_variable_and_its_alias_is_one_error_line(fmus, tmp_path):
+    """Two connections into u, one by its alias name: which would win? Refused, naming both."""
+    comps = [Comp("road", fmu_path("Road"), connectors=[("zr", "output")]),
+             Comp("g3", fmus["alias"], connectors=[("u", "input"), ("u_alias", "input")]),
+             Comp("g2", fmu_path("Gain"), connectors=[("y", "output")])]
+    ssd = make_system_dir(tmp_path / "sys", comps, [Conn("road", "zr", "g3", "u"),
+                                                    Conn("g2", "y", "g3", "u_alias")], stop_time=1.0)
+    proc = run_cosim(["run", ssd, "--output", tmp_path / "x.csv"])
+    assert_clean_error(proc, "g3.u_alias is already driven by road.zr", "through g3.u")
+    assert proc.returncode == 1

@@ -113,6 +113,21 @@ impl System {
         &self.md(e.inst).variables[e.var]
     }
 
+    /// The variable an FMI 3.0 `<Alias>` stands for, else `e` itself: two endpoints are one
+    /// FMU variable when their roots are equal.
+    pub fn root(&self, e: Endpoint) -> Endpoint {
+        let alias_of = self
+            .md(e.inst)
+            .fmi3
+            .as_ref()
+            .and_then(|x| x.vars.get(e.var))
+            .and_then(|v| v.alias_of);
+        Endpoint {
+            inst: e.inst,
+            var: alias_of.unwrap_or(e.var),
+        }
+    }
+
     /// `instance.variable` as used in result columns.
     pub fn qualified(&self, e: Endpoint) -> String {
         format!("{}.{}", self.instances[e.inst].name, self.variable(e).name)

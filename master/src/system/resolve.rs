@@ -464,9 +464,19 @@ impl System {
                 )));
             }
             self.check_chain_types(flat, &chain, fv.ty, &ctx)?;
-            if let Some(prev) = self.links.iter().find(|l| l.to == to) {
+            // an FMI 3.0 alias is the same variable: one driver for it and its other names
+            let root = self.root(to);
+            if let Some(prev) = self.links.iter().find(|l| self.root(l.to) == root) {
+                let through = if prev.to == to {
+                    String::new()
+                } else {
+                    format!(
+                        " (through {}, another name of the same FMU variable)",
+                        self.qualified(prev.to)
+                    )
+                };
                 return Err(Error::invalid(format!(
-                    "{ctx}: {} is already driven by {}",
+                    "{ctx}: {} is already driven by {}{through}",
                     self.qualified(to),
                     self.qualified(prev.from)
                 )));
