@@ -1,6 +1,8 @@
 //! `vdcosim.info(path)`: what `cosim info` prints, as a dict. An FMU: model, capabilities,
-//! default experiment, variables. A system: instances (each with its FMU's description),
-//! connections, parameter values, default experiment and results annotation. Nothing is
+//! default experiment, variables (FMI 3.0 aliases naming their variable). A system: instances
+//! (each with its FMU's description and multiple of the base step), connections (with their
+//! mapping tables), algebraic loops, system connectors, parameter values, default experiment
+//! and results annotation. Nothing is
 //! loaded (no binaries), as for `cosim info`.
 
 use crate::results;
@@ -86,7 +88,7 @@ fn describe_fmu<'py>(
         experiment(py, &md.default_experiment)?,
     )?;
     let vars = PyList::empty(py);
-    for v in &md.variables {
+    for (i, v) in md.variables.iter().enumerate() {
         let x = PyDict::new(py);
         x.set_item("name", &v.name)?;
         x.set_item("value_reference", v.value_reference)?;
@@ -96,6 +98,14 @@ fn describe_fmu<'py>(
         x.set_item("unit", &v.unit)?;
         x.set_item("start", start(py, &v.start)?)?;
         x.set_item("description", &v.description)?;
+        // FMI 3.0 <Alias>: the variable this name stands for (None: a variable of its own)
+        let alias_of = md
+            .fmi3
+            .as_ref()
+            .and_then(|f| f.vars.get(i))
+            .and_then(|f| f.alias_of)
+            .map(|of| md.variables[of].name.as_str());
+        x.set_item("alias_of", alias_of)?;
         vars.append(x)?;
     }
     d.set_item("variables", vars)?;
@@ -133,6 +143,11 @@ pub fn info(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyDict>> {
     r.set_item("record", sys.results.record.clone())?;
     r.set_item("output_interval", sys.results.output_interval)?;
     d.set_item("results", r)?;
+    // multi-rate: the base step a run takes by default and each instance's multiple of it
+    let base = cosim::algorithm::RunOptions::for_system(&sys, Default::default()).step;
+    let factors = cosim::algorithm::factors(&sys, base);
+    d.set_item("base_step", base)?;
+    d.set_item("rate_error", factors.as_ref().err().map(|e| e.to_string()))?;
     let instances = PyDict::new(py);
     for (i, inst) in sys.instances.iter().enumerate() {
         let x = describe_fmu(py, &inst.source, sys.md(i))?;
@@ -140,6 +155,7 @@ pub fn info(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyDict>> {
         x.set_item("name", &inst.name)?;
         x.set_item("source", &inst.source)?;
         x.set_item("step_size", inst.step_size)?;
+        x.set_item("base_steps", factors.as_ref().ok().map(|k| k[i]))?;
         instances.set_item(&inst.name, x)?;
     }
     d.set_item("instances", instances)?;
@@ -151,9 +167,55 @@ pub fn info(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyDict>> {
         x.set_item("type", l.ty.to_string())?;
         x.set_item("factor", l.factor)?;
         x.set_item("offset", l.offset)?;
+        // a mapping transformation: source value -> target value
+        let map = match &l.map {
+            None => None,
+            Some(m) => {
+                let table = PyDict::new(py);
+                match &m.map {
+                    cosim::system::ValueMap::Boolean(p) => {
+                        for (a, b) in p {
+                            table.set_item(a, b)?;
+                        }
+                    }
+                    cosim::system::ValueMap::Integer(p) => {
+                        for (a, b) in p {
+                            table.set_item(a, b)?;
+                        }
+                    }
+                }
+                Some(table)
+            }
+        };
+        x.set_item("map", map)?;
         links.append(x)?;
     }
     d.set_item("connections", links)?;
+    // the algebraic loops, each as its connections (from, to), as `cosim info` lists them
+    let loops = PyList::empty(py);
+    for lp in cosim::algorithm::ordering(&sys).loops {
+        let pairs: Vec<(String, String)> = lp
+            .iter()
+            .map(|&k| {
+                (
+                    sys.qualified(sys.links[k].from),
+                    sys.qualified(sys.links[k].to),
+                )
+            })
+            .collect();
+        loops.append(pairs)?;
+    }
+    d.set_item("loops", loops)?;
+    let connectors = PyList::empty(py);
+    for c in &sys.connectors {
+        let x = PyDict::new(py);
+        x.set_item("name", &c.name)?;
+        x.set_item("source", sys.qualified(c.source))?;
+        x.set_item("factor", c.factor)?;
+        x.set_item("offset", c.offset)?;
+        connectors.append(x)?;
+    }
+    d.set_item("connectors", connectors)?;
     let params = PyDict::new(py);
     for (e, v) in &sys.start_values {
         params.set_item(sys.qualified(*e), value(py, v)?)?;

@@ -364,8 +364,30 @@ def simulate(
 def info(path: PathLike) -> dict:
     """What ``cosim info`` shows, as a dict. An FMU: ``model_name``, ``fmi_version``,
     ``co_simulation`` (capabilities), ``default_experiment``, ``variables`` (a list of dicts:
-    name, value_reference, causality, variability, type, unit, start, description). A
-    system: ``name``, ``default_experiment``, ``results``, ``instances`` (name -> the FMU's
-    description, plus ``source``), ``connections`` (from, to, type, factor, offset) and
-    ``parameters`` (``instance.variable`` -> value)."""
+    name, value_reference, causality, variability, type, unit, start, description,
+    ``alias_of``: for an FMI 3.0 ``<Alias>``, the name of the variable it is another name
+    of, else None). A system:
+
+    - ``name``, ``default_experiment``, ``results`` (the SSD's results annotation);
+    - ``instances``: name -> the FMU's description, plus ``source``, ``step_size`` (its own
+      communication step, None: the base step) and ``base_steps`` (it steps every that many
+      base steps; None when a step size is no multiple of the base step, see
+      ``rate_error``);
+    - ``base_step``: the step a run takes by default; ``rate_error``: why the step sizes do
+      not fit it (the message ``cosim run`` would give), else None;
+    - ``connections``: dicts from, to, type, factor, offset and ``map`` (a mapping
+      transformation's table, source value -> target value, else None);
+    - ``loops``: the algebraic loops (iterated by a run), each a list of its connections as
+      ``(from, to)`` pairs, in the order ``cosim info`` prints them;
+    - ``connectors``: the system connectors of nested systems, recordable as columns: dicts
+      name (``sub.out``), source (the variable driving it), factor and offset (its value is
+      ``factor * source + offset``);
+    - ``parameters``: ``instance.variable`` -> value.
+
+    ::
+
+        d = vdcosim.info("loop.ssp")
+        d["loops"]          # [[("a1.y", "a2.u1"), ("a2.y", "a1.u1")]]
+        d["instances"]["a1"]["base_steps"], d["base_step"]   # 2, 0.001
+    """
     return _with_rows(_info, os.fspath(path))
