@@ -369,7 +369,11 @@ fn fmi3_capabilities(
         .fixed_internal_step_size
         .map(|h| format!("fixed internal step {h}"))
         .unwrap_or_else(|| "no fixed internal step".to_string());
-    let structural = x.vars.iter().filter(|v| v.structural).count();
+    let structural = x
+        .vars
+        .iter()
+        .filter(|v| v.structural && v.alias_of.is_none())
+        .count();
     let _ = writeln!(
         s,
         "  FMI 3.0: {step}; {} arrays (one column per element, name[i]); {structural} structural parameter values",

@@ -11,7 +11,7 @@
 //! variable is also one on its aliases (an input reached by its alias name must still close an
 //! algebraic loop).
 
-use super::{Fmi3Var, ScalarVariable, Unknown};
+use super::{Fmi3Var, ScalarVariable, Unknown, MAX_ELEMENTS};
 use crate::error::Result;
 use crate::xml::{Ctx, Element};
 use std::collections::HashMap;
@@ -39,6 +39,13 @@ pub(super) fn add_aliases(
         for a in el.children_named("Alias") {
             let what = format!("<Alias> of variable \"{var_name}\"");
             let name = cx.required(a, "name", &what)?;
+            // a hostile description could alias a large array many times over
+            if count > MAX_ELEMENTS.saturating_sub(variables.len()) {
+                return Err(cx.error(
+                    a,
+                    format!("{what} brings the elements of all variables past {MAX_ELEMENTS}, more than cosim takes"),
+                ));
+            }
             for k in first..first + count {
                 // an array's element name is the variable's name and its index: keep the index
                 let element = &variables[k].name;

@@ -378,4 +378,12 @@ fn an_alias_needs_a_name_of_its_own() {
         r#"<ModelVariables><Float64 name="u" valueReference="1"><Alias description="d"/></Float64></ModelVariables>"#,
     ));
     assert!(m.contains("missing the required attribute \"name\""), "{m}");
+    // aliases count against the element limit: 2 names of a 600 000-element array are too many
+    let m = message(parse(
+        r#"<ModelVariables><Float64 name="a" valueReference="1"><Dimension start="600000"/><Alias name="b"/></Float64></ModelVariables>"#,
+    ));
+    assert!(
+        m.contains("<Alias> of variable \"a\" brings the elements of all variables past 1000000"),
+        "{m}"
+    );
 }
