@@ -21,7 +21,6 @@ pub use order::{ordering, step_order, step_order_with, InitStep, Ordering};
 pub use rates::factors;
 
 use crate::error::{Error, Result};
-use crate::fmi::fmi2::Fmi2Instance;
 use crate::fmi::{Instance, StepResult};
 use crate::observer::{Column, Observer, Sampler};
 use crate::system::System;

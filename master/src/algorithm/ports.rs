@@ -7,7 +7,7 @@
 //! are read straight into the bus.
 
 use crate::error::Result;
-use crate::fmi::fmi2::Fmi2Instance;
+use crate::fmi::direct::{Direct, DirectStep};
 use crate::fmi::model_description::VarType;
 use crate::fmi::{Exchange, Instance, StepOutcome, StepResult};
 use crate::system::System;
@@ -328,46 +328,32 @@ impl PortTable {
 }
 
 impl PortTable {
-    /// Put each of `instances` at its position in `fast` when every one is an FMI 2.0
-    /// Co-Simulation instance in this process ([`Instance::as_fmi2_cs`]) and they fit;
-    /// false otherwise (`fast` then holds nothing of use).
-    pub fn fmi2_positions<'a>(
-        &self,
-        instances: &'a mut [Box<dyn Instance>],
-        fast: &mut [Option<&'a mut Fmi2Instance>],
-    ) -> bool {
-        if instances.len() > fast.len() {
-            return false;
-        }
-        for (inst, &k) in instances.iter_mut().zip(&self.at) {
-            match inst.as_fmi2_cs() {
-                Some(f) => fast[k] = Some(f),
-                None => return false,
-            }
-        }
-        true
+    /// Every instance as one the run loop steps directly ([`Instance::direct`]), by
+    /// instance index; None when one is not (the run then steps through the trait objects).
+    pub fn direct<'a>(&self, instances: &'a mut [Box<dyn Instance>]) -> Option<Vec<Direct<'a>>> {
+        instances
+            .iter_mut()
+            .zip(&self.at)
+            .map(|(inst, &k)| inst.direct(&self.real.ports[k].x))
+            .collect()
     }
 
-    /// [`PortTable::step_real_all`] of instances that are all FMI 2.0 Co-Simulation ones in
-    /// this process, `fast` by position ([`PortTable::fmi2_positions`]): the same calls in
-    /// the same order, each instance's step inlined here (no call through the trait object,
-    /// no result through memory).
+    /// [`PortTable::step_real_all`] of direct instances (`fast`, by instance index,
+    /// [`PortTable::direct`]): the same calls in the same order, each instance's step inlined
+    /// here (no call through the trait object, no result through memory).
     #[inline(always)]
-    pub fn step_real_all_fmi2(
+    pub fn step_real_all_direct<D: DirectStep>(
         &mut self,
-        fast: &mut [Option<&mut Fmi2Instance>],
+        fast: &mut [D],
         t: f64,
         h: f64,
         ended: &mut Option<(usize, f64)>,
     ) -> std::result::Result<(), Box<crate::error::Error>> {
         let bus = &mut self.real.bus;
-        for ((p, &(i, _)), f) in self.real.ports.iter_mut().zip(&self.steps).zip(fast) {
-            let f = f
-                .as_deref_mut()
-                .expect("fmi2_positions filled every position");
+        for (p, &(i, _)) in self.real.ports.iter_mut().zip(&self.steps) {
             gather::<RealKind>(p, bus);
             let out = &mut bus[p.out_range()];
-            let r = f.real_step(&p.x.in_vr, &p.x.inputs, t, h, &p.x.out_vr, out)?;
+            let r = fast[i].step_exchange(&p.x, t, h, out)?;
             if let StepResult::Terminated(at) = r {
                 ended.get_or_insert((i, at));
             }

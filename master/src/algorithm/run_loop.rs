@@ -1,9 +1,12 @@
 //! The run loop: the communication points ([`Clock`]), the steps between two rows or
-//! progress reports taken in chunks (the hot path: through the instances' trait objects, or
-//! with the FMI 2.0 Co-Simulation calls inlined, [`Run::chunk_fmi2`]) and [`run_to_end`],
-//! which drives them and hands the rows to the observers.
+//! progress reports taken in chunks (the hot path) by a [`Stepper`]: through the instances'
+//! trait objects ([`Boxed`]), or, when every instance is an in-process FMI 2.0 or 3.0
+//! Co-Simulation one and only Reals cross the connections, with their calls inlined
+//! ([`DirectRun`], [`crate::fmi::direct`]); and [`run_to_end`], which drives them and hands
+//! the rows to the observers.
 
 use super::*;
+use crate::fmi::direct::{Direct, DirectStep};
 
 /// The communication points of a run: `n` steps of `step` from `start`, the last ending at
 /// `stop`.
@@ -56,62 +59,17 @@ impl Run {
         // the kind of step chosen once per chunk, not per step: the walk over the Real ports
         // then has its table at hand (in registers) for the whole chunk
         match (self.mode, manipulator) {
-            (Mode::RealGaussSeidel, None) => {
-                if until - k >= FAST_MIN_STEPS {
-                    if let Some(r) = self.chunk_fmi2(clock, k, until, t) {
-                        return r;
-                    }
-                }
-                self.chunk_with(clock, k, until, t, |run, t, h| {
-                    run.ports
-                        .step_real_all(&mut run.instances, t, h, &mut run.ended)
-                        .map_err(|e| *e)
-                })
-            }
+            (Mode::RealGaussSeidel, None) => self.chunk_with(clock, k, until, t, |run, t, h| {
+                run.ports
+                    .step_real_all(&mut run.instances, t, h, &mut run.ended)
+                    .map_err(|e| *e)
+            }),
             (_, None) => self.chunk_with(clock, k, until, t, |run, t, h| run.step(t, h)),
             (_, Some(m)) => self.chunk_with(clock, k, until, t, |run, t, h| {
                 m.apply(t, &mut run.instances)?;
                 run.step(t, h)
             }),
         }
-    }
-
-    /// [`Run::chunk`] of instances that are all FMI 2.0 Co-Simulation ones in this process
-    /// (None when they are not, or too many): their steps inlined in the loop, the same
-    /// calls in the same order ([`ports::PortTable::step_real_all_fmi2`]). Out of line, so
-    /// that the other kinds of chunk keep their registers.
-    #[inline(never)]
-    fn chunk_fmi2(
-        &mut self,
-        clock: &Clock,
-        mut k: usize,
-        until: usize,
-        mut t: f64,
-    ) -> Option<Result<(ChunkEnd, usize, f64)>> {
-        let mut fast: [Option<&mut Fmi2Instance>; FAST_MAX] = Default::default();
-        if !self.ports.fmi2_positions(&mut self.instances, &mut fast) {
-            return None;
-        }
-        let clock = *clock;
-        let (ports, ended) = (&mut self.ports, &mut self.ended);
-        Some(loop {
-            let next = clock.end_of(k);
-            if let Err(e) = ports.step_real_all_fmi2(&mut fast, t, next - t, ended) {
-                break Err(*e);
-            }
-            if let Some((instance, at)) = *ended {
-                break Ok((ChunkEnd::Ended { instance, at, next }, k, t));
-            }
-            t = next;
-            k += 1;
-            if k == until {
-                break Ok((ChunkEnd::Done, k, t));
-            }
-            let code = crate::crash::stop_requested();
-            if code != 0 {
-                break Ok((ChunkEnd::Stopped(code), k, t));
-            }
-        })
     }
 
     /// [`Run::chunk`] with `step` taking each step.
@@ -144,14 +102,83 @@ impl Run {
     }
 }
 
-/// The most instances whose steps [`Run::chunk_fmi2`] inlines (their references in an array
-/// on the stack, filled once per chunk); a larger system steps through the trait objects.
-const FAST_MAX: usize = 8;
+/// What takes a run's steps between two rows and reads the instances for a row.
+trait Stepper {
+    /// Steps `k..until` from time `t` (`until` > `k`), as [`Run::chunk`].
+    fn chunk(
+        &mut self,
+        clock: &Clock,
+        k: usize,
+        until: usize,
+        t: f64,
+    ) -> Result<(ChunkEnd, usize, f64)>;
+    /// The rows at `t` ([`Sampler::sample_after_extra_rows`]).
+    fn sample(
+        &mut self,
+        sampler: &mut Sampler,
+        t: f64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<()>;
+}
 
-/// The fewest steps of a chunk for which [`Run::chunk`] finds the FMI 2.0 instances (one
-/// call through the trait object each, and the array): with a row every step a chunk is one
-/// step, which steps through the trait objects as before.
-const FAST_MIN_STEPS: usize = 4;
+/// Steps through the instances' trait objects (any system, any mode, a manipulator).
+struct Boxed<'r, 'm> {
+    run: &'r mut Run,
+    manipulator: Option<&'r mut (dyn Manipulator + 'm)>,
+}
+
+impl Stepper for Boxed<'_, '_> {
+    fn chunk(
+        &mut self,
+        clock: &Clock,
+        k: usize,
+        until: usize,
+        t: f64,
+    ) -> Result<(ChunkEnd, usize, f64)> {
+        let m = self.manipulator.as_deref_mut();
+        self.run.chunk(clock, k, until, t, m)
+    }
+
+    fn sample(
+        &mut self,
+        sampler: &mut Sampler,
+        t: f64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<()> {
+        sampler.sample_after_extra_rows(t, &mut self.run.instances, observers)
+    }
+}
+
+/// Steps direct instances (by instance index), each instance's calls inlined in the loop
+/// ([`ports::PortTable::step_real_all_direct`]): the same calls in the same order as
+/// [`Boxed`] makes through the trait objects, taken out of their boxes once per run.
+struct DirectRun<'a, D> {
+    ports: &'a mut ports::PortTable,
+    ended: &'a mut Option<(usize, f64)>,
+    fast: Vec<D>,
+}
+
+impl<D: DirectStep> Stepper for DirectRun<'_, D> {
+    #[inline(always)]
+    fn chunk(
+        &mut self,
+        clock: &Clock,
+        k: usize,
+        until: usize,
+        t: f64,
+    ) -> Result<(ChunkEnd, usize, f64)> {
+        direct_chunk(self.ports, &mut self.fast, self.ended, *clock, k, until, t)
+    }
+
+    fn sample(
+        &mut self,
+        sampler: &mut Sampler,
+        t: f64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<()> {
+        sampler.sample_after_extra_rows(t, &mut self.fast, observers)
+    }
+}
 
 /// Steps between two progress reports to the observers.
 const PROGRESS_EVERY: usize = 4096;
@@ -176,53 +203,39 @@ pub(super) fn run_to_end(
         stop: opts.stop,
         n,
     };
-    let mut t = opts.start;
-    // this loop is the master's hot path: the steps between two rows or progress reports
-    // run in the inner loop, which only steps and checks for an end or a stop request
-    let mut until_row = g.every;
-    let mut until_progress = PROGRESS_EVERY;
-    let mut terminated_by = None;
-    let mut interrupted = 0;
-    let mut k = 0;
-    'run: while k < n {
-        let chunk = until_row.min(until_progress).min(n - k);
-        let (end, k1, t1) = run.chunk(&clock, k, k + chunk, t, manipulator.as_deref_mut())?;
-        (k, t) = (k1, t1);
-        match end {
-            ChunkEnd::Done => {}
-            ChunkEnd::Ended { instance, at, next } => {
-                // a last row only for a step the FMU completed: it may have stopped at t
-                // already
-                if at > t + 1e-12 * t.abs().max(1.0) {
-                    t = at.min(next);
-                    sampler.sample_after_extra_rows(t, &mut run.instances, observers)?;
-                }
-                terminated_by = Some((sys.instances[instance].name.clone(), at));
-                break 'run;
-            }
-            ChunkEnd::Stopped(code) => {
-                interrupted = code;
-                break 'run;
-            }
+    let end = if run.mode == Mode::RealGaussSeidel && manipulator.is_none() {
+        drive_direct(
+            &mut run,
+            &mut sampler,
+            &clock,
+            g.every,
+            opts.start,
+            observers,
+        )
+    } else {
+        None
+    };
+    let end = match end {
+        Some(end) => end?,
+        None => {
+            let mut boxed = Boxed {
+                run: &mut run,
+                manipulator,
+            };
+            drive(
+                &mut boxed,
+                &mut sampler,
+                &clock,
+                g.every,
+                opts.start,
+                observers,
+            )?
         }
-        until_row -= chunk;
-        if until_row == 0 || k == n {
-            sampler.sample_after_extra_rows(t, &mut run.instances, observers)?;
-            until_row = g.every;
-        }
-        let code = crate::crash::stop_requested();
-        if code != 0 {
-            interrupted = code;
-            break;
-        }
-        until_progress -= chunk;
-        if until_progress == 0 {
-            until_progress = PROGRESS_EVERY;
-            for o in observers.iter_mut() {
-                o.progress(k, n);
-            }
-        }
-    }
+    };
+    let (t, interrupted) = (end.t, end.interrupted);
+    let terminated_by = end
+        .terminated
+        .map(|(instance, at)| (sys.instances[instance].name.clone(), at));
     let stepping = started.elapsed();
     // also when an FMU asked to end the simulation: end it on every instance (as fmpy does)
     run.terminate()?;
@@ -242,5 +255,150 @@ pub(super) fn run_to_end(
         end_time: t,
         terminated_by,
         stepping,
+    })
+}
+
+/// [`DirectRun`]'s chunk: a function of its own, so that its loop has the registers to
+/// itself, and with the table, the instances and the end as arguments, which tells the
+/// compiler that the FMUs' calls cannot change them (it keeps them in registers).
+#[inline(never)]
+fn direct_chunk<D: DirectStep>(
+    ports: &mut ports::PortTable,
+    fast: &mut [D],
+    ended: &mut Option<(usize, f64)>,
+    clock: Clock,
+    mut k: usize,
+    until: usize,
+    mut t: f64,
+) -> Result<(ChunkEnd, usize, f64)> {
+    loop {
+        let next = clock.end_of(k);
+        ports
+            .step_real_all_direct(fast, t, next - t, ended)
+            .map_err(|e| *e)?;
+        if let Some((instance, at)) = *ended {
+            return Ok((ChunkEnd::Ended { instance, at, next }, k, t));
+        }
+        t = next;
+        k += 1;
+        if k == until {
+            return Ok((ChunkEnd::Done, k, t));
+        }
+        let code = crate::crash::stop_requested();
+        if code != 0 {
+            return Ok((ChunkEnd::Stopped(code), k, t));
+        }
+    }
+}
+
+/// Where [`drive`] stopped.
+struct End {
+    t: f64,
+    /// the instance that ended the simulation, and when
+    terminated: Option<(usize, f64)>,
+    /// the code of a stop request (0: none)
+    interrupted: i32,
+}
+
+/// [`drive`] with the instances stepped directly, when every one can be
+/// ([`ports::PortTable::direct`]; None otherwise): monomorphized for all FMI 2.0, all FMI
+/// 3.0, and a mix.
+fn drive_direct(
+    run: &mut Run,
+    sampler: &mut Sampler,
+    clock: &Clock,
+    every: usize,
+    t: f64,
+    observers: &mut [&mut dyn Observer],
+) -> Option<Result<End>> {
+    let Run {
+        ports,
+        instances,
+        ended,
+        ..
+    } = run;
+    let fast = ports.direct(instances)?;
+    let (ports, ended) = (&mut *ports, &mut *ended);
+    Some(if fast.iter().all(|d| matches!(d, Direct::Fmi2(_))) {
+        let fast = fast.into_iter().filter_map(Direct::into_fmi2).collect();
+        let mut s = DirectRun { ports, ended, fast };
+        drive(&mut s, sampler, clock, every, t, observers)
+    } else if fast.iter().all(|d| matches!(d, Direct::Fmi3(_))) {
+        let fast = fast.into_iter().filter_map(Direct::into_fmi3).collect();
+        let mut s = DirectRun { ports, ended, fast };
+        drive(&mut s, sampler, clock, every, t, observers)
+    } else {
+        let mut s = DirectRun { ports, ended, fast };
+        drive(&mut s, sampler, clock, every, t, observers)
+    })
+}
+
+/// The steps of a run from `t` (step 0) to its end, a row every `every` steps: the master's
+/// hot path. The steps between two rows or progress reports run in the stepper's chunk,
+/// which only steps and checks for an end or a stop request.
+fn drive<S: Stepper>(
+    stepper: &mut S,
+    sampler: &mut Sampler,
+    clock: &Clock,
+    every: usize,
+    mut t: f64,
+    observers: &mut [&mut dyn Observer],
+) -> Result<End> {
+    let n = clock.n;
+    let mut until_row = every;
+    let mut until_progress = PROGRESS_EVERY;
+    let mut k = 0;
+    while k < n {
+        let chunk = until_row.min(until_progress).min(n - k);
+        let (end, k1, t1) = stepper.chunk(clock, k, k + chunk, t)?;
+        (k, t) = (k1, t1);
+        match end {
+            ChunkEnd::Done => {}
+            ChunkEnd::Ended { instance, at, next } => {
+                // a last row only for a step the FMU completed: it may have stopped at t
+                // already
+                if at > t + 1e-12 * t.abs().max(1.0) {
+                    t = at.min(next);
+                    stepper.sample(sampler, t, observers)?;
+                }
+                return Ok(End {
+                    t,
+                    terminated: Some((instance, at)),
+                    interrupted: 0,
+                });
+            }
+            ChunkEnd::Stopped(code) => {
+                return Ok(End {
+                    t,
+                    terminated: None,
+                    interrupted: code,
+                });
+            }
+        }
+        until_row -= chunk;
+        if until_row == 0 || k == n {
+            stepper.sample(sampler, t, observers)?;
+            until_row = every;
+        }
+        let code = crate::crash::stop_requested();
+        if code != 0 {
+            return Ok(End {
+                t,
+                terminated: None,
+                interrupted: code,
+            });
+        }
+        until_progress -= chunk;
+        if until_progress == 0 {
+            until_progress = PROGRESS_EVERY;
+            for o in observers.iter_mut() {
+                o.progress(k, n);
+            }
+        }
+    }
+    Ok(End {
+        t,
+        terminated: None,
+        interrupted: 0,
     })
 }

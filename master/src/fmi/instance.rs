@@ -77,10 +77,10 @@ pub trait Instance: Send {
     }
     fn clear_extra_rows(&mut self) {}
 
-    /// This instance as an FMI 2.0 Co-Simulation instance in this process, if it is one: the
-    /// step loop then makes its calls without the trait object (one look per chunk of steps,
-    /// not one call through the vtable per step), the same calls in the same order.
-    fn as_fmi2_cs(&mut self) -> Option<&mut crate::fmi::fmi2::Fmi2Instance> {
+    /// This instance as one the run loop steps without its trait object, for a run that
+    /// exchanges `x` with it ([`crate::fmi::direct`]; an FMI 2.0 or 3.0 Co-Simulation
+    /// instance in this process). None: through the trait object.
+    fn direct(&mut self, _x: &Exchange<f64>) -> Option<crate::fmi::direct::Direct<'_>> {
         None
     }
 

@@ -4,6 +4,7 @@
 //! a child process of its own: [`isolated`]; FMI 2.0 Model Exchange, integrated by the
 //! master: [`me`]).
 
+pub mod direct;
 pub mod elf;
 pub mod fmi2;
 pub mod fmi3;

@@ -18,6 +18,7 @@ pub use select::columns;
 pub use summary::{ColumnSummary, SummaryObserver};
 
 use crate::error::Result;
+use crate::fmi::direct::AsInstance;
 use crate::fmi::model_description::VarType;
 use crate::fmi::Instance;
 use crate::values::{BooleanKind, IntegerKind, RealKind, StringKind, ValueKind};
@@ -163,40 +164,42 @@ impl Sampler {
     /// row is complete before any observer sees it.
     /// The extra rows the instances ask for (see [`Instance::extra_rows`]), oldest first,
     /// then the row at `time` ([`Sampler::sample`]).
-    pub fn sample_after_extra_rows(
+    /// (`instances`: the boxed instances, or those a run steps directly, see
+    /// [`crate::fmi::direct`])
+    pub fn sample_after_extra_rows<I: AsInstance>(
         &mut self,
         time: f64,
-        instances: &mut [Box<dyn Instance>],
+        instances: &mut [I],
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
         for i in 0..instances.len() {
-            let n = instances[i].extra_rows();
+            let n = instances[i].instance().extra_rows();
             if n == 0 {
                 continue;
             }
             for k in 0..n {
-                let at = instances[i].replay_extra_row(Some(k));
+                let at = instances[i].instance().replay_extra_row(Some(k));
                 let r = self.sample(at, instances, observers);
                 if r.is_err() {
-                    instances[i].replay_extra_row(None);
+                    instances[i].instance().replay_extra_row(None);
                     return r;
                 }
             }
-            instances[i].replay_extra_row(None);
-            instances[i].clear_extra_rows();
+            instances[i].instance().replay_extra_row(None);
+            instances[i].instance().clear_extra_rows();
         }
         self.sample(time, instances, observers)
     }
 
-    pub fn sample(
+    pub fn sample<I: AsInstance>(
         &mut self,
         time: f64,
-        instances: &mut [Box<dyn Instance>],
+        instances: &mut [I],
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
         let (numbers, texts) = (&mut self.numbers, &mut self.texts);
         for (b, inst) in self.batches.iter_mut().zip(instances.iter_mut()) {
-            let inst = inst.as_mut();
+            let inst = inst.instance();
             match b.real_columns.clone() {
                 // the usual case: straight into the row
                 Some(cols) => inst.get_real(&b.real.vr, &mut numbers[cols])?,

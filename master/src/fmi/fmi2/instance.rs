@@ -274,9 +274,9 @@ impl Instance for Fmi2Instance {
         self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
     }
 
-    fn as_fmi2_cs(&mut self) -> Option<&mut Fmi2Instance> {
+    fn direct(&mut self, _x: &Exchange<f64>) -> Option<crate::fmi::direct::Direct<'_>> {
         if self.api.me.is_none() {
-            Some(self)
+            Some(crate::fmi::direct::Direct::Fmi2(self))
         } else {
             None
         }

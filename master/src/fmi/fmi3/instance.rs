@@ -266,6 +266,116 @@ impl Fmi3Instance {
     }
 }
 
+/// An FMI 3.0 Co-Simulation instance borrowed by the run loop for a run
+/// ([`crate::fmi::direct`]): its exchange's value references translated to the FMU's own
+/// once, and the three functions of a step copied out, so that a step is the three calls
+/// and their status checks.
+pub struct Fmi3Direct<'a> {
+    inst: &'a mut Fmi3Instance,
+    /// the FMU's value references of the exchange's inputs and outputs (all scalar Float64s)
+    in_vr: Vec<Vr>,
+    out_vr: Vec<Vr>,
+    do_step: ffi::DoStep,
+    get: ffi::Get<f64>,
+    set: ffi::Set<f64>,
+}
+
+impl Fmi3Instance {
+    /// This Co-Simulation instance for a run's direct steps of `x` (None: Model Exchange, or
+    /// an exchange with other than scalar Float64s, which the trait object's path takes).
+    pub(crate) fn direct(&mut self, x: &Exchange<f64>) -> Option<Fmi3Direct<'_>> {
+        let do_step = self.do_step?;
+        let native = |vr: &[u32]| -> Option<Vec<Vr>> {
+            vr.iter()
+                .map(|&r| match self.float64_vr.get(r as usize) {
+                    Some(&v) if v != NOT_FLOAT64 => Some(v),
+                    _ => None,
+                })
+                .collect()
+        };
+        let (in_vr, out_vr) = (native(&x.in_vr)?, native(&x.out_vr)?);
+        let (get, set) = (self.api.f.get_float64, self.api.f.set_float64);
+        Some(Fmi3Direct {
+            inst: self,
+            in_vr,
+            out_vr,
+            do_step,
+            get,
+            set,
+        })
+    }
+}
+
+impl crate::fmi::direct::AsInstance for Fmi3Direct<'_> {
+    #[inline(always)]
+    fn instance(&mut self) -> &mut dyn Instance {
+        &mut *self.inst
+    }
+}
+
+impl crate::fmi::direct::DirectStep for Fmi3Direct<'_> {
+    /// [`Fmi3Instance::real_step`] with the value references translated already (`x`'s
+    /// own are those [`Fmi3Instance::direct`] translated).
+    #[inline(always)]
+    fn step_exchange(&mut self, x: &Exchange<f64>, t: f64, h: f64, out: &mut [f64]) -> StepOutcome {
+        let (in_vr, out_vr) = (&self.in_vr, &self.out_vr);
+        let inst = &mut *self.inst;
+        assert!(in_vr.len() == x.inputs.len() && out_vr.len() == out.len());
+        if !in_vr.is_empty() {
+            // SAFETY: both arrays hold in_vr.len() elements (scalars: one value each).
+            let s = unsafe {
+                (self.set)(
+                    inst.c,
+                    in_vr.as_ptr(),
+                    in_vr.len(),
+                    x.inputs.as_ptr(),
+                    in_vr.len(),
+                )
+            };
+            if s != OK {
+                inst.check("fmi3SetFloat64", s).map_err(Box::new)?;
+            }
+        }
+        let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t + h);
+        // SAFETY: valid instance; the flags are valid places to write.
+        let status = unsafe {
+            (self.do_step)(
+                inst.c,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        let result = if status == OK && terminate == 0 && early == 0 {
+            inst.time = t + h;
+            StepResult::Completed
+        } else {
+            inst.step_outcome(status, t, h, terminate != 0, early != 0, last)
+                .map_err(Box::new)?
+        };
+        if !out_vr.is_empty() {
+            // SAFETY: both arrays hold out_vr.len() elements.
+            let s = unsafe {
+                (self.get)(
+                    inst.c,
+                    out_vr.as_ptr(),
+                    out_vr.len(),
+                    out.as_mut_ptr(),
+                    out_vr.len(),
+                )
+            };
+            if s != OK {
+                inst.check("fmi3GetFloat64", s).map_err(Box::new)?;
+            }
+        }
+        Ok(result)
+    }
+}
+
 impl Instance for Fmi3Instance {
     fn name(&self) -> &str {
         &self.name
@@ -381,6 +491,10 @@ impl Instance for Fmi3Instance {
         outputs: &mut [f64],
     ) -> StepOutcome {
         self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
+    }
+
+    fn direct(&mut self, x: &Exchange<f64>) -> Option<crate::fmi::direct::Direct<'_>> {
+        Fmi3Instance::direct(self, x).map(crate::fmi::direct::Direct::Fmi3)
     }
 }
 

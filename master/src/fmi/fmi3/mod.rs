@@ -15,7 +15,7 @@ mod log;
 mod me;
 mod values;
 
-pub use instance::Fmi3Instance;
+pub use instance::{Fmi3Direct, Fmi3Instance};
 
 use crate::error::{Error, Result};
 use crate::fmi::model::Interface;
