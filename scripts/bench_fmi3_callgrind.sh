@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# Instructions per step (valgrind callgrind) of the export side alone: fmi3DoStep against
-# fmi2DoStep of the same lab FMU's library, called by a minimal C driver that does nothing
-# else per step (no importer, no master). Each case runs at STEPS and 3*STEPS steps; the
-# difference divided by 2*STEPS is one step without the set-up. Instructions are not time,
-# but they are repeatable on a loaded machine (scripts/bench_fmi3.py gives the wall times).
-# usage: scripts/bench_fmi3_callgrind.sh [STEPS] [FMU_DIR]   (needs bash scripts/build-fmus.sh)
+# Instructions per step (valgrind callgrind), FMI 3.0 against FMI 2.0 of the same lab FMU:
+#  1. the export side alone: fmi3DoStep against fmi2DoStep of the same library, called by a
+#     minimal C driver that does nothing else per step (no importer, no master);
+#  2. the whole step in `cosim simulate` (master, import and export: what
+#     scripts/bench_fmi3.py times), recorded rarely.
+# Each case runs at STEPS and 3*STEPS steps; the difference divided by 2*STEPS is one step
+# without the set-up. Instructions are not time, but they are repeatable on a loaded machine
+# (scripts/bench_fmi3.py gives the wall times).
+# usage: scripts/bench_fmi3_callgrind.sh [STEPS] [FMU_DIR]
+#   (needs bash scripts/build-fmus.sh and target/release/cosim)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 steps=${1:-20000}
@@ -91,6 +95,26 @@ PY
         if [ $v = 2 ]; then lib=$so2; tok=$guid; else lib=$so3; tok=$token; fi
         a=$(total "$lib" $v "$tok" "$steps" "$h2")
         b=$(total "$lib" $v "$tok" $((3 * steps)) "$h2")
+        r+=("$(python3 -c "print(($b - $a) / (2 * $steps))")")
+    done
+    python3 -c "import sys; a, b = float(sys.argv[2]), float(sys.argv[3]); print(f'{sys.argv[1]:<18} {a:10.1f} {b:10.1f} {b / a:8.3f}')" "$name" "${r[0]}" "${r[1]}"
+done
+
+echo
+printf "instructions per step (callgrind, %d to %d steps): cosim simulate, 1e-4 s steps, a row a second\n" "$steps" $((3 * steps))
+printf "%-18s %10s %10s %8s\n" model "FMI 2.0" "FMI 3.0" ratio
+cosim=${CARGO_TARGET_DIR:-target}/release/cosim
+simulate_total() { # FMU STEPS
+    valgrind --tool=callgrind --callgrind-out-file="$out/cg" "$cosim" simulate "$1" -q \
+        --stop-time "$(python3 -c "print($2 * 1e-4)")" --step-size 1e-4 --output-interval 1 \
+        --output-file "$out/out.csv" >/dev/null 2>"$out/err" || { cat "$out/err" >&2; exit 1; }
+    callgrind_annotate "$out/cg" | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1}'
+}
+for name in Pulse MassSpringDamper QuarterCar Vehicle; do
+    r=()
+    for fmu in "$fmus/$name.fmu" "$fmus/fmi3/$name.fmu"; do
+        a=$(simulate_total "$fmu" "$steps")
+        b=$(simulate_total "$fmu" $((3 * steps)))
         r+=("$(python3 -c "print(($b - $a) / (2 * $steps))")")
     done
     python3 -c "import sys; a, b = float(sys.argv[2]), float(sys.argv[3]); print(f'{sys.argv[1]:<18} {a:10.1f} {b:10.1f} {b / a:8.3f}')" "$name" "${r[0]}" "${r[1]}"
