@@ -14,6 +14,7 @@ pub mod model;
 pub mod model_description;
 pub mod platform;
 mod symbols;
+mod unpack;
 
 pub use fmi2::Fmu;
 pub use instance::{Exchange, Instance, StepOutcome, StepResult};

@@ -3,10 +3,10 @@
 //! any instance lives.
 
 use super::{fmi2_api, Component, Fmu};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::fmi::me::functions::MeFunctions;
 use crate::fmi::model::Interface;
-use crate::fmi::{platform, symbols};
+use crate::fmi::{symbols, unpack};
 use fmi_standard::fmi2::ffi;
 use fmi_standard::fmi2::Status;
 use libloading::Library;
@@ -90,29 +90,9 @@ impl Fmu {
         if self.api.is_some() {
             return Ok(());
         }
-        let Some(dir) = self.dir.as_ref().map(|d| d.path().to_path_buf()) else {
-            return Err(Error::invalid(format!(
-                "{}: unpacked files gone",
-                self.label
-            )));
-        };
         let (label, id) = (&self.label, &self.model_identifier);
-        let binary = platform::binary_path(id);
-        let so = dir.join(&binary);
-        if !so.is_file() {
-            let platforms = &self.platforms;
-            let has = if platforms.is_empty() {
-                "it has no binaries".to_string()
-            } else {
-                format!("it has binaries for: {}", platforms.join(", "))
-            };
-            return Err(Error::invalid(format!(
-                "{} has no binary for {} ({binary}); {has}",
-                label,
-                platform::PLATFORM
-            )));
-        }
-        let lib = symbols::open_library(&dir, &so, &binary, label, id)?;
+        let lib =
+            unpack::open_binary(self.dir.as_ref(), label, id, &self.platforms, &unpack::FMI2)?;
         let f = Functions::load(&lib, label)?;
         let (do_step, me) = match self.interface {
             Interface::CoSimulation => (CsFunctions::load(&lib, label)?.do_step, None),
@@ -121,18 +101,8 @@ impl Fmu {
                 Some(MeFunctions::load(&lib, label)?),
             ),
         };
-        let provides_directional = match self.interface {
-            Interface::CoSimulation => self
-                .md
-                .co_simulation
-                .as_ref()
-                .map(|c| c.provides_directional_derivative),
-            Interface::ModelExchange => self
-                .md
-                .model_exchange
-                .as_ref()
-                .map(|m| m.provides_directional_derivative),
-        } == Some(true);
+        let provides_directional =
+            unpack::declares_directional_derivative(&self.md, self.interface);
         // SAFETY: optional symbols with their FMI 2.0 signatures.
         let opt = unsafe {
             Optional {

@@ -5,7 +5,8 @@
 //! `me/functions.rs`, `fmi/symbols.rs` and `logger_shim.c` are the only places in the master
 //! that touch raw pointers.
 //!
-//! By concern: the archive and its description (here), the binary and its functions
+//! By concern: the archive and its description (here; unpacked, the interface chosen and the
+//! binary found by `fmi/unpack.rs`, shared with FMI 3.0), the binary and its functions
 //! (`load.rs`), an instance's life from instantiation to free (`instance.rs`) and the messages
 //! of its FMU (`messages.rs`), its values (`values.rs`) and its step (`step.rs`).
 
@@ -23,7 +24,7 @@ use crate::error::{Error, Result};
 use crate::fmi::me::MeOptions;
 use crate::fmi::model::Interface;
 use crate::fmi::model_description::ModelDescription;
-use crate::fmi::platform;
+use crate::fmi::unpack;
 use fmi_standard::fmi2::ffi;
 use fmi_standard::fmi2::Status;
 use std::ffi::c_int;
@@ -99,71 +100,18 @@ impl Fmu {
         want: Option<Interface>,
         me_options: MeOptions,
     ) -> Result<Fmu> {
-        if !path.exists() {
-            return Err(Error::invalid(format!("{}: no such file", label)));
-        }
-        let dir = tempfile::Builder::new()
-            .prefix("cosim-fmu-")
-            .tempdir()
-            .map_err(|e| Error::io(std::env::temp_dir(), e))?;
-        // only what is used: the description, this platform's binaries, the resources
-        let this_platform = format!("binaries/{}/", platform::PLATFORM);
-        let used = |name: &str| {
-            name == "modelDescription.xml"
-                || name.starts_with(&this_platform)
-                || name.starts_with("resources/")
-        };
-        let names = crate::archive::extract_zip(path, label, dir.path(), "an FMU", &used)?;
-        let mut platforms: Vec<String> = names
-            .iter()
-            .filter_map(|n| n.strip_prefix("binaries/")?.split_once('/'))
-            .map(|(p, _)| p.to_string())
-            .filter(|p| !p.is_empty())
-            .collect();
-        platforms.sort();
-        platforms.dedup();
-        let md_path = dir.path().join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path).map_err(|_| {
-            Error::invalid(format!(
-                "{} is not an FMU: it has no modelDescription.xml",
-                label
-            ))
-        })?;
-        let md = ModelDescription::parse(&xml, &format!("{}/modelDescription.xml", label))?;
-        let cs = md.co_simulation.as_ref().map(|cs| &cs.model_identifier);
-        let me = md.model_exchange.as_ref().map(|me| &me.model_identifier);
-        let (interface, id) = match (want, cs, me) {
-            (Some(Interface::ModelExchange), _, Some(me)) => (Interface::ModelExchange, me),
-            (Some(Interface::ModelExchange), _, None) => {
-                return Err(Error::invalid(format!(
-                    "{label} offers no Model Exchange interface (only Co-Simulation); it cannot run as ME"
-                )))
-            }
-            (Some(Interface::CoSimulation), None, _) => {
-                return Err(Error::invalid(format!(
-                    "{label} offers no Co-Simulation interface (only Model Exchange)"
-                )))
-            }
-            (_, Some(cs), _) => (Interface::CoSimulation, cs),
-            (None, None, Some(me)) => (Interface::ModelExchange, me),
-            (None, None, None) => {
-                return Err(Error::invalid(format!(
-                    "{label} offers neither Co-Simulation nor Model Exchange"
-                )))
-            }
-        };
-        let id = id.clone();
-        let resources_uri = file_uri(&dir.path().join("resources"))?;
+        let unpacked = unpack::unpack(path, label, want, &unpack::FMI2)?;
+        let resources_uri = file_uri(&unpacked.dir.path().join("resources"))?;
         Ok(Fmu {
-            md,
+            md: unpacked.md,
             path: path.to_path_buf(),
             label: label.to_string(),
-            model_identifier: id,
-            interface,
+            model_identifier: unpacked.model_identifier,
+            interface: unpacked.interface,
             me_options,
             resources_uri,
-            platforms,
-            dir: Some(dir),
+            platforms: unpacked.platforms,
+            dir: Some(unpacked.dir),
             api: None,
         })
     }

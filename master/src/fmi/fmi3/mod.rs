@@ -21,7 +21,7 @@ use crate::error::{Error, Result};
 use crate::fmi::model::Interface;
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::symbols::{self, fmi_functions};
-use crate::fmi::{platform, Instance, MeOptions, Model};
+use crate::fmi::{unpack, Instance, MeOptions, Model};
 use libloading::Library;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
@@ -148,71 +148,19 @@ impl Fmi3Fmu {
         want: Option<Interface>,
         me_options: MeOptions,
     ) -> Result<Fmi3Fmu> {
-        if !path.exists() {
-            return Err(Error::invalid(format!("{label}: no such file")));
-        }
-        let dir = tempfile::Builder::new()
-            .prefix("cosim-fmu3-")
-            .tempdir()
-            .map_err(|e| Error::io(std::env::temp_dir(), e))?;
-        let this_platform = format!("binaries/{}/", platform::PLATFORM3);
-        let used = |name: &str| {
-            name == "modelDescription.xml"
-                || name.starts_with(&this_platform)
-                || name.starts_with("resources/")
-        };
-        let names = crate::archive::extract_zip(path, label, dir.path(), "an FMU", &used)?;
-        let mut platforms: Vec<String> = names
-            .iter()
-            .filter_map(|n| n.strip_prefix("binaries/")?.split_once('/'))
-            .map(|(p, _)| p.to_string())
-            .filter(|p| !p.is_empty())
-            .collect();
-        platforms.sort();
-        platforms.dedup();
-        let xml =
-            std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|_| {
-                Error::invalid(format!(
-                    "{label} is not an FMU: it has no modelDescription.xml"
-                ))
-            })?;
-        let md = ModelDescription::parse(&xml, &format!("{label}/modelDescription.xml"))?;
-        let cs = md.co_simulation.as_ref().map(|cs| &cs.model_identifier);
-        let me = md.model_exchange.as_ref().map(|me| &me.model_identifier);
-        let (interface, model_identifier) = match (want, cs, me) {
-            (Some(Interface::ModelExchange), _, Some(me)) => (Interface::ModelExchange, me),
-            (Some(Interface::ModelExchange), _, None) => {
-                return Err(Error::invalid(format!(
-                    "{label} offers no FMI 3.0 Model Exchange interface (only Co-Simulation); it cannot run as ME"
-                )))
-            }
-            (Some(Interface::CoSimulation), None, _) => {
-                return Err(Error::invalid(format!(
-                    "{label} offers no FMI 3.0 Co-Simulation interface (only Model Exchange)"
-                )))
-            }
-            (_, Some(cs), _) => (Interface::CoSimulation, cs),
-            (None, None, Some(me)) => (Interface::ModelExchange, me),
-            // the description parser refuses a description with neither
-            (None, None, None) => {
-                return Err(Error::invalid(format!(
-                    "{label} offers neither FMI 3.0 Co-Simulation nor Model Exchange"
-                )))
-            }
-        };
-        let model_identifier = model_identifier.clone();
-        let resources = dir.path().join("resources");
+        let unpacked = unpack::unpack(path, label, want, &unpack::FMI3)?;
+        let resources = unpacked.dir.path().join("resources");
         let resource_path = format!("{}/", resources.display());
         Ok(Fmi3Fmu {
-            md: Arc::new(md),
+            md: Arc::new(unpacked.md),
             path: path.to_path_buf(),
             label: label.to_string(),
-            model_identifier,
-            interface,
+            model_identifier: unpacked.model_identifier,
+            interface: unpacked.interface,
             me_options,
             resource_path,
-            platforms,
-            dir: Some(dir),
+            platforms: unpacked.platforms,
+            dir: Some(unpacked.dir),
             api: None,
         })
     }
@@ -222,54 +170,16 @@ impl Fmi3Fmu {
         if self.api.is_some() {
             return Ok(());
         }
-        let Some(dir) = self.dir.as_ref().map(|d| d.path().to_path_buf()) else {
-            return Err(Error::invalid(format!(
-                "{}: unpacked files gone",
-                self.label
-            )));
-        };
         let (label, id) = (&self.label, &self.model_identifier);
-        let binary = platform::binary_path3(id);
-        let so = dir.join(&binary);
-        if !so.is_file() {
-            let has = if self.platforms.is_empty() {
-                "it has no binaries".to_string()
-            } else {
-                format!("it has binaries for: {}", self.platforms.join(", "))
-            };
-            let hint = if self.platforms.iter().any(|p| p == platform::PLATFORM) {
-                format!(
-                    " ({} is the FMI 2.0 name of the folder; FMI 3.0 names it {})",
-                    platform::PLATFORM,
-                    platform::PLATFORM3
-                )
-            } else {
-                String::new()
-            };
-            return Err(Error::invalid(format!(
-                "{label} (FMI 3.0) has no binary for {} ({binary}); {has}{hint}",
-                platform::PLATFORM3
-            )));
-        }
-        let lib = symbols::open_library(&dir, &so, &binary, label, id)?;
+        let lib =
+            unpack::open_binary(self.dir.as_ref(), label, id, &self.platforms, &unpack::FMI3)?;
         let f = Functions::load(&lib, label)?;
         symbols::check_version(f.get_version, "fmi3GetVersion", 3, label)?;
         let (cs, me) = match self.interface {
             Interface::CoSimulation => (Some(CsFunctions::load(&lib, label)?), None),
             Interface::ModelExchange => (None, Some(MeFunctions::load(&lib, label)?)),
         };
-        let declared = match self.interface {
-            Interface::CoSimulation => self
-                .md
-                .co_simulation
-                .as_ref()
-                .is_some_and(|c| c.provides_directional_derivative),
-            Interface::ModelExchange => self
-                .md
-                .model_exchange
-                .as_ref()
-                .is_some_and(|m| m.provides_directional_derivative),
-        };
+        let declared = unpack::declares_directional_derivative(&self.md, self.interface);
         // SAFETY: the symbol is fmi3GetDirectionalDerivative with this signature; the library
         // outlives the pointer (see `Api`).
         let directional = declared
