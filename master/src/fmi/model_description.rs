@@ -210,11 +210,15 @@ impl ModelDescription {
         let generation_tool = root.attr("generationTool").map(str::to_string);
 
         let co_simulation = match root.child("CoSimulation") {
-            Some(el) => Some(parse_co_simulation(&cx, el)?),
+            Some(el) => Some(interfaces::parse_co_simulation(&cx, el, &interfaces::FMI2)?),
             None => None,
         };
         let model_exchange = match root.child("ModelExchange") {
-            Some(el) => Some(parse_model_exchange(&cx, el)?),
+            Some(el) => Some(interfaces::parse_model_exchange(
+                &cx,
+                el,
+                &interfaces::FMI2,
+            )?),
             None => None,
         };
         let number_of_event_indicators = cx
@@ -226,12 +230,7 @@ impl ModelDescription {
             )?
             .unwrap_or(0);
 
-        let mut units = Vec::new();
-        for defs in root.children_named("UnitDefinitions") {
-            for el in defs.children_named("Unit") {
-                units.push(parse_unit(&cx, el)?);
-            }
-        }
+        let units = parse_units(&cx, &root)?;
 
         let mut types: HashMap<String, SimpleType> = HashMap::new();
         for defs in root.children_named("TypeDefinitions") {
@@ -245,25 +244,8 @@ impl ModelDescription {
             }
         }
 
-        let mut log_categories = Vec::new();
-        for cats in root.children_named("LogCategories") {
-            for el in cats.children_named("Category") {
-                log_categories.push(cx.required(el, "name", "<Category>")?.to_string());
-            }
-        }
-
-        let default_experiment = match root.child("DefaultExperiment") {
-            Some(el) => {
-                let what = "<DefaultExperiment>";
-                DefaultExperiment {
-                    start_time: cx.real(el, "startTime", what)?,
-                    stop_time: cx.real(el, "stopTime", what)?,
-                    tolerance: cx.real(el, "tolerance", what)?,
-                    step_size: cx.real(el, "stepSize", what)?,
-                }
-            }
-            None => DefaultExperiment::default(),
-        };
+        let log_categories = parse_log_categories(&cx, &root)?;
+        let default_experiment = parse_default_experiment(&cx, &root)?;
 
         let mut variables = Vec::new();
         let mut first_line: HashMap<String, usize> = HashMap::new();
@@ -407,60 +389,40 @@ impl ModelDescription {
     }
 }
 
-/// A `modelIdentifier`: FMI 2.0 (2.2.1) and FMI 3.0 (2.4.1) require a C identifier, since it
-/// names the binary and prefixes its functions. Anything else (`../x`, `/abs/lib`) would let
-/// the description choose a library outside the FMU, so it is refused here, before any path is
-/// built. `fmi` is the version that requires it ("2.0", "3.0"), for the message.
-fn model_identifier(cx: &Ctx, el: &Element, what: &str, fmi: &str) -> Result<String> {
-    let id = cx.required(el, "modelIdentifier", what)?;
-    let mut chars = id.chars();
-    let valid = chars
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if !valid {
-        return Err(cx.error(
-            el,
-            format!("{what} modelIdentifier \"{id}\" is not a C identifier (letters, digits and _, not starting with a digit), as FMI {fmi} requires"),
-        ));
+/// `<UnitDefinitions>` (alike in FMI 2.0 and 3.0, as are the next two).
+fn parse_units(cx: &Ctx, root: &Element) -> Result<Vec<Unit>> {
+    let mut units = Vec::new();
+    for defs in root.children_named("UnitDefinitions") {
+        for el in defs.children_named("Unit") {
+            units.push(parse_unit(cx, el)?);
+        }
     }
-    Ok(id.to_string())
+    Ok(units)
 }
 
-fn parse_model_exchange(cx: &Ctx, el: &Element) -> Result<ModelExchange> {
-    let what = "<ModelExchange>";
-    let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
-    Ok(ModelExchange {
-        model_identifier: model_identifier(cx, el, what, "2.0")?,
-        needs_execution_tool: flag("needsExecutionTool")?,
-        completed_integrator_step_not_needed: flag("completedIntegratorStepNotNeeded")?,
-        can_be_instantiated_only_once_per_process: flag("canBeInstantiatedOnlyOncePerProcess")?,
-        can_not_use_memory_management_functions: flag("canNotUseMemoryManagementFunctions")?,
-        can_get_and_set_fmu_state: flag("canGetAndSetFMUstate")?,
-        can_serialize_fmu_state: flag("canSerializeFMUstate")?,
-        provides_directional_derivative: flag("providesDirectionalDerivative")?,
-    })
+/// `<LogCategories>`: the names.
+fn parse_log_categories(cx: &Ctx, root: &Element) -> Result<Vec<String>> {
+    let mut log_categories = Vec::new();
+    for cats in root.children_named("LogCategories") {
+        for el in cats.children_named("Category") {
+            log_categories.push(cx.required(el, "name", "<Category>")?.to_string());
+        }
+    }
+    Ok(log_categories)
 }
 
-fn parse_co_simulation(cx: &Ctx, el: &Element) -> Result<CoSimulation> {
-    let what = "<CoSimulation>";
-    let flag = |key: &str| -> Result<bool> { Ok(cx.boolean(el, key, what)?.unwrap_or(false)) };
-    Ok(CoSimulation {
-        model_identifier: model_identifier(cx, el, what, "2.0")?,
-        needs_execution_tool: flag("needsExecutionTool")?,
-        can_handle_variable_communication_step_size: flag(
-            "canHandleVariableCommunicationStepSize",
-        )?,
-        can_interpolate_inputs: flag("canInterpolateInputs")?,
-        max_output_derivative_order: cx
-            .number::<u32>(el, "maxOutputDerivativeOrder", what, "an unsigned integer")?
-            .unwrap_or(0),
-        can_run_asynchronuously: flag("canRunAsynchronuously")?,
-        can_be_instantiated_only_once_per_process: flag("canBeInstantiatedOnlyOncePerProcess")?,
-        can_not_use_memory_management_functions: flag("canNotUseMemoryManagementFunctions")?,
-        can_get_and_set_fmu_state: flag("canGetAndSetFMUstate")?,
-        can_serialize_fmu_state: flag("canSerializeFMUstate")?,
-        provides_directional_derivative: flag("providesDirectionalDerivative")?,
+fn parse_default_experiment(cx: &Ctx, root: &Element) -> Result<DefaultExperiment> {
+    Ok(match root.child("DefaultExperiment") {
+        Some(el) => {
+            let what = "<DefaultExperiment>";
+            DefaultExperiment {
+                start_time: cx.real(el, "startTime", what)?,
+                stop_time: cx.real(el, "stopTime", what)?,
+                tolerance: cx.real(el, "tolerance", what)?,
+                step_size: cx.real(el, "stepSize", what)?,
+            }
+        }
+        None => DefaultExperiment::default(),
     })
 }
 
@@ -737,6 +699,7 @@ fn parse_unknown(cx: &Ctx, el: &Element, n: usize, list: &str) -> Result<Unknown
 }
 
 pub mod fmi3;
+mod interfaces;
 
 #[cfg(test)]
 mod tests;

@@ -26,13 +26,12 @@ mod interfaces;
 mod types;
 
 pub use connect::connectable;
-use interfaces::{parse_co_simulation, parse_model_exchange, parse_unit};
+use interfaces::{parse_co_simulation, parse_model_exchange};
 pub use types::{Fmi3Capabilities, Fmi3Extra, Fmi3Type, Fmi3Var};
 
 use super::{
-    model_identifier, parse_base_unit, Causality, CoSimulation, DefaultExperiment, Initial,
-    ModelDescription, ModelExchange, ScalarVariable, StartValue, Unit, Unknown, VarType,
-    Variability,
+    parse_default_experiment, parse_log_categories, parse_units, Causality, CoSimulation, Initial,
+    ModelDescription, ModelExchange, ScalarVariable, StartValue, Unknown, VarType, Variability,
 };
 use crate::error::{Error, Result};
 use crate::xml::{Ctx, Element};
@@ -94,12 +93,7 @@ pub(super) fn parse(
         ));
     }
 
-    let mut units = Vec::new();
-    for defs in root.children_named("UnitDefinitions") {
-        for el in defs.children_named("Unit") {
-            units.push(parse_unit(cx, el)?);
-        }
-    }
+    let units = parse_units(cx, root)?;
 
     let mut types: HashMap<String, TypeDef> = HashMap::new();
     for defs in root.children_named("TypeDefinitions") {
@@ -142,25 +136,8 @@ pub(super) fn parse(
         }
     }
 
-    let mut log_categories = Vec::new();
-    for cats in root.children_named("LogCategories") {
-        for el in cats.children_named("Category") {
-            log_categories.push(cx.required(el, "name", "<Category>")?.to_string());
-        }
-    }
-
-    let default_experiment = match root.child("DefaultExperiment") {
-        Some(el) => {
-            let what = "<DefaultExperiment>";
-            DefaultExperiment {
-                start_time: cx.real(el, "startTime", what)?,
-                stop_time: cx.real(el, "stopTime", what)?,
-                tolerance: cx.real(el, "tolerance", what)?,
-                step_size: cx.real(el, "stepSize", what)?,
-            }
-        }
-        None => DefaultExperiment::default(),
-    };
+    let log_categories = parse_log_categories(cx, root)?;
+    let default_experiment = parse_default_experiment(cx, root)?;
 
     // First pass: every FMU variable with its type and vr (dimensions may name any of them).
     let decls: Vec<&Element> = root
