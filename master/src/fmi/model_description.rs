@@ -527,6 +527,30 @@ fn parse_simple_type(cx: &Ctx, el: &Element, name: &str) -> Result<SimpleType> {
     Ok(simple)
 }
 
+/// An enumerated attribute of a variable (`causality`, `variability`, `initial`), None when
+/// absent; a value that is none of `T`'s (nor of `also`, listed after them) is refused.
+fn enum_attr<T: std::str::FromStr + VariantNames>(
+    cx: &Ctx,
+    el: &Element,
+    key: &str,
+    what: &str,
+    also: &str,
+) -> Result<Option<T>> {
+    let Some(s) = el.attr(key) else {
+        return Ok(None);
+    };
+    match s.trim().parse::<T>() {
+        Ok(v) => Ok(Some(v)),
+        Err(_) => Err(cx.error(
+            el,
+            format!(
+                "{what}: {key}=\"{s}\" is not one of {}{also}",
+                T::VARIANTS.join(", ")
+            ),
+        )),
+    }
+}
+
 fn parse_variable(
     cx: &Ctx,
     el: &Element,
@@ -536,42 +560,10 @@ fn parse_variable(
     let what = format!("ScalarVariable \"{name}\"");
     let value_reference =
         cx.required_number::<u32>(el, "valueReference", &what, "an unsigned 32-bit integer")?;
-    let causality = match el.attr("causality") {
-        None => Causality::Local,
-        Some(s) => s.trim().parse::<Causality>().map_err(|_| {
-            cx.error(
-                el,
-                format!(
-                    "{what}: causality=\"{s}\" is not one of {}",
-                    Causality::VARIANTS.join(", ")
-                ),
-            )
-        })?,
-    };
-    let variability = match el.attr("variability") {
-        None => Variability::Continuous,
-        Some(s) => s.trim().parse::<Variability>().map_err(|_| {
-            cx.error(
-                el,
-                format!(
-                    "{what}: variability=\"{s}\" is not one of {}",
-                    Variability::VARIANTS.join(", ")
-                ),
-            )
-        })?,
-    };
-    let initial = match el.attr("initial") {
-        None => None,
-        Some(s) => Some(s.trim().parse::<Initial>().map_err(|_| {
-            cx.error(
-                el,
-                format!(
-                    "{what}: initial=\"{s}\" is not one of {}",
-                    Initial::VARIANTS.join(", ")
-                ),
-            )
-        })?),
-    };
+    let causality = enum_attr(cx, el, "causality", &what, "")?.unwrap_or(Causality::Local);
+    let variability =
+        enum_attr(cx, el, "variability", &what, "")?.unwrap_or(Variability::Continuous);
+    let initial = enum_attr::<Initial>(cx, el, "initial", &what, "")?;
 
     let (ty, t) = type_element(cx, el, &what)?;
     let twhat = format!("{what} <{ty}>");

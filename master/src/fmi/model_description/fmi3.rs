@@ -30,12 +30,12 @@ use interfaces::{parse_co_simulation, parse_model_exchange};
 pub use types::{Fmi3Capabilities, Fmi3Extra, Fmi3Type, Fmi3Var};
 
 use super::{
-    parse_default_experiment, parse_log_categories, parse_units, Causality, CoSimulation, Initial,
-    ModelDescription, ModelExchange, ScalarVariable, StartValue, Unknown, VarType, Variability,
+    enum_attr, parse_default_experiment, parse_log_categories, parse_units, Causality,
+    CoSimulation, Initial, ModelDescription, ModelExchange, ScalarVariable, StartValue, Unknown,
+    VarType, Variability,
 };
 use crate::error::{Error, Result};
 use crate::xml::{Ctx, Element};
-use strum::VariantNames;
 
 /// The type definitions (`<Float64Type>`, `<EnumerationType>`, ...) a variable may declare.
 struct TypeDef {
@@ -196,45 +196,21 @@ pub(super) fn parse(
         let vr =
             cx.required_number::<u32>(el, "valueReference", &what, "an unsigned 32-bit integer")?;
         let structural = el.attr("causality") == Some("structuralParameter");
-        let causality = match el.attr("causality") {
-            None => Causality::Local,
-            Some("structuralParameter") => Causality::Parameter,
-            Some(s) => s.trim().parse::<Causality>().map_err(|_| {
-                cx.error(
-                    el,
-                    format!(
-                        "{what}: causality=\"{s}\" is not one of {}, structuralParameter",
-                        Causality::VARIANTS.join(", ")
-                    ),
-                )
-            })?,
+        let causality = if structural {
+            Causality::Parameter
+        } else {
+            enum_attr(cx, el, "causality", &what, ", structuralParameter")?
+                .unwrap_or(Causality::Local)
         };
-        let variability = match el.attr("variability") {
-            // FMI 3.0: continuous is the default of Float32/Float64 only
-            None if matches!(ty, Fmi3Type::Float32 | Fmi3Type::Float64) => Variability::Continuous,
-            None => Variability::Discrete,
-            Some(s) => s.trim().parse::<Variability>().map_err(|_| {
-                cx.error(
-                    el,
-                    format!(
-                        "{what}: variability=\"{s}\" is not one of {}",
-                        Variability::VARIANTS.join(", ")
-                    ),
-                )
-            })?,
-        };
-        let initial = match el.attr("initial") {
-            None => None,
-            Some(s) => Some(s.trim().parse::<Initial>().map_err(|_| {
-                cx.error(
-                    el,
-                    format!(
-                        "{what}: initial=\"{s}\" is not one of {}",
-                        Initial::VARIANTS.join(", ")
-                    ),
-                )
-            })?),
-        };
+        // FMI 3.0: continuous is the default of Float32/Float64 only
+        let variability = enum_attr(cx, el, "variability", &what, "")?.unwrap_or(
+            if matches!(ty, Fmi3Type::Float32 | Fmi3Type::Float64) {
+                Variability::Continuous
+            } else {
+                Variability::Discrete
+            },
+        );
+        let initial = enum_attr::<Initial>(cx, el, "initial", &what, "")?;
         let declared_type = el.attr("declaredType").map(str::to_string);
         let declared = match &declared_type {
             Some(dt) => {

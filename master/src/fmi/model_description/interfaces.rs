@@ -137,36 +137,43 @@ pub(super) fn model_identifier(cx: &Ctx, el: &Element, what: &str, fmi: &str) ->
 
 #[cfg(test)]
 mod tests {
-    use super::super::ModelDescription;
+    use super::super::{CoSimulation, ModelDescription, ModelExchange};
 
-    /// The interface elements given, in a description of FMI `version` with no variables.
-    fn parse(version: &str, interfaces: &str) -> ModelDescription {
-        let root = if version.starts_with('3') {
-            r#"instantiationToken="t""#
+    /// Every attribute in FMI 3.0's spelling, set, and those FMI 3.0 does not have.
+    const ALL3: &str = r#"canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" canInterpolateInputs="true" canRunAsynchronuously="true" canNotUseMemoryManagementFunctions="true""#;
+    /// The state and derivative attributes in FMI 2.0's spelling, set.
+    const ALL2: &str = r#"canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true""#;
+
+    /// Both interface elements with `attributes`, in a description of FMI `version`.
+    fn interfaces(version: &str, attributes: &str) -> (CoSimulation, ModelExchange) {
+        let token = if version.starts_with('3') {
+            "instantiationToken"
         } else {
-            r#"guid="t""#
+            "guid"
         };
         let xml = format!(
-            r#"<fmiModelDescription fmiVersion="{version}" modelName="M" {root}>{interfaces}<ModelVariables/><ModelStructure/></fmiModelDescription>"#
+            r#"<fmiModelDescription fmiVersion="{version}" modelName="M" {token}="t"><CoSimulation modelIdentifier="M" {attributes}/><ModelExchange modelIdentifier="M" {attributes}/><ModelVariables/><ModelStructure/></fmiModelDescription>"#
         );
-        ModelDescription::parse(&xml, "m.xml").expect("a valid description")
+        let md = ModelDescription::parse(&xml, "m.xml").expect("a valid description");
+        (md.co_simulation.unwrap(), md.model_exchange.unwrap())
     }
 
-    /// Every attribute either version spells, set: each version reads its own spelling only.
-    const ALL: &str = r#"modelIdentifier="M" canInterpolateInputs="true" canRunAsynchronuously="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true""#;
-    const ALL2: &str = r#"modelIdentifier="M" canInterpolateInputs="true" canRunAsynchronuously="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true""#;
+    /// (get and set state, serialize state, directional derivatives) of both elements.
+    fn state_flags(cs: &CoSimulation, me: &ModelExchange) -> [bool; 6] {
+        [
+            cs.can_get_and_set_fmu_state,
+            cs.can_serialize_fmu_state,
+            cs.provides_directional_derivative,
+            me.can_get_and_set_fmu_state,
+            me.can_serialize_fmu_state,
+            me.provides_directional_derivative,
+        ]
+    }
 
     #[test]
     fn each_version_reads_its_own_spelling() {
-        let md = parse(
-            "3.0",
-            &format!("<CoSimulation {ALL}/><ModelExchange {ALL}/>"),
-        );
-        let cs = md.co_simulation.unwrap();
-        let me = md.model_exchange.unwrap();
-        assert!(cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
-        assert!(cs.provides_directional_derivative && me.provides_directional_derivative);
-        assert!(me.can_get_and_set_fmu_state && me.can_serialize_fmu_state);
+        let (cs, me) = interfaces("3.0", ALL3);
+        assert_eq!(state_flags(&cs, &me), [true; 6]);
         // attributes FMI 3.0 does not have are not read
         assert!(!cs.can_interpolate_inputs && !cs.can_run_asynchronuously);
         assert!(!cs.can_not_use_memory_management_functions);
@@ -174,27 +181,16 @@ mod tests {
         // FMI 3.0 has needsCompletedIntegratorStep (absent: not needed)
         assert!(me.completed_integrator_step_not_needed);
 
-        let md = parse(
-            "2.0",
-            &format!("<CoSimulation {ALL}/><ModelExchange {ALL}/>"),
-        );
-        let cs = md.co_simulation.unwrap();
-        let me = md.model_exchange.unwrap();
-        assert!(!cs.can_get_and_set_fmu_state && !cs.can_serialize_fmu_state);
-        assert!(!cs.provides_directional_derivative && !me.provides_directional_derivative);
+        let (cs, me) = interfaces("2.0", ALL3);
+        assert_eq!(state_flags(&cs, &me), [false; 6]);
         assert!(cs.can_interpolate_inputs && cs.can_run_asynchronuously);
         assert!(me.can_not_use_memory_management_functions);
         // FMI 2.0 has completedIntegratorStepNotNeeded (absent: needed)
         assert!(!me.completed_integrator_step_not_needed);
 
-        let md = parse(
-            "2.0",
-            &format!("<CoSimulation {ALL2}/><ModelExchange {ALL2}/>"),
-        );
-        let cs = md.co_simulation.unwrap();
-        let me = md.model_exchange.unwrap();
-        assert!(cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
-        assert!(cs.provides_directional_derivative && me.provides_directional_derivative);
-        assert!(me.can_get_and_set_fmu_state && me.can_serialize_fmu_state);
+        let (cs, me) = interfaces("2.0", ALL2);
+        assert_eq!(state_flags(&cs, &me), [true; 6]);
+        let (cs, me) = interfaces("3.0", ALL2);
+        assert_eq!(state_flags(&cs, &me), [false; 6]);
     }
 }

@@ -283,3 +283,46 @@ fn model_exchange_mistakes_are_named() {
     ));
     assert!(m.contains("as FMI 3.0 requires"), "{m}");
 }
+
+#[test]
+fn an_unknown_enumerated_attribute_lists_the_values_there_are() {
+    let var = |attr: &str| {
+        message(parse(&format!(
+            r#"<ModelVariables><Float64 name="x" valueReference="1" {attr}/></ModelVariables>"#
+        )))
+    };
+    let m = var(r#"causality="inupt""#);
+    assert!(
+        m.contains(r#"variable "x": causality="inupt" is not one of parameter, calculatedParameter, input, output, local, independent, structuralParameter"#),
+        "{m}"
+    );
+    let m = var(r#"variability="sometimes""#);
+    assert!(
+        m.contains(r#"variable "x": variability="sometimes" is not one of constant, fixed, tunable, discrete, continuous"#),
+        "{m}"
+    );
+    let m = var(r#"initial="guess""#);
+    assert!(
+        m.contains(r#"variable "x": initial="guess" is not one of exact, approx, calculated"#),
+        "{m}"
+    );
+    // the defaults: a Float64 is continuous, an Int32 discrete; a structural parameter a parameter
+    let md = parse(
+        r#"<ModelVariables><Float64 name="x" valueReference="1"/><Int32 name="n" valueReference="2"/>
+        <UInt64 name="s" valueReference="3" causality="structuralParameter" variability="fixed" start="2"/></ModelVariables>"#,
+    )
+    .unwrap();
+    let v: Vec<_> = md
+        .variables
+        .iter()
+        .map(|v| (v.causality, v.variability, v.initial))
+        .collect();
+    assert_eq!(
+        v,
+        [
+            (Causality::Local, Variability::Continuous, None),
+            (Causality::Local, Variability::Discrete, None),
+            (Causality::Parameter, Variability::Fixed, None),
+        ]
+    );
+}
