@@ -30,17 +30,16 @@ mod interfaces;
 mod types;
 
 pub use connect::connectable;
-use interfaces::{parse_co_simulation, parse_model_exchange, parse_unit};
+use interfaces::{parse_co_simulation, parse_model_exchange};
 pub use types::{Fmi3Capabilities, Fmi3Extra, Fmi3Type, Fmi3Var};
 
 use super::{
-    model_identifier, parse_base_unit, Causality, CoSimulation, DefaultExperiment, Initial,
-    ModelDescription, ModelExchange, ScalarVariable, StartValue, Unit, Unknown, VarType,
-    Variability,
+    enum_attr, parse_default_experiment, parse_log_categories, parse_units, Causality,
+    CoSimulation, Initial, ModelDescription, ModelExchange, ScalarVariable, StartValue, Unknown,
+    VarType, Variability,
 };
 use crate::error::{Error, Result};
 use crate::xml::{Ctx, Element};
-use strum::VariantNames;
 
 /// The type definitions (`<Float64Type>`, `<EnumerationType>`, ...) a variable may declare.
 struct TypeDef {
@@ -98,12 +97,7 @@ pub(super) fn parse(
         ));
     }
 
-    let mut units = Vec::new();
-    for defs in root.children_named("UnitDefinitions") {
-        for el in defs.children_named("Unit") {
-            units.push(parse_unit(cx, el)?);
-        }
-    }
+    let units = parse_units(cx, root)?;
 
     let mut types: HashMap<String, TypeDef> = HashMap::new();
     for defs in root.children_named("TypeDefinitions") {
@@ -146,25 +140,8 @@ pub(super) fn parse(
         }
     }
 
-    let mut log_categories = Vec::new();
-    for cats in root.children_named("LogCategories") {
-        for el in cats.children_named("Category") {
-            log_categories.push(cx.required(el, "name", "<Category>")?.to_string());
-        }
-    }
-
-    let default_experiment = match root.child("DefaultExperiment") {
-        Some(el) => {
-            let what = "<DefaultExperiment>";
-            DefaultExperiment {
-                start_time: cx.real(el, "startTime", what)?,
-                stop_time: cx.real(el, "stopTime", what)?,
-                tolerance: cx.real(el, "tolerance", what)?,
-                step_size: cx.real(el, "stepSize", what)?,
-            }
-        }
-        None => DefaultExperiment::default(),
-    };
+    let log_categories = parse_log_categories(cx, root)?;
+    let default_experiment = parse_default_experiment(cx, root)?;
 
     // First pass: every FMU variable with its type and vr (dimensions may name any of them).
     let decls: Vec<&Element> = root
@@ -223,45 +200,21 @@ pub(super) fn parse(
         let vr =
             cx.required_number::<u32>(el, "valueReference", &what, "an unsigned 32-bit integer")?;
         let structural = el.attr("causality") == Some("structuralParameter");
-        let causality = match el.attr("causality") {
-            None => Causality::Local,
-            Some("structuralParameter") => Causality::Parameter,
-            Some(s) => s.trim().parse::<Causality>().map_err(|_| {
-                cx.error(
-                    el,
-                    format!(
-                        "{what}: causality=\"{s}\" is not one of {}, structuralParameter",
-                        Causality::VARIANTS.join(", ")
-                    ),
-                )
-            })?,
+        let causality = if structural {
+            Causality::Parameter
+        } else {
+            enum_attr(cx, el, "causality", &what, ", structuralParameter")?
+                .unwrap_or(Causality::Local)
         };
-        let variability = match el.attr("variability") {
-            // FMI 3.0: continuous is the default of Float32/Float64 only
-            None if matches!(ty, Fmi3Type::Float32 | Fmi3Type::Float64) => Variability::Continuous,
-            None => Variability::Discrete,
-            Some(s) => s.trim().parse::<Variability>().map_err(|_| {
-                cx.error(
-                    el,
-                    format!(
-                        "{what}: variability=\"{s}\" is not one of {}",
-                        Variability::VARIANTS.join(", ")
-                    ),
-                )
-            })?,
-        };
-        let initial = match el.attr("initial") {
-            None => None,
-            Some(s) => Some(s.trim().parse::<Initial>().map_err(|_| {
-                cx.error(
-                    el,
-                    format!(
-                        "{what}: initial=\"{s}\" is not one of {}",
-                        Initial::VARIANTS.join(", ")
-                    ),
-                )
-            })?),
-        };
+        // FMI 3.0: continuous is the default of Float32/Float64 only
+        let variability = enum_attr(cx, el, "variability", &what, "")?.unwrap_or(
+            if matches!(ty, Fmi3Type::Float32 | Fmi3Type::Float64) {
+                Variability::Continuous
+            } else {
+                Variability::Discrete
+            },
+        );
+        let initial = enum_attr::<Initial>(cx, el, "initial", &what, "")?;
         let declared_type = el.attr("declaredType").map(str::to_string);
         let declared = match &declared_type {
             Some(dt) => {
