@@ -4,13 +4,14 @@
 //! The rows go to `.<name>.partial-<pid>` beside the target, renamed to the target when the
 //! writer finishes (also after a failure), so an earlier result is never truncated before a
 //! run, and a crash cannot leave a destroyed one. The buffer is written out on whole-row
-//! boundaries only: when full, after the first row, and at the first row after each second
-//! of wall time (a clock thread ticks; the row loop reads one atomic), so the partial file
-//! always ends on a whole row and a crash loses at most a second of rows.
+//! boundaries only: when the next row might not fit, after the first row, and at the first
+//! row after each second of wall time (a clock thread ticks; the row loop reads one atomic),
+//! so the partial file always ends on a whole row and a crash loses at most a second of rows.
 
 use super::{Column, Observer, Row};
 use crate::error::{Error, Result};
 use crate::fmi::model_description::VarType;
+use crate::values::format_real;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -65,8 +66,10 @@ pub struct CsvWriter {
     /// Where the rows go until [`Observer::finish`] renames it to `path`.
     partial: PathBuf,
     file: std::fs::File,
-    /// Whole rows not yet written to `file` (capacity [`BUFFER`], never exceeded).
-    buf: Vec<u8>,
+    /// Whole rows not yet written to `file`: the first `len` of the [`BUFFER`] bytes (never
+    /// reallocated: a crash handler may read it in place).
+    buf: Box<[u8; BUFFER]>,
+    len: usize,
     /// The clock tick at the last write-out.
     tick: u64,
     rows: usize,
@@ -76,8 +79,55 @@ pub struct CsvWriter {
     kinds: Vec<CellKind>,
     /// Every column is Real.
     all_real: bool,
+    /// The longest row can be, when no column is a String and that fits the buffer: rows are
+    /// then formatted straight into the buffer, behind its whole rows. None: through `line`.
+    max_row: Option<usize>,
     line: Vec<u8>,
     ryu: ryu::Buffer,
+}
+
+/// The longest Real cell: ryu's longest form (24 bytes, e.g. `-2.2250738585072014e-308`);
+/// `nan`, `inf` and `-inf` are shorter.
+const REAL_CELL: usize = 24;
+/// The longest Integer cell, `-2147483648`.
+const INTEGER_CELL: usize = 11;
+
+/// Copy a cell `s` of at most [`REAL_CELL`] bytes to `dst`; returns its length. Two
+/// overlapping copies of a fixed size instead of a call to memcpy: at one row per step,
+/// formatting the CSV is the master's largest cost per row.
+#[inline(always)]
+fn put_cell(dst: &mut [u8; REAL_CELL], s: &[u8]) -> usize {
+    let n = s.len();
+    match n {
+        16..=REAL_CELL => {
+            dst[..16].copy_from_slice(&s[..16]);
+            dst[n - 16..n].copy_from_slice(&s[n - 16..]);
+        }
+        8..=15 => {
+            dst[..8].copy_from_slice(&s[..8]);
+            dst[n - 8..n].copy_from_slice(&s[n - 8..]);
+        }
+        4..=7 => {
+            dst[..4].copy_from_slice(&s[..4]);
+            dst[n - 4..n].copy_from_slice(&s[n - 4..]);
+        }
+        1..=3 => {
+            dst[0] = s[0];
+            dst[n / 2] = s[n / 2];
+            dst[n - 1] = s[n - 1];
+        }
+        0 => {}
+        _ => unreachable!("a CSV cell longer than {REAL_CELL} bytes"),
+    }
+    n
+}
+
+/// The `N` bytes of the buffer at `pos` (a row's bound keeps them inside).
+#[inline(always)]
+fn room<const N: usize>(buf: &mut [u8; BUFFER], pos: usize) -> &mut [u8; N] {
+    buf[pos..]
+        .first_chunk_mut()
+        .expect("a row's bound keeps it inside the buffer")
 }
 
 impl CsvWriter {
@@ -115,14 +165,12 @@ impl CsvWriter {
             (partial, file)
         };
         start_clock();
-        let mut out = Vec::with_capacity(BUFFER);
         let mut header = b"time".to_vec();
         for c in columns {
             header.push(b',');
             push_quoted(&mut header, &c.name);
         }
         header.push(b'\n');
-        out.extend_from_slice(&header);
         let kinds: Vec<CellKind> = columns
             .iter()
             .map(|c| match c.ty {
@@ -132,21 +180,40 @@ impl CsvWriter {
                 VarType::String => CellKind::Text,
             })
             .collect();
-        Ok(CsvWriter {
+        // the cells with their commas, the time and the newline
+        let max_row = kinds
+            .iter()
+            .map(|k| match k {
+                CellKind::Real => Some(1 + REAL_CELL),
+                CellKind::Integer => Some(1 + INTEGER_CELL),
+                CellKind::Boolean => Some(2),
+                CellKind::Text => None,
+            })
+            .sum::<Option<usize>>()
+            .map(|cells| REAL_CELL + cells + 1)
+            .filter(|&n| n <= BUFFER);
+        let mut w = CsvWriter {
             path: path.to_path_buf(),
             target,
             partial,
             file,
-            buf: out,
+            buf: vec![0; BUFFER]
+                .into_boxed_slice()
+                .try_into()
+                .expect("BUFFER bytes"),
+            len: 0,
             tick: TICKS.load(Ordering::Relaxed),
             rows: 0,
             crash: None,
             finished: false,
             all_real: kinds.iter().all(|k| matches!(k, CellKind::Real)),
             kinds,
+            max_row,
             line: Vec::with_capacity(256),
             ryu: ryu::Buffer::new(),
-        })
+        };
+        w.push_line(&header).map_err(|e| Error::io(path, e))?;
+        Ok(w)
     }
 
     pub fn path(&self) -> &Path {
@@ -165,7 +232,7 @@ impl CsvWriter {
             CSV_PARTIAL.store(partial.as_ptr() as *mut _, Ordering::Release);
             CSV_TARGET.store(target.as_ptr() as *mut _, Ordering::Release);
             CSV_BUF.store(self.buf.as_mut_ptr(), Ordering::Release);
-            CSV_LEN.store(self.buf.len(), Ordering::Release);
+            CSV_LEN.store(self.len, Ordering::Release);
             CSV_FD.store(self.file.as_raw_fd(), Ordering::Release);
             CSV_THREAD.store(this_thread(), Ordering::Release);
             self.crash = Some((partial, target));
@@ -176,12 +243,100 @@ impl CsvWriter {
     #[cold]
     #[inline(never)]
     fn write_out(&mut self) -> Result<()> {
+        self.write_out_io().map_err(|e| Error::io(&self.path, e))
+    }
+
+    /// Append a whole row (or the header) to the buffer, written out first when it would
+    /// not fit; a line longer than the buffer goes to the file directly.
+    fn push_line(&mut self, line: &[u8]) -> std::io::Result<()> {
+        if self.len + line.len() > BUFFER {
+            self.write_out_io()?;
+        }
+        if line.len() > BUFFER {
+            self.file.write_all(line)
+        } else {
+            self.buf[self.len..self.len + line.len()].copy_from_slice(line);
+            self.len += line.len();
+            Ok(())
+        }
+    }
+
+    /// [`CsvWriter::write_out`] with the bare error.
+    #[cold]
+    #[inline(never)]
+    fn write_out_io(&mut self) -> std::io::Result<()> {
         if self.crash.is_some() {
             crate::crash::CSV_LEN.store(0, Ordering::Release);
         }
-        let r = self.file.write_all(&self.buf);
-        self.buf.clear();
-        r.map_err(|e| Error::io(&self.path, e))
+        let r = self.file.write_all(&self.buf[..self.len]);
+        self.len = 0;
+        r
+    }
+
+    /// Format a row of numbers (no String column) behind the buffer's whole rows, where
+    /// `max_row` bytes are free; returns the buffer's length with the row.
+    #[inline(always)]
+    fn format_numbers(&mut self, row: &Row<'_>) -> usize {
+        let (buf, ryu) = (&mut *self.buf, &mut self.ryu);
+        let mut pos = self.len;
+        pos += put_cell(room(buf, pos), format_real(row.time, ryu).as_bytes());
+        let numbers = &row.numbers[..self.kinds.len()];
+        if self.all_real {
+            // the usual row: no kind to look at per cell
+            for &x in numbers {
+                let cell: &mut [u8; 1 + REAL_CELL] = room(buf, pos);
+                cell[0] = b',';
+                let (_, rest) = cell.split_first_mut().expect("a cell has room");
+                pos += 1 + put_cell(
+                    rest.try_into().expect("REAL_CELL bytes"),
+                    format_real(x, ryu).as_bytes(),
+                );
+            }
+        } else {
+            for (&x, kind) in numbers.iter().zip(&self.kinds) {
+                room::<1>(buf, pos)[0] = b',';
+                pos += 1;
+                match kind {
+                    CellKind::Real => {
+                        pos += put_cell(room(buf, pos), format_real(x, ryu).as_bytes());
+                    }
+                    CellKind::Integer => {
+                        let mut cell = &mut room::<INTEGER_CELL>(buf, pos)[..];
+                        let _ = write!(cell, "{}", x as i32);
+                        pos += INTEGER_CELL - cell.len();
+                    }
+                    CellKind::Boolean => {
+                        room::<1>(buf, pos)[0] = if x != 0.0 { b'1' } else { b'0' };
+                        pos += 1;
+                    }
+                    CellKind::Text => unreachable!("a String column in a row of numbers"),
+                }
+            }
+        }
+        room::<1>(buf, pos)[0] = b'\n';
+        pos + 1
+    }
+
+    /// Format a row with String columns into `line`.
+    fn format_line(&mut self, row: &Row<'_>) {
+        let line = &mut self.line;
+        line.clear();
+        line.extend_from_slice(format_real(row.time, &mut self.ryu).as_bytes());
+        for (col, kind) in self.kinds.iter().enumerate() {
+            line.push(b',');
+            let x = row.numbers[col];
+            match kind {
+                CellKind::Real => {
+                    line.extend_from_slice(format_real(x, &mut self.ryu).as_bytes());
+                }
+                CellKind::Integer => {
+                    let _ = write!(line, "{}", x as i32);
+                }
+                CellKind::Boolean => line.push(if x != 0.0 { b'1' } else { b'0' }),
+                CellKind::Text => push_quoted(line, &row.texts[col]),
+            }
+        }
+        line.push(b'\n');
     }
 
     /// Write out, unregister, rename the partial file to the target.
@@ -212,46 +367,25 @@ impl Drop for CsvWriter {
 
 impl Observer for CsvWriter {
     /// The row is formatted fully before it reaches the file, so a failure never leaves half
-    /// a row; numbers go straight into the line (no per-cell strings: at 1 kHz with every
-    /// output recorded, writing the CSV costs more than the models).
+    /// a row; numbers go straight into the buffer behind its whole rows (no per-cell
+    /// strings, no line copied: at 1 kHz with every output recorded, writing the CSV costs
+    /// more than the models), and the length the crash handler reads moves past a row only
+    /// once it is whole.
     fn observe(&mut self, row: &Row<'_>) -> Result<()> {
-        let line = &mut self.line;
-        line.clear();
-        line.extend_from_slice(crate::values::format_real(row.time, &mut self.ryu).as_bytes());
-        if self.all_real {
-            // the usual row: numbers only, no kind to look at per cell
-            for &x in &row.numbers[..self.kinds.len()] {
-                line.push(b',');
-                line.extend_from_slice(crate::values::format_real(x, &mut self.ryu).as_bytes());
+        if let Some(max_row) = self.max_row {
+            if self.len + max_row > BUFFER {
+                self.write_out()?;
             }
+            self.len = self.format_numbers(row);
         } else {
-            for (col, kind) in self.kinds.iter().enumerate() {
-                line.push(b',');
-                let x = row.numbers[col];
-                match kind {
-                    CellKind::Real => line
-                        .extend_from_slice(crate::values::format_real(x, &mut self.ryu).as_bytes()),
-                    CellKind::Integer => {
-                        let _ = write!(line, "{}", x as i32);
-                    }
-                    CellKind::Boolean => line.push(if x != 0.0 { b'1' } else { b'0' }),
-                    CellKind::Text => push_quoted(line, &row.texts[col]),
-                }
-            }
-        }
-        line.push(b'\n');
-        if self.buf.len() + self.line.len() > BUFFER {
-            self.write_out()?;
-        }
-        if self.line.len() > BUFFER {
-            self.file
-                .write_all(&self.line)
-                .map_err(|e| Error::io(&self.path, e))?;
-        } else {
-            self.buf.extend_from_slice(&self.line);
+            self.format_line(row);
+            let line = std::mem::take(&mut self.line);
+            let r = self.push_line(&line);
+            self.line = line;
+            r.map_err(|e| Error::io(&self.path, e))?;
         }
         if self.crash.is_some() {
-            crate::crash::CSV_LEN.store(self.buf.len(), Ordering::Release);
+            crate::crash::CSV_LEN.store(self.len, Ordering::Release);
         }
         self.rows += 1;
         let tick = TICKS.load(Ordering::Relaxed);
@@ -402,5 +536,104 @@ mod tests {
             "time,x\n0.0,0.0\n1.0,2.0\n2.0,4.0\n"
         );
         assert!(!partial.exists());
+    }
+
+    #[test]
+    fn numbers_of_every_length_are_written_as_ryu_writes_them() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.csv");
+        // short and long cells (3 to 24 bytes, ryu's longest), the non-finite ones, and an
+        // Integer and a Boolean column after them
+        let values = [
+            0.0,
+            -0.0,
+            1e-7,
+            0.25,
+            -1.5e-10,
+            123456.789,
+            0.1 + 0.2,
+            -2.2250738585072014e-308,
+            5e-324,
+            1.7976931348623157e308,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        let mut columns: Vec<Column> = values.iter().map(|_| col("x", VarType::Real)).collect();
+        columns.push(col("n", VarType::Integer));
+        columns.push(col("on", VarType::Boolean));
+        let expected_cells = "0.0,-0.0,1e-7,0.25,-1.5e-10,123456.789,0.30000000000000004,\
+                              -2.2250738585072014e-308,5e-324,1.7976931348623157e308,nan,inf,-inf";
+        let mut w = CsvWriter::create(&path, &columns).unwrap();
+        let texts = vec![String::new(); columns.len()];
+        let mut expected = String::from("time,x,x,x,x,x,x,x,x,x,x,x,x,x,n,on\n");
+        for (k, (n, on)) in [(i32::MIN as f64, 1.0), (i32::MAX as f64, 0.0), (-7.0, 1.0)]
+            .into_iter()
+            .enumerate()
+        {
+            let mut numbers = values.to_vec();
+            numbers.extend([n, on]);
+            let time = [0.0, 1e-4, -2.2250738585072014e-308][k];
+            w.observe(&Row {
+                time,
+                numbers: &numbers,
+                texts: &texts,
+            })
+            .unwrap();
+            let time = ["0.0", "0.0001", "-2.2250738585072014e-308"][k];
+            let on = if on != 0.0 { 1 } else { 0 };
+            expected += &format!("{time},{expected_cells},{},{on}\n", n as i32);
+        }
+        w.finish().unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), expected);
+    }
+
+    #[test]
+    fn rows_past_the_buffer_are_written_out_whole_and_in_order() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.csv");
+        let columns: Vec<Column> = (0..20).map(|_| col("x", VarType::Real)).collect();
+        let mut w = CsvWriter::create(&path, &columns).unwrap();
+        let partial = dir
+            .path()
+            .join(format!(".out.csv.partial-{}", std::process::id()));
+        let texts = vec![String::new(); columns.len()];
+        let mut expected = format!("time{}\n", ",x".repeat(20));
+        // a varied cell length (3 to 24 bytes): over 4 MiB of rows, the buffer filled
+        // four times over at row boundaries that are not a fixed multiple
+        let mut x = 0.123_f64;
+        let mut b = ryu::Buffer::new();
+        for k in 0..15000 {
+            let numbers: Vec<f64> = (0..20)
+                .map(|j| {
+                    x = (x * 3.9 * (1.0 - x)).abs();
+                    if j % 3 == 0 {
+                        (x * 1e6).round()
+                    } else {
+                        -x * 10f64.powi(j - 10)
+                    }
+                })
+                .collect();
+            w.observe(&Row {
+                time: k as f64,
+                numbers: &numbers,
+                texts: &texts,
+            })
+            .unwrap();
+            expected += b.format(k as f64);
+            for v in &numbers {
+                expected.push(',');
+                expected += b.format(*v);
+            }
+            expected.push('\n');
+            if k % 1000 == 0 {
+                // the partial file holds the header and whole rows only, a prefix of them all
+                let text = std::fs::read_to_string(&partial).unwrap();
+                assert!(text.ends_with('\n') && expected.starts_with(&text));
+            }
+        }
+        assert!(expected.len() > 4 * BUFFER, "{}", expected.len());
+        w.finish().unwrap();
+        assert!(std::fs::read_to_string(&path).unwrap() == expected);
     }
 }
