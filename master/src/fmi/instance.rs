@@ -76,6 +76,13 @@ pub trait Instance: Send {
         f64::NAN
     }
     fn clear_extra_rows(&mut self) {}
+    /// Whether this instance can ever ask for extra rows (asked once per run, so that the
+    /// sampler skips the others at every row). Only a Model Exchange instance can; the
+    /// default says it may, so that a wrapper that forwards [`Instance::extra_rows`] is
+    /// right without saying more.
+    fn may_have_extra_rows(&self) -> bool {
+        true
+    }
 
     /// This instance as one the run loop steps without its trait object, for a run that
     /// exchanges `x` with it ([`crate::fmi::direct`]; an FMI 2.0 or 3.0 Co-Simulation

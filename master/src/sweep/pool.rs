@@ -172,6 +172,10 @@ impl Instance for Lent {
         let r = self.i().set_string(vr, values);
         self.note(r)
     }
+    /// (a system offers no event rows, and this wrapper forwards none)
+    fn may_have_extra_rows(&self) -> bool {
+        false
+    }
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
         let r = self.i().do_step(t, h);

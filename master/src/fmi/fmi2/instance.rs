@@ -274,6 +274,11 @@ impl Instance for Fmi2Instance {
         self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
     }
 
+    /// (a Model Exchange FMU runs inside a [`crate::fmi::me::MeInstance`], which has them)
+    fn may_have_extra_rows(&self) -> bool {
+        false
+    }
+
     fn direct(&mut self, _x: &Exchange<f64>) -> Option<crate::fmi::direct::Direct<'_>> {
         if self.api.me.is_none() {
             Some(crate::fmi::direct::Direct::Fmi2(self))

@@ -493,6 +493,11 @@ impl Instance for Fmi3Instance {
         self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
     }
 
+    /// (a Model Exchange FMU runs inside a [`crate::fmi::me::MeInstance`], which has them)
+    fn may_have_extra_rows(&self) -> bool {
+        false
+    }
+
     fn direct(&mut self, x: &Exchange<f64>) -> Option<crate::fmi::direct::Direct<'_>> {
         Fmi3Instance::direct(self, x).map(crate::fmi::direct::Direct::Fmi3)
     }
