@@ -2,8 +2,9 @@
 //! exit hook can read it without allocating or locking: the FMI call in progress (instance,
 //! call, time) of each thread, noted before each call by storing the address of the
 //! instance's [`Site`] for it in the thread's own slot (one thread-local store on the step
-//! loop's hot path, to a cache line no other thread writes; fmi2DoStep also stores the
-//! time), and the
+//! loop's hot path, to a cache line no other thread writes; fmi2DoStep and fmi3DoStep also
+//! store the time; a site names the call in its FMI version's terms, e.g. fmi3GetFloat64),
+//! and the
 //! result CSV a [`crate::observer::CsvWriter`] registered with
 //! [`crate::observer::CsvWriter::report_on_crash`] (its file descriptor, its partial and
 //! target paths, and its buffered whole rows).
@@ -18,7 +19,7 @@ use std::cell::Cell;
 use std::ffi::{c_char, CStr};
 use std::sync::atomic::{AtomicBool, AtomicI32, AtomicPtr, AtomicU64, AtomicUsize, Ordering};
 
-/// The FMI calls that are tracked (index into [`CALLS`]; 0: none in progress).
+/// The FMI 2.0 calls that are tracked (index into an FMI 2.0 instance's [`Sites`]).
 pub const NONE: u8 = 0;
 pub const DO_STEP: u8 = 1;
 pub const GET_REAL: u8 = 2;
@@ -58,30 +59,121 @@ const CALLS: [&str; 18] = [
     "fmi2Reset",
 ];
 
-/// The number of tracked calls (the size of an instance's [`Sites`]).
+/// The number of tracked FMI 2.0 calls (the size of an FMI 2.0 instance's [`Sites`]).
 pub const CALL_COUNT: usize = CALLS.len();
 
-/// One FMI call of one instance, as a crash report names it. An instance keeps one per call
-/// ([`Sites`]), so that noting a call is one store of its address.
-pub struct Site {
-    name: *const c_char,
-    call: u8,
+/// The FMI 3.0 calls that are tracked: indices into an FMI 3.0 instance's [`Sites3`], each
+/// named by the function's own name ([`fmi3::name`]; the same name the instance's error
+/// messages use).
+pub mod fmi3 {
+    macro_rules! calls {
+        ($($konst:ident = $name:literal,)*) => {
+            #[allow(non_camel_case_types, clippy::upper_case_acronyms)]
+            #[repr(usize)]
+            enum Index { $($konst,)* }
+            $(pub const $konst: usize = Index::$konst as usize;)*
+            pub(super) const CALLS: [&str; [$($name),*].len()] = [$($name),*];
+        };
+    }
+    calls! {
+        DO_STEP = "fmi3DoStep",
+        GET_FLOAT64 = "fmi3GetFloat64",
+        SET_FLOAT64 = "fmi3SetFloat64",
+        INSTANTIATE_CO_SIMULATION = "fmi3InstantiateCoSimulation",
+        INSTANTIATE_MODEL_EXCHANGE = "fmi3InstantiateModelExchange",
+        ENTER_INITIALIZATION_MODE = "fmi3EnterInitializationMode",
+        EXIT_INITIALIZATION_MODE = "fmi3ExitInitializationMode",
+        TERMINATE = "fmi3Terminate",
+        RESET = "fmi3Reset",
+        FREE_INSTANCE = "fmi3FreeInstance",
+        GET_FLOAT32 = "fmi3GetFloat32",
+        SET_FLOAT32 = "fmi3SetFloat32",
+        GET_INT8 = "fmi3GetInt8",
+        SET_INT8 = "fmi3SetInt8",
+        GET_UINT8 = "fmi3GetUInt8",
+        SET_UINT8 = "fmi3SetUInt8",
+        GET_INT16 = "fmi3GetInt16",
+        SET_INT16 = "fmi3SetInt16",
+        GET_UINT16 = "fmi3GetUInt16",
+        SET_UINT16 = "fmi3SetUInt16",
+        GET_INT32 = "fmi3GetInt32",
+        SET_INT32 = "fmi3SetInt32",
+        GET_UINT32 = "fmi3GetUInt32",
+        SET_UINT32 = "fmi3SetUInt32",
+        GET_INT64 = "fmi3GetInt64",
+        SET_INT64 = "fmi3SetInt64",
+        GET_UINT64 = "fmi3GetUInt64",
+        SET_UINT64 = "fmi3SetUInt64",
+        GET_BOOLEAN = "fmi3GetBoolean",
+        SET_BOOLEAN = "fmi3SetBoolean",
+        GET_STRING = "fmi3GetString",
+        SET_STRING = "fmi3SetString",
+        GET_BINARY = "fmi3GetBinary",
+        SET_BINARY = "fmi3SetBinary",
+        // Model Exchange
+        SET_TIME = "fmi3SetTime",
+        SET_CONTINUOUS_STATES = "fmi3SetContinuousStates",
+        GET_CONTINUOUS_STATES = "fmi3GetContinuousStates",
+        GET_NOMINALS_OF_CONTINUOUS_STATES = "fmi3GetNominalsOfContinuousStates",
+        GET_CONTINUOUS_STATE_DERIVATIVES = "fmi3GetContinuousStateDerivatives",
+        GET_EVENT_INDICATORS = "fmi3GetEventIndicators",
+        ENTER_EVENT_MODE = "fmi3EnterEventMode",
+        UPDATE_DISCRETE_STATES = "fmi3UpdateDiscreteStates",
+        ENTER_CONTINUOUS_TIME_MODE = "fmi3EnterContinuousTimeMode",
+        COMPLETED_INTEGRATOR_STEP = "fmi3CompletedIntegratorStep",
+        GET_DIRECTIONAL_DERIVATIVE = "fmi3GetDirectionalDerivative",
+        GET_NUMBER_OF_CONTINUOUS_STATES = "fmi3GetNumberOfContinuousStates",
+        GET_NUMBER_OF_EVENT_INDICATORS = "fmi3GetNumberOfEventIndicators",
+    }
+
+    /// The number of tracked FMI 3.0 calls (the size of an FMI 3.0 instance's sites).
+    pub const CALL_COUNT: usize = CALLS.len();
+
+    /// The FMI 3.0 function of `call` (one of the constants above).
+    #[inline(always)]
+    pub fn name(call: usize) -> &'static str {
+        CALLS[call.min(CALL_COUNT - 1)]
+    }
 }
 
-/// An instance's sites, indexed by the call constants.
+/// One FMI call of one instance, as a crash report names it. An instance keeps one per call
+/// ([`Sites`], [`Sites3`]), so that noting a call is one store of its address.
+pub struct Site {
+    name: *const c_char,
+    /// the FMI function (of the instance's FMI version)
+    call: &'static str,
+}
+
+/// An FMI 2.0 instance's sites, indexed by the FMI 2.0 call constants.
 pub type Sites = [Site; CALL_COUNT];
 
-/// The sites of an instance named `name` (a NUL-terminated string that outlives them).
-pub(crate) fn sites(name: *const c_char) -> Box<Sites> {
+/// An FMI 3.0 instance's sites, indexed by the constants of [`fmi3`].
+pub type Sites3 = [Site; fmi3::CALL_COUNT];
+
+/// The sites of the calls `calls` of an instance named `name` (a NUL-terminated string that
+/// outlives them).
+fn sites_of<const N: usize>(name: *const c_char, calls: &[&'static str; N]) -> Box<[Site; N]> {
     enter();
     Box::new(std::array::from_fn(|call| Site {
         name,
-        call: call as u8,
+        call: calls[call],
     }))
 }
 
+/// The sites of an FMI 2.0 instance named `name` (a NUL-terminated string that outlives
+/// them).
+pub(crate) fn sites(name: *const c_char) -> Box<Sites> {
+    sites_of(name, &CALLS)
+}
+
+/// The sites of an FMI 3.0 instance named `name` (a NUL-terminated string that outlives
+/// them).
+pub(crate) fn sites3(name: *const c_char) -> Box<Sites3> {
+    sites_of(name, &fmi3::CALLS)
+}
+
 /// One thread's call in progress, or its last FMI call of the current macro step (see
-/// [`at`]), and the time of its last fmi2DoStep. Each slot has cache lines of its own: the
+/// [`at`]), and the time of its last fmi2DoStep or fmi3DoStep. Each slot has cache lines of its own: the
 /// threads of a parameter study store into theirs on every FMI call, and a shared line would
 /// move between the cores on every store.
 #[repr(align(128))]
@@ -172,7 +264,8 @@ pub(crate) fn this_thread() -> usize {
 }
 
 /// An FMI call begins (`site` lives as long as its instance). The hot calls (fmi2DoStep,
-/// fmi2GetReal, fmi2SetReal) do not [`leave`] after themselves: the step loop's Rust code
+/// fmi2GetReal, fmi2SetReal; fmi3DoStep and the all-Float64 fmi3GetFloat64, fmi3SetFloat64)
+/// do not [`leave`] after themselves: the step loop's Rust code
 /// between them touches no result buffer, and the sampler leaves before handing a row to
 /// the observers, so one thread-local store per call is all the tracking costs.
 #[inline(always)]
@@ -370,14 +463,13 @@ pub fn message(line: &mut Line, cause: &Cause<'_>) {
     if let Some((site, time)) = site_here() {
         // SAFETY: a site of a live instance (see `at`).
         let site = unsafe { &*site };
-        let call = site.call as usize;
         let name = cstr_bytes(site.name);
         line.push(name);
         line.push(b": the FMU ");
         match cause {
             Cause::Signal(n, name) => {
                 line.push(b"crashed in ");
-                line.push(CALLS[call.min(CALLS.len() - 1)].as_bytes());
+                line.push(site.call.as_bytes());
                 line.push(b" (signal ");
                 line.push_int(*n as i64);
                 line.push(b" ");
@@ -388,7 +480,7 @@ pub fn message(line: &mut Line, cause: &Cause<'_>) {
                 line.push(b"called exit(");
                 line.push_int(*status as i64);
                 line.push(b") in ");
-                line.push(CALLS[call.min(CALLS.len() - 1)].as_bytes());
+                line.push(site.call.as_bytes());
             }
         }
         let t = f64::from_bits(time);
@@ -484,6 +576,51 @@ mod tests {
         for out in [a_out, b_out] {
             assert!(out.contains("outside any FMU call"), "{out}");
         }
+    }
+
+    /// An FMI 3.0 instance's sites name FMI 3.0 functions, each by its own name; an FMI 2.0
+    /// instance's FMI 2.0 ones, on the same thread one after the other.
+    #[test]
+    fn sites_name_the_calls_of_their_fmi_version() {
+        std::thread::spawn(|| {
+            let c = std::ffi::CString::new("car").unwrap();
+            let (two, three) = (sites(c.as_ptr()), sites3(c.as_ptr()));
+            let report = |site: &Site, t: Option<f64>| {
+                match t {
+                    Some(t) => at_time(site, t),
+                    None => at(site),
+                }
+                let r = text(&Cause::Exit(3));
+                leave();
+                r
+            };
+            assert_eq!(
+                report(&three[fmi3::DO_STEP], Some(2.5)),
+                "error: car: the FMU called exit(3) in fmi3DoStep at t = 2.5\n"
+            );
+            // a call without a time of its own reports the last step's
+            assert_eq!(
+                report(&three[fmi3::GET_FLOAT64], None),
+                "error: car: the FMU called exit(3) in fmi3GetFloat64 at t = 2.5\n"
+            );
+            assert_eq!(
+                report(&two[DO_STEP as usize], Some(0.5)),
+                "error: car: the FMU called exit(3) in fmi2DoStep at t = 0.5\n"
+            );
+            for (k, name) in fmi3::CALLS.iter().enumerate() {
+                assert_eq!(fmi3::name(k), *name);
+                assert!(
+                    name.starts_with("fmi3") && !name[4..].contains("fmi"),
+                    "{name}"
+                );
+                let r = report(&three[k], None);
+                assert!(r.contains(&format!(" in {name} at t")), "{r}");
+            }
+            let unique: std::collections::HashSet<_> = fmi3::CALLS.iter().collect();
+            assert_eq!(unique.len(), fmi3::CALL_COUNT, "one site per function");
+        })
+        .join()
+        .unwrap();
     }
 
     /// A thread's slot is given back when it ends, so that threads started one after another

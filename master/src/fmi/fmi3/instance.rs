@@ -5,6 +5,7 @@
 use super::ffi::{self, Vr, DISCARD, FATAL, OK, WARNING};
 use super::log::{log_message, LogEnv};
 use super::Api;
+use crate::crash::fmi3 as calls;
 use crate::error::{Error, Result};
 use crate::fmi::instance::Exchange;
 use crate::fmi::instance::{Instance, StepOutcome, StepResult};
@@ -19,6 +20,8 @@ pub struct Fmi3Instance {
     pub(super) c: ffi::Instance,
     pub(super) name: String,
     pub(super) _c_name: CString,
+    /// The calls a crash report names ([`crate::crash`]; the sites point into `_c_name`).
+    pub(super) sites: Box<crate::crash::Sites3>,
     pub(super) env: Box<LogEnv>,
     pub(super) md: Arc<ModelDescription>,
     pub(super) extra: Arc<Fmi3Extra>,
@@ -62,6 +65,12 @@ impl Fmi3Instance {
             held: Mutex::new(Vec::new()),
         });
         let env_ptr = &*env as *const LogEnv as *mut c_void;
+        let sites = crate::crash::sites3(c_name.as_ptr());
+        let instantiate = match api.cs {
+            Some(_) => calls::INSTANTIATE_CO_SIMULATION,
+            None => calls::INSTANTIATE_MODEL_EXCHANGE,
+        };
+        crate::crash::at(&sites[instantiate]);
         let (c, call) = match (&api.cs, &api.me) {
             // SAFETY: valid NUL-terminated strings; the environment lives (boxed) as long as
             // the instance; no intermediate variables, no intermediate-update callback.
@@ -100,9 +109,11 @@ impl Fmi3Instance {
                 "fmi3InstantiateModelExchange",
             ),
             (None, None) => {
+                crate::crash::leave();
                 return Err(Error::invalid(format!("{name}: no interface loaded")));
             }
         };
+        crate::crash::leave();
         if c.is_null() {
             return Err(Error::Fmu(format!(
                 "{name}: {call} failed{}",
@@ -126,6 +137,7 @@ impl Fmi3Instance {
             c,
             name,
             _c_name: c_name,
+            sites,
             env,
             md,
             extra,
@@ -220,6 +232,7 @@ impl Fmi3Instance {
             ))));
         };
         let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t + h);
+        crate::crash::at_time(&self.sites[calls::DO_STEP], t);
         // SAFETY: valid instance; the flags are valid places to write.
         let status = unsafe {
             do_step(
@@ -322,6 +335,7 @@ impl crate::fmi::direct::DirectStep for Fmi3Direct<'_> {
         let inst = &mut *self.inst;
         assert!(in_vr.len() == x.inputs.len() && out_vr.len() == out.len());
         if !in_vr.is_empty() {
+            crate::crash::at(&inst.sites[calls::SET_FLOAT64]);
             // SAFETY: both arrays hold in_vr.len() elements (scalars: one value each).
             let s = unsafe {
                 (self.set)(
@@ -337,6 +351,7 @@ impl crate::fmi::direct::DirectStep for Fmi3Direct<'_> {
             }
         }
         let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t + h);
+        crate::crash::at_time(&inst.sites[calls::DO_STEP], t);
         // SAFETY: valid instance; the flags are valid places to write.
         let status = unsafe {
             (self.do_step)(
@@ -358,6 +373,7 @@ impl crate::fmi::direct::DirectStep for Fmi3Direct<'_> {
                 .map_err(Box::new)?
         };
         if !out_vr.is_empty() {
+            crate::crash::at(&inst.sites[calls::GET_FLOAT64]);
             // SAFETY: both arrays hold out_vr.len() elements.
             let s = unsafe {
                 (self.get)(
@@ -396,6 +412,7 @@ impl Instance for Fmi3Instance {
     }
 
     fn enter_initialization_mode(&mut self) -> Result<()> {
+        crate::crash::at(&self.sites[calls::ENTER_INITIALIZATION_MODE]);
         // SAFETY: valid instance; plain values.
         let s = unsafe {
             (self.api.f.enter_initialization_mode)(
@@ -407,24 +424,31 @@ impl Instance for Fmi3Instance {
                 self.stop.unwrap_or(0.0),
             )
         };
+        crate::crash::leave();
         self.check("fmi3EnterInitializationMode", s).map(drop)
     }
 
     fn exit_initialization_mode(&mut self) -> Result<()> {
+        crate::crash::at(&self.sites[calls::EXIT_INITIALIZATION_MODE]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.exit_initialization_mode)(self.c) };
+        crate::crash::leave();
         self.check("fmi3ExitInitializationMode", s).map(drop)
     }
 
     fn terminate(&mut self) -> Result<()> {
+        crate::crash::at(&self.sites[calls::TERMINATE]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.terminate)(self.c) };
+        crate::crash::leave();
         self.check("fmi3Terminate", s).map(drop)
     }
 
     fn reset(&mut self) -> Result<()> {
+        crate::crash::at(&self.sites[calls::RESET]);
         // SAFETY: valid instance.
         let s = unsafe { (self.api.f.reset)(self.c) };
+        crate::crash::leave();
         self.time = self.start;
         self.check("fmi3Reset", s).map(drop)
     }
@@ -501,8 +525,10 @@ impl Instance for Fmi3Instance {
 impl Drop for Fmi3Instance {
     fn drop(&mut self) {
         if !self.api.fatal.load(std::sync::atomic::Ordering::Relaxed) {
+            crate::crash::at(&self.sites[calls::FREE_INSTANCE]);
             // SAFETY: created by fmi3InstantiateCoSimulation/ModelExchange, freed exactly once.
             unsafe { (self.api.f.free_instance)(self.c) };
+            crate::crash::leave();
         }
         let said = self.env.take_held();
         if !said.is_empty() {

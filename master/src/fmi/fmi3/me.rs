@@ -2,11 +2,13 @@
 //! [`crate::fmi::me::MeInstance`]). FMI 3.0's state machine is FMI 2.0's with other names:
 //! Instantiated -> InitializationMode -> (fmi3ExitInitializationMode) EventMode <->
 //! ContinuousTimeMode; the event iteration is fmi3UpdateDiscreteStates, whose out-arguments
-//! are fmi2EventInfo's fields.
+//! are fmi2EventInfo's fields. Each call is noted for a crash report ([`crate::crash`]) by its
+//! own name, at the FMU's time (that of the last fmi3SetTime).
 
 use super::ffi::{self, Vr};
 use super::instance::Fmi3Instance;
 use super::MeFunctions;
+use crate::crash::fmi3 as calls;
 use crate::error::{Error, Result};
 use crate::fmi::me::fmu::{DiscreteUpdate, MeFmu, StepEvent};
 
@@ -18,17 +20,28 @@ impl Fmi3Instance {
             .ok_or_else(|| Error::invalid(format!("{}: not a Model Exchange instance", self.name)))
     }
 
-    fn get_array(&self, f: ffi::GetArray, call: &str, out: &mut [f64]) -> Result<()> {
-        // SAFETY: `out` holds out.len() values to write.
-        let s = unsafe { f(self.c, out.as_mut_ptr(), out.len()) };
-        self.check(call, s).map(drop)
+    /// The Model Exchange call `call` (one of [`crate::crash::fmi3`]'s) begins, at the FMU's
+    /// time; [`crate::crash::leave`] after it.
+    #[inline(always)]
+    fn me_call(&self, call: usize) {
+        crate::crash::at_time(&self.sites[call], self.time);
     }
 
-    fn number(&self, f: ffi::GetNumber, call: &str) -> Result<usize> {
+    fn get_array(&self, f: ffi::GetArray, call: usize, out: &mut [f64]) -> Result<()> {
+        self.me_call(call);
+        // SAFETY: `out` holds out.len() values to write.
+        let s = unsafe { f(self.c, out.as_mut_ptr(), out.len()) };
+        crate::crash::leave();
+        self.check(calls::name(call), s).map(drop)
+    }
+
+    fn number(&self, f: ffi::GetNumber, call: usize) -> Result<usize> {
         let mut n = 0usize;
+        self.me_call(call);
         // SAFETY: one size_t to write.
         let s = unsafe { f(self.c, &mut n) };
-        self.check(call, s)?;
+        crate::crash::leave();
+        self.check(calls::name(call), s)?;
         Ok(n)
     }
 
@@ -67,32 +80,36 @@ impl Fmi3Instance {
 impl MeFmu for Fmi3Instance {
     fn set_time(&mut self, t: f64) -> Result<()> {
         let f = self.me()?.set_time;
+        crate::crash::at_time(&self.sites[calls::SET_TIME], t);
         // SAFETY: valid instance; a plain value.
         let s = unsafe { f(self.c, t) };
+        crate::crash::leave();
         self.time = t;
         self.check("fmi3SetTime", s).map(drop)
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
         let f = self.me()?.set_continuous_states;
+        self.me_call(calls::SET_CONTINUOUS_STATES);
         // SAFETY: `x` holds x.len() values.
         let s = unsafe { f(self.c, x.as_ptr(), x.len()) };
+        crate::crash::leave();
         self.check("fmi3SetContinuousStates", s).map(drop)
     }
 
     fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<()> {
         let f = self.me()?.get_continuous_states;
-        self.get_array(f, "fmi3GetContinuousStates", x)
+        self.get_array(f, calls::GET_CONTINUOUS_STATES, x)
     }
 
     fn get_nominals_of_continuous_states(&mut self, x: &mut [f64]) -> Result<()> {
         let f = self.me()?.get_nominals;
-        self.get_array(f, "fmi3GetNominalsOfContinuousStates", x)
+        self.get_array(f, calls::GET_NOMINALS_OF_CONTINUOUS_STATES, x)
     }
 
     fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<()> {
         let f = self.me()?.get_derivatives;
-        self.get_array(f, "fmi3GetContinuousStateDerivatives", dx)
+        self.get_array(f, calls::GET_CONTINUOUS_STATE_DERIVATIVES, dx)
     }
 
     fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<()> {
@@ -100,13 +117,15 @@ impl MeFmu for Fmi3Instance {
             return Ok(());
         }
         let f = self.me()?.get_event_indicators;
-        self.get_array(f, "fmi3GetEventIndicators", z)
+        self.get_array(f, calls::GET_EVENT_INDICATORS, z)
     }
 
     fn enter_event_mode(&mut self) -> Result<()> {
         let f = self.me()?.enter_event_mode;
+        self.me_call(calls::ENTER_EVENT_MODE);
         // SAFETY: valid instance.
         let s = unsafe { f(self.c) };
+        crate::crash::leave();
         self.check("fmi3EnterEventMode", s).map(drop)
     }
 
@@ -115,6 +134,7 @@ impl MeFmu for Fmi3Instance {
         let (mut needed, mut terminate, mut nominals, mut values, mut defined) =
             (0u8, 0u8, 0u8, 0u8, 0u8);
         let mut next = 0.0f64;
+        self.me_call(calls::UPDATE_DISCRETE_STATES);
         // SAFETY: valid instance; every out-argument is a valid place to write.
         let s = unsafe {
             f(
@@ -127,6 +147,7 @@ impl MeFmu for Fmi3Instance {
                 &mut next,
             )
         };
+        crate::crash::leave();
         self.check("fmi3UpdateDiscreteStates", s)?;
         Ok(DiscreteUpdate {
             needed: needed != 0,
@@ -139,17 +160,21 @@ impl MeFmu for Fmi3Instance {
 
     fn enter_continuous_time_mode(&mut self) -> Result<()> {
         let f = self.me()?.enter_continuous_time_mode;
+        self.me_call(calls::ENTER_CONTINUOUS_TIME_MODE);
         // SAFETY: valid instance.
         let s = unsafe { f(self.c) };
+        crate::crash::leave();
         self.check("fmi3EnterContinuousTimeMode", s).map(drop)
     }
 
     fn completed_integrator_step(&mut self) -> Result<StepEvent> {
         let f = self.me()?.completed_integrator_step;
         let (mut enter, mut terminate) = (0u8, 0u8);
+        self.me_call(calls::COMPLETED_INTEGRATOR_STEP);
         // SAFETY: valid instance; both flags are valid places to write. The master never sets
         // an earlier FMU state (noSetFMUStatePriorToCurrentPoint = true).
         let s = unsafe { f(self.c, true, &mut enter, &mut terminate) };
+        crate::crash::leave();
         self.check("fmi3CompletedIntegratorStep", s)?;
         Ok(StepEvent {
             enter_event_mode: enter != 0,
@@ -177,6 +202,7 @@ impl MeFmu for Fmi3Instance {
         assert_eq!(knowns.len(), dv_known.len());
         assert_eq!(unknowns.len(), dv_unknown.len());
         let (u, k) = (self.fmu_vrs(unknowns)?, self.fmu_vrs(knowns)?);
+        self.me_call(calls::GET_DIRECTIONAL_DERIVATIVE);
         // SAFETY: each array holds the number of values passed with it (the seed and the
         // sensitivity one value per element of the knowns and unknowns).
         let s = unsafe {
@@ -192,6 +218,7 @@ impl MeFmu for Fmi3Instance {
                 dv_unknown.len(),
             )
         };
+        crate::crash::leave();
         self.check("fmi3GetDirectionalDerivative", s).map(drop)
     }
 
@@ -207,14 +234,14 @@ impl MeFmu for Fmi3Instance {
             me.get_number_of_continuous_states,
             me.get_number_of_event_indicators,
         );
-        let n = self.number(fx, "fmi3GetNumberOfContinuousStates")?;
+        let n = self.number(fx, calls::GET_NUMBER_OF_CONTINUOUS_STATES)?;
         if n != nx {
             return Err(Error::Fmu(format!(
                 "{}: the FMU has {n} continuous states (fmi3GetNumberOfContinuousStates), its modelDescription.xml declares {nx} (<ContinuousStateDerivative>)",
                 self.name
             )));
         }
-        let n = self.number(fz, "fmi3GetNumberOfEventIndicators")?;
+        let n = self.number(fz, calls::GET_NUMBER_OF_EVENT_INDICATORS)?;
         if n != nz {
             return Err(Error::Fmu(format!(
                 "{}: the FMU has {n} event indicators (fmi3GetNumberOfEventIndicators), its modelDescription.xml declares {nz} (<EventIndicator>)",

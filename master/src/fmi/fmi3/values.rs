@@ -10,6 +10,7 @@
 use super::ffi;
 use super::instance::Fmi3Instance;
 use super::instance::NOT_FLOAT64;
+use crate::crash::fmi3 as calls;
 use crate::error::{Error, Result};
 use crate::fmi::model_description::fmi3::{Fmi3Type, Fmi3Var};
 use crate::fmi::model_description::StartValue;
@@ -18,27 +19,29 @@ use std::ffi::{c_char, CStr, CString};
 /// The largest Binary value read from an FMU (its size is the FMU's word).
 const MAX_BINARY: usize = 16 << 20;
 
-/// `$body` with the getter, setter, their names and the Rust type of the integer FMI 3.0 type
-/// `$ty` (an Enumeration is an Int64); `$other` for the types that are not integers.
+/// `$body` with the getter, setter, their calls (in [`crate::crash::fmi3`]: sites and
+/// names) and the Rust type of the integer FMI 3.0 type `$ty` (an Enumeration is an Int64);
+/// `$other` for the types that are not integers.
 macro_rules! with_int_type {
     ($f:expr, $ty:expr, $other:expr, |$get:ident, $set:ident, $calls:ident, $t:ident| $body:expr) => {
         with_int_type!(@ $f, $ty, $other, $get, $set, $calls, $t, $body;
-            Int8 => get_int8, set_int8, "fmi3GetInt8", "fmi3SetInt8", i8;
-            UInt8 => get_uint8, set_uint8, "fmi3GetUInt8", "fmi3SetUInt8", u8;
-            Int16 => get_int16, set_int16, "fmi3GetInt16", "fmi3SetInt16", i16;
-            UInt16 => get_uint16, set_uint16, "fmi3GetUInt16", "fmi3SetUInt16", u16;
-            Int32 => get_int32, set_int32, "fmi3GetInt32", "fmi3SetInt32", i32;
-            UInt32 => get_uint32, set_uint32, "fmi3GetUInt32", "fmi3SetUInt32", u32;
-            Int64 | Enumeration => get_int64, set_int64, "fmi3GetInt64", "fmi3SetInt64", i64;
-            UInt64 => get_uint64, set_uint64, "fmi3GetUInt64", "fmi3SetUInt64", u64;
+            Int8 => get_int8, set_int8, GET_INT8, SET_INT8, i8;
+            UInt8 => get_uint8, set_uint8, GET_UINT8, SET_UINT8, u8;
+            Int16 => get_int16, set_int16, GET_INT16, SET_INT16, i16;
+            UInt16 => get_uint16, set_uint16, GET_UINT16, SET_UINT16, u16;
+            Int32 => get_int32, set_int32, GET_INT32, SET_INT32, i32;
+            UInt32 => get_uint32, set_uint32, GET_UINT32, SET_UINT32, u32;
+            Int64 | Enumeration => get_int64, set_int64, GET_INT64, SET_INT64, i64;
+            UInt64 => get_uint64, set_uint64, GET_UINT64, SET_UINT64, u64;
         )
     };
     (@ $f:expr, $ty:expr, $other:expr, $get:ident, $set:ident, $calls:ident, $t:ident, $body:expr;
-        $($($variant:ident)|+ => $g:ident, $s:ident, $gn:literal, $sn:literal, $rt:ty;)*) => {
+        $($($variant:ident)|+ => $g:ident, $s:ident, $gn:ident, $sn:ident, $rt:ty;)*) => {
         match $ty {
             $($(Fmi3Type::$variant)|+ => {
                 #[allow(unused_variables)]
-                let ($get, $set, $calls) = ($f.$g, $f.$s, ($gn, $sn));
+                let ($get, $set, $calls) =
+                    ($f.$g, $f.$s, (crate::crash::fmi3::$gn, crate::crash::fmi3::$sn));
                 #[allow(dead_code)]
                 type $t = $rt;
                 $body
@@ -66,23 +69,26 @@ impl Fmi3Instance {
             .unwrap_or("?")
     }
 
-    /// All values of `var`'s FMU variable (one, or every element of its array).
+    /// All values of `var`'s FMU variable (one, or every element of its array); `call` is
+    /// `f`'s, one of [`crate::crash::fmi3`]'s.
     fn get_all<T: Copy + Default>(
         &self,
         f: ffi::Get<T>,
-        call: &str,
+        call: usize,
         var: &Fmi3Var,
     ) -> Result<Vec<T>> {
         let n = var.element.map_or(1, |(_, n)| n);
         let mut out = vec![T::default(); n];
+        crate::crash::at(&self.sites[call]);
         // SAFETY: one value reference, `n` values to write.
         let s = unsafe { f(self.c, &var.vr, 1, out.as_mut_ptr(), n) };
-        self.check(call, s)?;
+        crate::crash::leave();
+        self.check(calls::name(call), s)?;
         Ok(out)
     }
 
     /// One value of `var` (its element of the array).
-    fn get_one<T: Copy + Default>(&self, f: ffi::Get<T>, call: &str, var: &Fmi3Var) -> Result<T> {
+    fn get_one<T: Copy + Default>(&self, f: ffi::Get<T>, call: usize, var: &Fmi3Var) -> Result<T> {
         let all = self.get_all(f, call, var)?;
         Ok(all[var.element.map_or(0, |(k, _)| k)])
     }
@@ -92,7 +98,7 @@ impl Fmi3Instance {
         &self,
         get: ffi::Get<T>,
         set: ffi::Set<T>,
-        call: (&str, &str),
+        call: (usize, usize),
         var: &Fmi3Var,
         value: T,
     ) -> Result<()> {
@@ -103,9 +109,11 @@ impl Fmi3Instance {
         if let Some((k, _)) = var.element {
             all[k] = value;
         }
+        crate::crash::at(&self.sites[call.1]);
         // SAFETY: one value reference, all.len() values to read.
         let s = unsafe { set(self.c, &var.vr, 1, all.as_ptr(), all.len()) };
-        self.check(call.1, s).map(drop)
+        crate::crash::leave();
+        self.check(calls::name(call.1), s).map(drop)
     }
 
     /// A structural parameter keeps its start value: a change would resize arrays (or need
@@ -213,6 +221,7 @@ impl Fmi3Instance {
     pub(super) fn read_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
         if self.all_float64(vr) {
+            crate::crash::at(&self.sites[calls::GET_FLOAT64]);
             // SAFETY: both arrays hold vr.len() elements (scalars: one value each).
             let s = unsafe {
                 (self.api.f.get_float64)(
@@ -242,16 +251,16 @@ impl Fmi3Instance {
                     match &array {
                         Some((avr, values)) if *avr == var.vr => values[k],
                         _ => {
-                            let values = self.get_all(f.get_float64, "fmi3GetFloat64", var)?;
+                            let values = self.get_all(f.get_float64, calls::GET_FLOAT64, var)?;
                             let v = values[k];
                             array = Some((var.vr, values));
                             v
                         }
                     }
                 }
-                Fmi3Type::Float64 => self.get_one(f.get_float64, "fmi3GetFloat64", var)?,
+                Fmi3Type::Float64 => self.get_one(f.get_float64, calls::GET_FLOAT64, var)?,
                 Fmi3Type::Float32 => {
-                    f64::from(self.get_one(f.get_float32, "fmi3GetFloat32", var)?)
+                    f64::from(self.get_one(f.get_float32, calls::GET_FLOAT32, var)?)
                 }
                 _ => return Err(self.wrong_kind(r, var, "a Real")),
             };
@@ -263,6 +272,7 @@ impl Fmi3Instance {
     pub(super) fn write_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
         if self.all_float64(vr) {
+            crate::crash::at(&self.sites[calls::SET_FLOAT64]);
             // SAFETY: both arrays hold vr.len() elements (scalars: one value each).
             let s = unsafe {
                 (self.api.f.set_float64)(
@@ -291,7 +301,7 @@ impl Fmi3Instance {
                 Fmi3Type::Float64 => self.set_one(
                     f.get_float64,
                     f.set_float64,
-                    ("fmi3GetFloat64", "fmi3SetFloat64"),
+                    (calls::GET_FLOAT64, calls::SET_FLOAT64),
                     var,
                     v,
                 )?,
@@ -304,7 +314,7 @@ impl Fmi3Instance {
                     self.set_one(
                         f.get_float32,
                         f.set_float32,
-                        ("fmi3GetFloat32", "fmi3SetFloat32"),
+                        (calls::GET_FLOAT32, calls::SET_FLOAT32),
                         var,
                         x,
                     )?
@@ -342,7 +352,7 @@ impl Fmi3Instance {
             if var.ty != Fmi3Type::Boolean {
                 return Err(self.wrong_kind(r, var, "a Boolean"));
             }
-            *o = self.get_one(f.get_boolean, "fmi3GetBoolean", var)? != 0;
+            *o = self.get_one(f.get_boolean, calls::GET_BOOLEAN, var)? != 0;
         }
         Ok(())
     }
@@ -361,7 +371,7 @@ impl Fmi3Instance {
             self.set_one(
                 f.get_boolean,
                 f.set_boolean,
-                ("fmi3GetBoolean", "fmi3SetBoolean"),
+                (calls::GET_BOOLEAN, calls::SET_BOOLEAN),
                 var,
                 v as u8,
             )?;
@@ -377,7 +387,7 @@ impl Fmi3Instance {
             o.clear();
             match var.ty {
                 Fmi3Type::String => {
-                    let p = self.get_one(f.get_string, "fmi3GetString", var)?;
+                    let p = self.get_one(f.get_string, calls::GET_STRING, var)?;
                     if p.is_null() {
                         return Err(Error::Fmu(format!(
                             "{}: fmi3GetString returned NULL for {}, not a string",
@@ -392,10 +402,12 @@ impl Fmi3Instance {
                     let n = var.element.map_or(1, |(_, n)| n);
                     let mut sizes = vec![0usize; n];
                     let mut ptrs = vec![std::ptr::null::<u8>(); n];
+                    crate::crash::at(&self.sites[calls::GET_BINARY]);
                     // SAFETY: one value reference, n sizes and pointers to write.
                     let s = unsafe {
                         (f.get_binary)(self.c, &var.vr, 1, sizes.as_mut_ptr(), ptrs.as_mut_ptr(), n)
                     };
+                    crate::crash::leave();
                     self.check("fmi3GetBinary", s)?;
                     let k = var.element.map_or(0, |(k, _)| k);
                     // The pointer and size come from the FMU: bounded and checked before
@@ -448,7 +460,7 @@ impl Fmi3Instance {
                     })?;
                     if var.element.is_some() {
                         // keep the other elements: copy them out first
-                        let all = self.get_all(f.get_string, "fmi3GetString", var)?;
+                        let all = self.get_all(f.get_string, calls::GET_STRING, var)?;
                         let owned: Vec<CString> = all
                             .iter()
                             // SAFETY: strings from the FMU, copied before the next call.
@@ -463,15 +475,19 @@ impl Fmi3Instance {
                         let mut ptrs: Vec<*const c_char> =
                             owned.iter().map(|s| s.as_ptr()).collect();
                         ptrs[var.element.map_or(0, |(k, _)| k)] = c.as_ptr();
+                        crate::crash::at(&self.sites[calls::SET_STRING]);
                         // SAFETY: one value reference, ptrs.len() strings alive during the call.
                         let s = unsafe {
                             (f.set_string)(self.c, &var.vr, 1, ptrs.as_ptr(), ptrs.len())
                         };
+                        crate::crash::leave();
                         self.check("fmi3SetString", s)?;
                     } else {
                         let p = c.as_ptr();
+                        crate::crash::at(&self.sites[calls::SET_STRING]);
                         // SAFETY: one value reference, one string alive during the call.
                         let s = unsafe { (f.set_string)(self.c, &var.vr, 1, &p, 1) };
+                        crate::crash::leave();
                         self.check("fmi3SetString", s)?;
                     }
                 }
@@ -491,8 +507,10 @@ impl Fmi3Instance {
                         )));
                     }
                     let (size, p) = (bytes.len(), bytes.as_ptr());
+                    crate::crash::at(&self.sites[calls::SET_BINARY]);
                     // SAFETY: one value reference, one buffer of `size` bytes alive during the call.
                     let s = unsafe { (f.set_binary)(self.c, &var.vr, 1, &size, &p, 1) };
+                    crate::crash::leave();
                     self.check("fmi3SetBinary", s)?;
                 }
                 t if t.is_wide_integer() => {
