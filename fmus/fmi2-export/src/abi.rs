@@ -255,49 +255,20 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> Status {
 
 const NULL_ARRAY: &str = "vr or value is NULL with nvr > 0";
 
-/// An `fmi2Get*` call: its arrays checked (NULL only when empty), then `get` fills them.
-unsafe fn get_values<M: Model, T>(
-    c: fmi2Component,
-    function: &str,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut T,
-    get: impl FnOnce(&mut Instance<M>, &[u32], &mut [T]) -> Status,
-) -> Status {
-    unsafe {
-        with_instance::<M>(c, function, |inst| {
-            match (slice(vr, n), slice_mut(value, n)) {
-                (Some(vr), Some(out)) => get(inst, vr, out),
-                _ => inst.refuse(function, NULL_ARRAY),
-            }
-        })
-    }
-}
-
-/// An `fmi2Set*` call: its arrays checked (NULL only when empty), then `set` takes them.
-unsafe fn set_values<M: Model, T>(
-    c: fmi2Component,
-    function: &str,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const T,
-    set: impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> Status,
-) -> Status {
-    unsafe {
-        with_instance::<M>(c, function, |inst| match (slice(vr, n), slice(value, n)) {
-            (Some(vr), Some(v)) => set(inst, vr, v),
-            _ => inst.refuse(function, NULL_ARRAY),
-        })
-    }
-}
-
 pub unsafe fn get_real<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
     value: *mut f64,
 ) -> Status {
-    unsafe { get_values(c, "fmi2GetReal", vr, n, value, Instance::<M>::get_real) }
+    unsafe {
+        with_instance::<M>(c, "fmi2GetReal", |inst| {
+            match (slice(vr, n), slice_mut(value, n)) {
+                (Some(vr), Some(out)) => inst.get_real(vr, out),
+                _ => inst.refuse("fmi2GetReal", NULL_ARRAY),
+            }
+        })
+    }
 }
 
 pub unsafe fn get_integer<M: Model>(
@@ -307,14 +278,12 @@ pub unsafe fn get_integer<M: Model>(
     value: *mut fmi2Integer,
 ) -> Status {
     unsafe {
-        get_values(
-            c,
-            "fmi2GetInteger",
-            vr,
-            n,
-            value,
-            Instance::<M>::get_integer,
-        )
+        with_instance::<M>(c, "fmi2GetInteger", |inst| {
+            match (slice(vr, n), slice_mut(value, n)) {
+                (Some(vr), Some(out)) => inst.get_integer(vr, out),
+                _ => inst.refuse("fmi2GetInteger", NULL_ARRAY),
+            }
+        })
     }
 }
 
@@ -324,17 +293,23 @@ pub unsafe fn get_boolean<M: Model>(
     n: usize,
     value: *mut fmi2Boolean,
 ) -> Status {
-    let get = |inst: &mut Instance<M>, vr: &[u32], out: &mut [fmi2Boolean]| {
-        let mut b = vec![false; vr.len()];
-        let s = inst.get_boolean(vr, &mut b);
-        if s == Status::Ok {
-            for (o, v) in out.iter_mut().zip(b) {
-                *o = if v { fmi2True } else { fmi2False };
+    unsafe {
+        with_instance::<M>(c, "fmi2GetBoolean", |inst| {
+            match (slice(vr, n), slice_mut(value, n)) {
+                (Some(vr), Some(out)) => {
+                    let mut b = vec![false; n];
+                    let s = inst.get_boolean(vr, &mut b);
+                    if s == Status::Ok {
+                        for (o, v) in out.iter_mut().zip(b) {
+                            *o = if v { fmi2True } else { fmi2False };
+                        }
+                    }
+                    s
+                }
+                _ => inst.refuse("fmi2GetBoolean", NULL_ARRAY),
             }
-        }
-        s
-    };
-    unsafe { get_values(c, "fmi2GetBoolean", vr, n, value, get) }
+        })
+    }
 }
 
 pub unsafe fn get_string<M: Model>(
@@ -343,17 +318,22 @@ pub unsafe fn get_string<M: Model>(
     n: usize,
     value: *mut fmi2String,
 ) -> Status {
-    let get = |inst: &mut Instance<M>, vr: &[u32], out: &mut [fmi2String]| {
-        let strings = match inst.get_string(vr) {
-            Ok(strings) => strings,
-            Err(s) => return s,
-        };
-        for (o, s) in out.iter_mut().zip(strings) {
-            *o = s.as_ptr();
-        }
-        Status::Ok
-    };
-    unsafe { get_values(c, "fmi2GetString", vr, n, value, get) }
+    unsafe {
+        with_instance::<M>(c, "fmi2GetString", |inst| {
+            match (slice(vr, n), slice_mut(value, n)) {
+                (Some(vr), Some(out)) => match inst.get_string(vr) {
+                    Ok(strings) => {
+                        for (o, s) in out.iter_mut().zip(strings) {
+                            *o = s.as_ptr();
+                        }
+                        Status::Ok
+                    }
+                    Err(s) => s,
+                },
+                _ => inst.refuse("fmi2GetString", NULL_ARRAY),
+            }
+        })
+    }
 }
 
 pub unsafe fn set_real<M: Model>(
@@ -362,7 +342,14 @@ pub unsafe fn set_real<M: Model>(
     n: usize,
     value: *const f64,
 ) -> Status {
-    unsafe { set_values(c, "fmi2SetReal", vr, n, value, Instance::<M>::set_real) }
+    unsafe {
+        with_instance::<M>(c, "fmi2SetReal", |inst| {
+            match (slice(vr, n), slice(value, n)) {
+                (Some(vr), Some(v)) => inst.set_real(vr, v),
+                _ => inst.refuse("fmi2SetReal", NULL_ARRAY),
+            }
+        })
+    }
 }
 
 pub unsafe fn set_integer<M: Model>(
@@ -372,14 +359,12 @@ pub unsafe fn set_integer<M: Model>(
     value: *const fmi2Integer,
 ) -> Status {
     unsafe {
-        set_values(
-            c,
-            "fmi2SetInteger",
-            vr,
-            n,
-            value,
-            Instance::<M>::set_integer,
-        )
+        with_instance::<M>(c, "fmi2SetInteger", |inst| {
+            match (slice(vr, n), slice(value, n)) {
+                (Some(vr), Some(v)) => inst.set_integer(vr, v),
+                _ => inst.refuse("fmi2SetInteger", NULL_ARRAY),
+            }
+        })
     }
 }
 
@@ -389,11 +374,17 @@ pub unsafe fn set_boolean<M: Model>(
     n: usize,
     value: *const fmi2Boolean,
 ) -> Status {
-    let set = |inst: &mut Instance<M>, vr: &[u32], v: &[fmi2Boolean]| {
-        let b: Vec<bool> = v.iter().map(|&x| x != fmi2False).collect();
-        inst.set_boolean(vr, &b)
-    };
-    unsafe { set_values(c, "fmi2SetBoolean", vr, n, value, set) }
+    unsafe {
+        with_instance::<M>(c, "fmi2SetBoolean", |inst| {
+            match (slice(vr, n), slice(value, n)) {
+                (Some(vr), Some(v)) => {
+                    let b: Vec<bool> = v.iter().map(|&x| x != fmi2False).collect();
+                    inst.set_boolean(vr, &b)
+                }
+                _ => inst.refuse("fmi2SetBoolean", NULL_ARRAY),
+            }
+        })
+    }
 }
 
 pub unsafe fn set_string<M: Model>(
@@ -402,18 +393,25 @@ pub unsafe fn set_string<M: Model>(
     n: usize,
     value: *const fmi2String,
 ) -> Status {
-    let set = |inst: &mut Instance<M>, vr: &[u32], v: &[fmi2String]| {
-        let mut strings = Vec::with_capacity(v.len());
-        for &p in v {
-            // SAFETY: each element is NULL or a NUL-terminated string (the importer's contract).
-            match unsafe { c_str(p) } {
-                Some(s) => strings.push(s),
-                None => return inst.refuse("fmi2SetString", "a value is NULL or not UTF-8"),
+    unsafe {
+        with_instance::<M>(c, "fmi2SetString", |inst| {
+            match (slice(vr, n), slice(value, n)) {
+                (Some(vr), Some(v)) => {
+                    let mut strings = Vec::with_capacity(n);
+                    for &p in v {
+                        match c_str(p) {
+                            Some(s) => strings.push(s),
+                            None => {
+                                return inst.refuse("fmi2SetString", "a value is NULL or not UTF-8")
+                            }
+                        }
+                    }
+                    inst.set_string(vr, &strings)
+                }
+                _ => inst.refuse("fmi2SetString", NULL_ARRAY),
             }
-        }
-        inst.set_string(vr, &strings)
-    };
-    unsafe { set_values(c, "fmi2SetString", vr, n, value, set) }
+        })
+    }
 }
 
 /// The state behind `state` if this instance created it and it is still live (checked
