@@ -328,37 +328,48 @@ impl PortTable {
 }
 
 impl PortTable {
-    /// Every instance as one the run loop steps directly ([`Instance::direct`]), by
-    /// instance index; None when one is not (the run then steps through the trait objects).
+    /// Every instance as one the run loop steps directly ([`Instance::direct`]), in step
+    /// order (by position); None when one is not (the run then steps through the trait
+    /// objects).
     pub fn direct<'a>(&self, instances: &'a mut [Box<dyn Instance>]) -> Option<Vec<Direct<'a>>> {
-        instances
+        let mut by_instance = instances
             .iter_mut()
             .zip(&self.at)
-            .map(|(inst, &k)| inst.direct(&self.real.ports[k].x))
+            .map(|(inst, &k)| inst.direct(&self.real.ports[k].x).map(Some))
+            .collect::<Option<Vec<_>>>()?;
+        self.steps
+            .iter()
+            .map(|&(i, _)| by_instance[i].take())
             .collect()
     }
 
-    /// [`PortTable::step_real_all`] of direct instances (`fast`, by instance index,
+    /// By instance: its position in the step order.
+    pub fn positions(&self) -> &[usize] {
+        &self.at
+    }
+
+    /// [`PortTable::step_real_all`] of direct instances (`fast`, by position,
     /// [`PortTable::direct`]): the same calls in the same order, each instance's step inlined
-    /// here (no call through the trait object, no result through memory).
+    /// here (no call through the trait object, no result through memory). Returns the first
+    /// instance that ended the simulation, and when.
     #[inline(always)]
     pub fn step_real_all_direct<D: DirectStep>(
         &mut self,
         fast: &mut [D],
         t: f64,
         h: f64,
-        ended: &mut Option<(usize, f64)>,
-    ) -> std::result::Result<(), Box<crate::error::Error>> {
+    ) -> std::result::Result<Option<(usize, f64)>, Box<crate::error::Error>> {
         let bus = &mut self.real.bus;
-        for (p, &(i, _)) in self.real.ports.iter_mut().zip(&self.steps) {
+        let mut ended = None;
+        for ((p, &(i, _)), f) in self.real.ports.iter_mut().zip(&self.steps).zip(fast) {
             gather::<RealKind>(p, bus);
             let out = &mut bus[p.out_range()];
-            let r = fast[i].step_exchange(&p.x, t, h, out)?;
+            let r = f.step_exchange(&p.x, t, h, out)?;
             if let StepResult::Terminated(at) = r {
                 ended.get_or_insert((i, at));
             }
         }
-        Ok(())
+        Ok(ended)
     }
 }
 

@@ -6,7 +6,7 @@
 //! the rows to the observers.
 
 use super::*;
-use crate::fmi::direct::{Direct, DirectStep};
+use crate::fmi::direct::{ByPosition, Direct, DirectStep};
 
 /// The communication points of a run: `n` steps of `step` from `start`, the last ending at
 /// `stop`.
@@ -149,7 +149,7 @@ impl Stepper for Boxed<'_, '_> {
     }
 }
 
-/// Steps direct instances (by instance index), each instance's calls inlined in the loop
+/// Steps direct instances (kept in step order), each instance's calls inlined in the loop
 /// ([`ports::PortTable::step_real_all_direct`]): the same calls in the same order as
 /// [`Boxed`] makes through the trait objects, taken out of their boxes once per run.
 struct DirectRun<'a, D> {
@@ -176,7 +176,11 @@ impl<D: DirectStep> Stepper for DirectRun<'_, D> {
         t: f64,
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
-        sampler.sample_after_extra_rows(t, &mut self.fast, observers)
+        let mut instances = ByPosition {
+            fast: &mut self.fast,
+            position: self.ports.positions(),
+        };
+        sampler.sample_after_extra_rows(t, &mut instances, observers)
     }
 }
 
@@ -273,10 +277,11 @@ fn direct_chunk<D: DirectStep>(
 ) -> Result<(ChunkEnd, usize, f64)> {
     loop {
         let next = clock.end_of(k);
-        ports
-            .step_real_all_direct(fast, t, next - t, ended)
+        let end = ports
+            .step_real_all_direct(fast, t, next - t)
             .map_err(|e| *e)?;
-        if let Some((instance, at)) = *ended {
+        if let Some((instance, at)) = end {
+            *ended = end;
             return Ok((ChunkEnd::Ended { instance, at, next }, k, t));
         }
         t = next;

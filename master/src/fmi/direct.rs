@@ -21,6 +21,53 @@ impl AsInstance for Box<dyn Instance> {
     }
 }
 
+/// A run's instances as the sampler reads them, by instance index: the boxed ones, or a
+/// run's direct ones ([`ByPosition`]).
+pub trait Instances {
+    fn count(&self) -> usize;
+    fn at(&mut self, i: usize) -> &mut dyn Instance;
+}
+
+impl<I: AsInstance> Instances for [I] {
+    #[inline(always)]
+    fn count(&self) -> usize {
+        self.len()
+    }
+    #[inline(always)]
+    fn at(&mut self, i: usize) -> &mut dyn Instance {
+        self[i].instance()
+    }
+}
+
+impl<I: AsInstance> Instances for Vec<I> {
+    #[inline(always)]
+    fn count(&self) -> usize {
+        self.len()
+    }
+    #[inline(always)]
+    fn at(&mut self, i: usize) -> &mut dyn Instance {
+        self[i].instance()
+    }
+}
+
+/// Direct instances kept in step order (so that the step loop walks them beside the port
+/// table), read by instance index: instance `i` is `fast[position[i]]`.
+pub struct ByPosition<'a, D> {
+    pub fast: &'a mut [D],
+    pub position: &'a [usize],
+}
+
+impl<D: AsInstance> Instances for ByPosition<'_, D> {
+    #[inline(always)]
+    fn count(&self) -> usize {
+        self.position.len()
+    }
+    #[inline(always)]
+    fn at(&mut self, i: usize) -> &mut dyn Instance {
+        self.fast[self.position[i]].instance()
+    }
+}
+
 /// A master's whole step of an instance, called without a trait object (see
 /// [`Instance::step_exchange`], which it equals).
 pub trait DirectStep: AsInstance {

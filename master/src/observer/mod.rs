@@ -18,7 +18,7 @@ pub use select::columns;
 pub use summary::{ColumnSummary, SummaryObserver};
 
 use crate::error::Result;
-use crate::fmi::direct::AsInstance;
+use crate::fmi::direct::Instances;
 use crate::fmi::model_description::VarType;
 use crate::fmi::Instance;
 use crate::values::{BooleanKind, IntegerKind, RealKind, StringKind, ValueKind};
@@ -194,10 +194,10 @@ impl Sampler {
     /// then the row at `time` ([`Sampler::sample`]).
     /// (`instances`: the boxed instances, or those a run steps directly, see
     /// [`crate::fmi::direct`])
-    pub fn sample_after_extra_rows<I: AsInstance>(
+    pub fn sample_after_extra_rows<S: Instances + ?Sized>(
         &mut self,
         time: f64,
-        instances: &mut [I],
+        instances: &mut S,
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
         if self.extra.as_ref().is_some_and(Vec::is_empty) {
@@ -210,46 +210,46 @@ impl Sampler {
     /// the first row, which finds out): out of line, so that the usual row does not pay for
     /// its frame.
     #[inline(never)]
-    fn extra_rows_then_sample<I: AsInstance>(
+    fn extra_rows_then_sample<S: Instances + ?Sized>(
         &mut self,
         time: f64,
-        instances: &mut [I],
+        instances: &mut S,
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
         let candidates = self
             .extra
             .get_or_insert_with(|| {
-                (0..instances.len())
-                    .filter(|&i| instances[i].instance().may_have_extra_rows())
+                (0..instances.count())
+                    .filter(|&i| instances.at(i).may_have_extra_rows())
                     .collect()
             })
             .len();
         for j in 0..candidates {
             let i = self.extra.as_ref().map_or(0, |e| e[j]);
-            let n = instances[i].instance().extra_rows();
+            let n = instances.at(i).extra_rows();
             if n == 0 {
                 continue;
             }
             for k in 0..n {
-                let at = instances[i].instance().replay_extra_row(Some(k));
+                let at = instances.at(i).replay_extra_row(Some(k));
                 let r = self.sample(at, instances, observers);
                 if r.is_err() {
-                    instances[i].instance().replay_extra_row(None);
+                    instances.at(i).replay_extra_row(None);
                     return r;
                 }
             }
-            instances[i].instance().replay_extra_row(None);
-            instances[i].instance().clear_extra_rows();
+            instances.at(i).replay_extra_row(None);
+            instances.at(i).clear_extra_rows();
         }
         self.sample(time, instances, observers)
     }
 
     /// Read every recorded variable now and hand the row at `time` to every observer. The
     /// row is complete before any observer sees it.
-    pub fn sample<I: AsInstance>(
+    pub fn sample<S: Instances + ?Sized>(
         &mut self,
         time: f64,
-        instances: &mut [I],
+        instances: &mut S,
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
         let (numbers, texts) = (&mut self.numbers, &mut self.texts);
@@ -257,11 +257,12 @@ impl Sampler {
             // the usual case: one read per instance straight into the row
             for d in direct {
                 let cols = &mut numbers[d.at..d.at + d.vr.len()];
-                instances[d.inst].instance().get_real(&d.vr, cols)?;
+                instances.at(d.inst).get_real(&d.vr, cols)?;
             }
         } else {
-            for (b, inst) in self.batches.iter_mut().zip(instances.iter_mut()) {
-                let inst = inst.instance();
+            let n = instances.count();
+            for (i, b) in self.batches.iter_mut().enumerate().take(n) {
+                let inst = instances.at(i);
                 b.real.read(inst, |col, v| numbers[col] = *v)?;
                 b.integer.read(inst, |col, v| numbers[col] = *v as f64)?;
                 b.boolean
