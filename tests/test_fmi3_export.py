@@ -255,6 +255,16 @@ def test_wrong_state_and_bad_arguments_are_refused_with_a_message(inst, qc):
     assert i.do_step(0.0, 1e-3)[0] == fmi3.OK
     assert i.do_step(0.5, 1e-3)[0] == fmi3.ERROR and "this instance is at t = 0.001" in i.log[-1][2]
     assert i.lib.fmi3DoStep(i.c, 0.001, 1e-3, True, None, None, None, None) == fmi3.ERROR
+    # any one of the four flags NULL: refused with the message, the step not taken
+    for k in range(4):
+        flags = [byref(c_bool()), byref(c_bool()), byref(c_bool()), byref(c_double())]
+        flags[k] = None
+        assert i.lib.fmi3DoStep(i.c, 0.001, 1e-3, True, *flags) == fmi3.ERROR
+        assert i.log[-1][2] == (
+            "fmi3DoStep: eventHandlingNeeded, terminateSimulation, earlyReturn or "
+            "lastSuccessfulTime is NULL"
+        ), i.log[-1]
+    assert i.do_step(0.001, 1e-3)[0] == fmi3.OK
     assert i.lib.fmi3Terminate(i.c) == fmi3.OK
     # NULL instance: an error, no crash
     assert i.lib.fmi3DoStep(None, 0.0, 1e-3, True, None, None, None, None) == fmi3.ERROR

@@ -362,6 +362,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 /// `fmi3DoStep`. A model that ends the simulation answers `fmi3OK` with
 /// `terminateSimulation = true` (the step was done: `lastSuccessfulTime` is its end); the
 /// importer then calls `fmi3Terminate`. Never an event, never an early return.
+#[inline(always)]
 pub unsafe fn do_step<M: Model>(
     c: fmi3Instance,
     current: f64,
@@ -375,28 +376,38 @@ pub unsafe fn do_step<M: Model>(
     const F: &str = "fmi3DoStep";
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            if event_handling_needed.is_null()
-                || terminate_simulation.is_null()
-                || early_return.is_null()
-                || last_successful_time.is_null()
-            {
-                return inst.refuse(
-                    F,
-                    "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime is NULL",
-                );
+            // (one test for the four: the smallest address is 0 when one is NULL)
+            let least = (event_handling_needed as usize)
+                .min(terminate_simulation as usize)
+                .min(early_return as usize)
+                .min(last_successful_time as usize);
+            if least == 0 {
+                return null_step_flags(inst);
             }
+            // (written before the step: two pointers fewer to keep across it)
+            *event_handling_needed = false;
+            *early_return = false;
             let s = match inst.do_step(current, step) {
                 // the model's end is the terminate flag in FMI 3.0, not a status
                 Status::Discard if inst.terminated() => Status::Ok,
                 s => s,
             };
-            *event_handling_needed = false;
-            *early_return = false;
             *terminate_simulation = inst.terminated();
             *last_successful_time = inst.last_successful_time();
             s
         })
     }
+}
+
+/// fmi3DoStep with a NULL where a flag is to be written: refused (out of line: the step's
+/// frame stays small).
+#[cold]
+#[inline(never)]
+fn null_step_flags<M: Model>(inst: &mut Instance<M>) -> Status {
+    inst.refuse(
+        "fmi3DoStep",
+        "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime is NULL",
+    )
 }
 
 /// A function of a feature these FMUs do not have: `fmi3Error` with the reason logged.
