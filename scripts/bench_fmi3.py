@@ -1,6 +1,6 @@
 """FMI 3.0 against FMI 2.0 (issue 14), side by side in one run: the per-FMU-step cost of the
 same lab models exported both ways from one declaration (target/fmus/*.fmu and
-target/fmus/fmi3/*.fmu), stepped by `cosim simulate` for 100 000 steps of 1e-4 s. The time is
+target/fmus/fmi3/*.fmu), stepped by `cosim simulate` for 1 000 000 steps of 1e-4 s (the CLI prints the time to 0.1 ms: 0.1 ns a step). The time is
 the stepping time `cosim` reports (loading and unpacking excluded), best of REPEAT
 interleaved runs. Target: FMI 3.0 within 5 % of FMI 2.0.
 
@@ -17,7 +17,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMUS = ROOT / "target" / "fmus"
 COSIM = ROOT / "target" / "release" / "cosim"
 MODELS = ["QuarterCar", "MassSpringDamper", "Pulse", "Vehicle"]
-STEPS, STEP, REPEAT = 100_000, 1e-4, 5
+STEPS, STEP, REPEAT = 1_000_000, 1e-4, 5
 
 
 def stepping_ms(fmu, out):
