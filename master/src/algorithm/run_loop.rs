@@ -145,7 +145,7 @@ impl Stepper for Boxed<'_, '_> {
         t: f64,
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
-        sampler.sample_after_extra_rows(t, &mut self.run.instances, observers)
+        sampler.sample_after_extra_rows(t, &mut self.run.instances[..], observers)
     }
 }
 
@@ -198,7 +198,7 @@ pub(super) fn run_to_end(
     let mut sampler = Sampler::new(columns, sys.instances.len());
     let mut run = Run::initialize(sys, opts, manipulator.as_deref_mut())?;
     run.steps = g.n;
-    sampler.sample(opts.start, &mut run.instances, observers)?;
+    sampler.sample(opts.start, &mut run.instances[..], observers)?;
     let started = Instant::now();
     let n = g.n;
     let clock = Clock {
@@ -262,8 +262,9 @@ pub(super) fn run_to_end(
     })
 }
 
-/// [`DirectRun`]'s chunk: a function of its own, so that its loop has the registers to
-/// itself, and with the table, the instances and the end as arguments, which tells the
+/// [`DirectRun`]'s chunk: [`Run::chunk_with`]'s loop written out again, not shared through a
+/// closure (which cost the direct path 16-30 instructions a step, the result coming back
+/// through memory); a function of its own, so that its loop has the registers to itself, and with the table, the instances and the end as arguments, which tells the
 /// compiler that the FMUs' calls cannot change them (it keeps them in registers).
 #[inline(never)]
 fn direct_chunk<D: DirectStep>(

@@ -39,17 +39,6 @@ impl<I: AsInstance> Instances for [I] {
     }
 }
 
-impl<I: AsInstance> Instances for Vec<I> {
-    #[inline(always)]
-    fn count(&self) -> usize {
-        self.len()
-    }
-    #[inline(always)]
-    fn at(&mut self, i: usize) -> &mut dyn Instance {
-        self[i].instance()
-    }
-}
-
 /// Direct instances kept in step order (so that the step loop walks them beside the port
 /// table), read by instance index: instance `i` is `fast[position[i]]`.
 pub struct ByPosition<'a, D> {

@@ -412,16 +412,16 @@ mod tests {
             col(0, 1, VarType::Real),
             col(2, 7, VarType::Real),
         ];
-        let mut instances = vec![Fake::boxed(0.5), Fake::boxed(9.0), Fake::boxed(0.25)];
+        let mut instances = [Fake::boxed(0.5), Fake::boxed(9.0), Fake::boxed(0.25)];
         let mut sampler = Sampler::new(&columns, instances.len());
         assert!(sampler.direct.is_some());
         let mut rows = Rows::default();
         sampler
-            .sample(0.0, &mut instances, &mut [&mut rows])
+            .sample(0.0, &mut instances[..], &mut [&mut rows])
             .unwrap();
         instances[0].do_step(0.5, 0.5).unwrap();
         sampler
-            .sample_after_extra_rows(1.0, &mut instances, &mut [&mut rows])
+            .sample_after_extra_rows(1.0, &mut instances[..], &mut [&mut rows])
             .unwrap();
         assert_eq!(rows.0[0].0, 0.0);
         assert_eq!(rows.0[0].1, [3.5, 1.5, 7.25]);
@@ -444,12 +444,12 @@ mod tests {
             scaled,
             col(0, 8, VarType::Enumeration),
         ];
-        let mut instances = vec![Fake::boxed(0.5), Fake::boxed(0.25)];
+        let mut instances = [Fake::boxed(0.5), Fake::boxed(0.25)];
         let mut sampler = Sampler::new(&columns, instances.len());
         assert!(sampler.direct.is_none());
         let mut rows = Rows::default();
         sampler
-            .sample_after_extra_rows(2.0, &mut instances, &mut [&mut rows])
+            .sample_after_extra_rows(2.0, &mut instances[..], &mut [&mut rows])
             .unwrap();
         let (time, numbers, texts) = &rows.0[0];
         assert_eq!(*time, 2.0);
@@ -466,12 +466,12 @@ mod tests {
     #[test]
     fn extra_rows_come_before_the_row_whenever_an_instance_asks() {
         let columns = [col(0, 1, VarType::Real), col(1, 2, VarType::Real)];
-        let mut instances = vec![Fake::boxed(0.0), Fake::boxed(0.0)];
+        let mut instances = [Fake::boxed(0.0), Fake::boxed(0.0)];
         let mut sampler = Sampler::new(&columns, instances.len());
         let mut rows = Rows::default();
         // a first row without extra rows, then one after an instance recorded two
         sampler
-            .sample_after_extra_rows(0.1, &mut instances, &mut [&mut rows])
+            .sample_after_extra_rows(0.1, &mut instances[..], &mut [&mut rows])
             .unwrap();
         // instance 1 stepped to 0.5 and asks for rows at 0.3 and 0.4 (a boxed trait
         // object: replaced by one in that state)
@@ -481,10 +481,10 @@ mod tests {
             replaying: None,
         });
         sampler
-            .sample_after_extra_rows(0.5, &mut instances, &mut [&mut rows])
+            .sample_after_extra_rows(0.5, &mut instances[..], &mut [&mut rows])
             .unwrap();
         sampler
-            .sample_after_extra_rows(0.6, &mut instances, &mut [&mut rows])
+            .sample_after_extra_rows(0.6, &mut instances[..], &mut [&mut rows])
             .unwrap();
         let got: Vec<(f64, Vec<f64>)> = rows.0.iter().map(|r| (r.0, r.1.clone())).collect();
         assert_eq!(
