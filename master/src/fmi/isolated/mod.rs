@@ -14,14 +14,17 @@
 //! output and error are the parent's. Each child gets a private `TMPDIR` (where it unpacks
 //! the FMU), removed by the parent even when the child crashed. When the socket ends in the
 //! middle of a call, the parent reaps the child and reports how it ended (signal number and
-//! name, or exit code), naming the call and the time.
+//! name, or exit code), naming the call (in its FMI version's terms, see [`calls`]) and
+//! the time.
 
+pub mod calls;
 pub mod protocol;
 pub mod server;
 
 use crate::error::{Error, Result};
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::{Fmu, Instance, Model, StepOutcome, StepResult};
+use calls::Calls;
 use protocol::{level_from_u8, level_to_u8, read_frame, Reply, Request};
 use std::borrow::Cow;
 use std::ffi::OsString;
@@ -74,6 +77,7 @@ impl Model for IsolatedModel {
     fn instantiate(&self, name: &str, logging_on: bool) -> Result<Box<dyn Instance>> {
         Ok(Box::new(IsolatedInstance::start(
             &self.options,
+            &self.fmu.md,
             &self.fmu.path,
             &self.fmu.label,
             name,
@@ -95,6 +99,8 @@ pub struct IsolatedInstance {
     time: f64,
     /// why the server is gone, once it is
     gone: Option<String>,
+    /// how messages name the calls (the FMU's FMI version's functions)
+    calls: Calls,
     /// the server's TMPDIR (removed after the server)
     _tmp: tempfile::TempDir,
 }
@@ -137,9 +143,10 @@ pub fn describe_end(status: ExitStatus, call: &str) -> String {
 }
 
 impl IsolatedInstance {
-    /// Start a server and instantiate the FMU in it.
+    /// Start a server and instantiate the FMU (described by `md`) in it.
     pub fn start(
         options: &IsolateOptions,
+        md: &ModelDescription,
         fmu: &Path,
         label: &str,
         name: &str,
@@ -181,6 +188,7 @@ impl IsolatedInstance {
             timeout: options.call_timeout,
             time: 0.0,
             gone: None,
+            calls: Calls::of(md),
             _tmp: tmp,
         };
         let fmu_str = fmu_abs.to_str().ok_or_else(|| {
@@ -190,23 +198,23 @@ impl IsolatedInstance {
             Some(l) => level_to_u8(l),
             None => 0,
         };
-        match inst.call(
-            "fmi2Instantiate",
-            &Request::Instantiate {
-                fmu: Cow::Borrowed(fmu_str),
-                label: Cow::Borrowed(label),
-                name: Cow::Borrowed(name),
-                logging_on,
-                log_level: level,
-            },
-        )? {
+        let request = Request::Instantiate {
+            fmu: Cow::Borrowed(fmu_str),
+            label: Cow::Borrowed(label),
+            name: Cow::Borrowed(name),
+            logging_on,
+            log_level: level,
+        };
+        match inst.call(&request)? {
             Reply::Done => Ok(inst),
-            other => Err(inst.unexpected("fmi2Instantiate", &other)),
+            other => Err(inst.unexpected(&request, &other)),
         }
     }
 
+    /// The server answered `request` with the wrong reply.
     #[cold]
-    fn unexpected(&mut self, call: &str, reply: &Reply) -> Error {
+    fn unexpected(&mut self, request: &Request, reply: &Reply) -> Error {
+        let call = self.calls.name(request);
         let kind = match reply {
             Reply::Log { .. } => "Log",
             Reply::Done => "Done",
@@ -232,10 +240,12 @@ impl IsolatedInstance {
         let _ = self.child.wait();
     }
 
-    /// The server ended (or broke the protocol) during `call`: reap it and say how.
+    /// The server ended (or broke the protocol) during `request`: reap it and say how,
+    /// naming the call.
     #[cold]
     #[inline(never)]
-    fn lost(&mut self, call: &str, e: io::Error, started: Option<Instant>) -> Error {
+    fn lost(&mut self, request: &Request, e: io::Error, started: Option<Instant>) -> Error {
+        let call = self.calls.name(request);
         let timed_out = matches!(
             e.kind(),
             io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut
@@ -271,7 +281,7 @@ impl IsolatedInstance {
                 }
             };
             match ended {
-                Some(s) => format!("{}: {} at t = {t}", self.name, describe_end(s, call)),
+                Some(s) => format!("{}: {} at t = {t}", self.name, describe_end(s, &call)),
                 None => format!(
                     "{}: the FMU server broke off in {call} at t = {t} ({e}); the FMU process was killed",
                     self.name
@@ -283,26 +293,27 @@ impl IsolatedInstance {
     }
 
     /// Send one request and wait for its reply, forwarding the log records before it.
-    fn call(&mut self, call: &'static str, request: &Request) -> Result<Reply> {
+    fn call(&mut self, request: &Request) -> Result<Reply> {
         if let Some(m) = &self.gone {
             return Err(Error::Fmu(format!(
-                "{}: {call} not called: the FMU process is gone ({m})",
-                self.name
+                "{}: {} not called: the FMU process is gone ({m})",
+                self.name,
+                self.calls.name(request)
             )));
         }
         let started = self.timeout.map(|_| Instant::now());
         if let Err(e) =
             protocol::encode(request, &mut self.out).and_then(|()| self.writer.write_all(&self.out))
         {
-            return Err(self.lost(call, e, started));
+            return Err(self.lost(request, e, started));
         }
         loop {
             if let Err(e) = self.reader.await_frame(protocol::SPIN) {
-                return Err(self.lost(call, e, started));
+                return Err(self.lost(request, e, started));
             }
             let reply: Reply = match read_frame(&mut self.reader, &mut self.inbuf) {
                 Ok(r) => r,
-                Err(e) => return Err(self.lost(call, e, started)),
+                Err(e) => return Err(self.lost(request, e, started)),
             };
             match reply {
                 Reply::Log {
@@ -314,7 +325,7 @@ impl IsolatedInstance {
                     if let (Some(s), Some(t)) = (started, self.timeout) {
                         if s.elapsed() >= t {
                             let e = io::Error::from(io::ErrorKind::TimedOut);
-                            return Err(self.lost(call, e, started));
+                            return Err(self.lost(request, e, started));
                         }
                     }
                 }
@@ -324,10 +335,10 @@ impl IsolatedInstance {
         }
     }
 
-    fn unit(&mut self, call: &'static str, request: &Request) -> Result<()> {
-        match self.call(call, request)? {
+    fn unit(&mut self, request: &Request) -> Result<()> {
+        match self.call(request)? {
             Reply::Done => Ok(()),
-            other => Err(self.unexpected(call, &other)),
+            other => Err(self.unexpected(request, &other)),
         }
     }
 }
@@ -353,119 +364,108 @@ impl Instance for IsolatedInstance {
         stop: Option<f64>,
     ) -> Result<()> {
         self.time = start;
-        self.unit(
-            "fmi2SetupExperiment",
-            &Request::SetupExperiment {
-                tolerance,
-                start,
-                stop,
-            },
-        )
+        self.unit(&Request::SetupExperiment {
+            tolerance,
+            start,
+            stop,
+        })
     }
 
     fn enter_initialization_mode(&mut self) -> Result<()> {
-        self.unit(
-            "fmi2EnterInitializationMode",
-            &Request::EnterInitializationMode,
-        )
+        self.unit(&Request::EnterInitializationMode)
     }
 
     fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.unit(
-            "fmi2ExitInitializationMode",
-            &Request::ExitInitializationMode,
-        )
+        self.unit(&Request::ExitInitializationMode)
     }
 
     fn terminate(&mut self) -> Result<()> {
-        self.unit("fmi2Terminate", &Request::Terminate)
+        self.unit(&Request::Terminate)
     }
 
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
-        const CALL: &str = "fmi2GetReal";
-        match self.call(CALL, &Request::GetReal(Cow::Borrowed(vr)))? {
+        let request = Request::GetReal(Cow::Borrowed(vr));
+        match self.call(&request)? {
             Reply::Reals(v) if copy_into(out, &v) => Ok(()),
-            other => Err(self.unexpected(CALL, &other)),
+            other => Err(self.unexpected(&request, &other)),
         }
     }
 
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
-        self.unit(
-            "fmi2SetReal",
-            &Request::SetReal(Cow::Borrowed(vr), Cow::Borrowed(values)),
-        )
+        self.unit(&Request::SetReal(Cow::Borrowed(vr), Cow::Borrowed(values)))
     }
 
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
-        const CALL: &str = "fmi2GetInteger";
-        match self.call(CALL, &Request::GetInteger(Cow::Borrowed(vr)))? {
+        let request = Request::GetInteger(Cow::Borrowed(vr));
+        match self.call(&request)? {
             Reply::Integers(v) if copy_into(out, &v) => Ok(()),
-            other => Err(self.unexpected(CALL, &other)),
+            other => Err(self.unexpected(&request, &other)),
         }
     }
 
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
-        self.unit(
-            "fmi2SetInteger",
-            &Request::SetInteger(Cow::Borrowed(vr), Cow::Borrowed(values)),
-        )
+        self.unit(&Request::SetInteger(
+            Cow::Borrowed(vr),
+            Cow::Borrowed(values),
+        ))
     }
 
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
-        const CALL: &str = "fmi2GetBoolean";
-        match self.call(CALL, &Request::GetBoolean(Cow::Borrowed(vr)))? {
+        let request = Request::GetBoolean(Cow::Borrowed(vr));
+        match self.call(&request)? {
             Reply::Booleans(v) if copy_into(out, &v) => Ok(()),
-            other => Err(self.unexpected(CALL, &other)),
+            other => Err(self.unexpected(&request, &other)),
         }
     }
 
     fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
-        self.unit(
-            "fmi2SetBoolean",
-            &Request::SetBoolean(Cow::Borrowed(vr), Cow::Borrowed(values)),
-        )
+        self.unit(&Request::SetBoolean(
+            Cow::Borrowed(vr),
+            Cow::Borrowed(values),
+        ))
     }
 
     fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<()> {
         assert_eq!(vr.len(), out.len());
-        const CALL: &str = "fmi2GetString";
-        match self.call(CALL, &Request::GetString(Cow::Borrowed(vr)))? {
+        let request = Request::GetString(Cow::Borrowed(vr));
+        match self.call(&request)? {
             Reply::Strings(v) if v.len() == out.len() => {
                 for (o, s) in out.iter_mut().zip(v) {
                     *o = s;
                 }
                 Ok(())
             }
-            other => Err(self.unexpected(CALL, &other)),
+            other => Err(self.unexpected(&request, &other)),
         }
     }
 
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()> {
         assert_eq!(vr.len(), values.len());
-        self.unit(
-            "fmi2SetString",
-            &Request::SetString(Cow::Borrowed(vr), Cow::Borrowed(values)),
-        )
+        self.unit(&Request::SetString(
+            Cow::Borrowed(vr),
+            Cow::Borrowed(values),
+        ))
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
-        const CALL: &str = "fmi2DoStep";
         self.time = t;
-        match self.call(CALL, &Request::DoStep { t, h }) {
+        let request = Request::DoStep { t, h };
+        match self.call(&request) {
             Ok(Reply::Step(s)) => Ok(s.into()),
-            Ok(other) => Err(Box::new(self.unexpected(CALL, &other))),
+            Ok(other) => Err(Box::new(self.unexpected(&request, &other))),
             Err(e) => Err(Box::new(e)),
         }
     }
 
     /// One round trip for the whole step. Should the server die in it, the call named is
-    /// fmi2DoStep (the child cannot say which of the three it was in).
+    /// the step's (fmi2DoStep, fmi3DoStep: the child cannot say which of the three it was
+    /// in).
     fn step_real(
         &mut self,
         in_vr: &[u32],
@@ -475,7 +475,6 @@ impl Instance for IsolatedInstance {
         out_vr: &[u32],
         outputs: &mut [f64],
     ) -> StepOutcome {
-        const CALL: &str = "fmi2DoStep";
         assert_eq!(in_vr.len(), inputs.len());
         assert_eq!(out_vr.len(), outputs.len());
         self.time = t;
@@ -486,9 +485,9 @@ impl Instance for IsolatedInstance {
             h,
             out_vr: Cow::Borrowed(out_vr),
         };
-        match self.call(CALL, &request) {
+        match self.call(&request) {
             Ok(Reply::StepReal(s, v)) if copy_into(outputs, &v) => Ok(StepResult::from(s)),
-            Ok(other) => Err(Box::new(self.unexpected(CALL, &other))),
+            Ok(other) => Err(Box::new(self.unexpected(&request, &other))),
             Err(e) => Err(Box::new(e)),
         }
     }
@@ -498,7 +497,7 @@ impl Drop for IsolatedInstance {
     fn drop(&mut self) {
         if self.gone.is_none() {
             // free the instance (forwarding what it logs), then let the server end
-            let _ = self.call("fmi2FreeInstance", &Request::Free);
+            let _ = self.call(&Request::Free);
         }
         let _ = self.writer.shutdown(std::net::Shutdown::Both);
         if self.gone.is_none() {
