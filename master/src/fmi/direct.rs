@@ -115,7 +115,7 @@ impl DirectStep for Direct<'_> {
     #[inline(always)]
     fn step_exchange(&mut self, x: &Exchange<f64>, t: f64, h: f64, out: &mut [f64]) -> StepOutcome {
         match self {
-            Direct::Fmi2(f) => f.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, out),
+            Direct::Fmi2(f) => f.step_exchange(x, t, h, out),
             Direct::Fmi3(f) => f.step_exchange(x, t, h, out),
         }
     }

@@ -254,29 +254,6 @@ impl Fmi3Instance {
                 .map_err(Box::new)
         }
     }
-
-    /// A master's whole step of this instance (see [`Instance::step_real`]): the Float64
-    /// inputs, fmi3DoStep and the Float64 outputs with nothing between them but the status
-    /// checks (the same as the trait's default, inlined: one call through the trait object).
-    #[inline(always)]
-    fn real_step(
-        &mut self,
-        in_vr: &[u32],
-        inputs: &[f64],
-        t: f64,
-        h: f64,
-        out_vr: &[u32],
-        outputs: &mut [f64],
-    ) -> StepOutcome {
-        if !in_vr.is_empty() {
-            self.write_real(in_vr, inputs).map_err(Box::new)?;
-        }
-        let result = self.step(t, h)?;
-        if !out_vr.is_empty() {
-            self.read_real(out_vr, outputs).map_err(Box::new)?;
-        }
-        Ok(result)
-    }
 }
 
 /// An FMI 3.0 Co-Simulation instance borrowed by the run loop for a run
@@ -327,7 +304,7 @@ impl crate::fmi::direct::AsInstance for Fmi3Direct<'_> {
 }
 
 impl crate::fmi::direct::DirectStep for Fmi3Direct<'_> {
-    /// [`Fmi3Instance::real_step`] with the value references translated already (`x`'s
+    /// [`Instance::step_exchange`] with the value references translated already (`x`'s
     /// own are those [`Fmi3Instance::direct`] translated).
     #[inline(always)]
     fn step_exchange(&mut self, x: &Exchange<f64>, t: f64, h: f64, out: &mut [f64]) -> StepOutcome {
@@ -491,30 +468,6 @@ impl Instance for Fmi3Instance {
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
         self.step(t, h)
-    }
-
-    #[inline]
-    fn step_real(
-        &mut self,
-        in_vr: &[u32],
-        inputs: &[f64],
-        t: f64,
-        h: f64,
-        out_vr: &[u32],
-        outputs: &mut [f64],
-    ) -> StepOutcome {
-        self.real_step(in_vr, inputs, t, h, out_vr, outputs)
-    }
-
-    #[inline]
-    fn step_exchange(
-        &mut self,
-        x: &Exchange<f64>,
-        t: f64,
-        h: f64,
-        outputs: &mut [f64],
-    ) -> StepOutcome {
-        self.real_step(&x.in_vr, &x.inputs, t, h, &x.out_vr, outputs)
     }
 
     /// (a Model Exchange FMU runs inside a [`crate::fmi::me::MeInstance`], which has them)
