@@ -44,9 +44,9 @@ pub unsafe fn with_instance<M: Model>(
         return Status::Error;
     }
     let ptr = c as *mut Instance<M>;
+    // (`function` is not recorded in the instance: see `names::SHARED`)
     // SAFETY: `c` came from our fmi3InstantiateCoSimulation (the importer's contract), and an
     // instance is never called from two threads at once (FMI 3.0, section 2.2.3).
-    unsafe { (*ptr).logger.fmi3_function = Some(function) };
     match catch_unwind(AssertUnwindSafe(|| f(unsafe { &mut *ptr }))) {
         Ok(s) => s,
         Err(p) => {
@@ -217,12 +217,7 @@ pub unsafe fn instantiate_scheduled_execution<M: Model>(
 
 pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
     // The FMI 2.0 function does exactly this (its messages are translated by the logger).
-    unsafe {
-        if !c.is_null() {
-            (*(c as *mut Instance<M>)).logger.fmi3_function = Some("fmi3FreeInstance");
-        }
-        crate::abi::free_instance::<M>(c)
-    }
+    unsafe { crate::abi::free_instance::<M>(c) }
 }
 
 pub unsafe fn set_debug_logging<M: Model>(
@@ -290,8 +285,9 @@ pub unsafe fn reset<M: Model>(c: fmi3Instance) -> Status {
     unsafe { with_instance::<M>(c, "fmi3Reset", |i| i.reset()) }
 }
 
-/// Mark the instance behind `c` as called through `function`, for an FMI 2.0 function that
-/// does the work: the logger then names `function` and the FMI 3.0 names in its messages.
+/// Mark the instance behind `c` as called through `function`, whose work an FMI 2.0 function
+/// shared with other FMI 3.0 functions does (`names::SHARED`): the logger then heads that
+/// function's messages with `function`.
 #[doc(hidden)]
 pub unsafe fn as_fmi3<M: Model>(c: fmi3Instance, function: &'static str) {
     if !c.is_null() {
@@ -304,24 +300,15 @@ pub unsafe fn as_fmi3<M: Model>(c: fmi3Instance, function: &'static str) {
 // (translated) messages.
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3GetFMUState");
-        crate::abi::get_fmu_state::<M>(c, state)
-    }
+    unsafe { crate::abi::get_fmu_state::<M>(c, state) }
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3SetFMUState");
-        crate::abi::set_fmu_state::<M>(c, state)
-    }
+    unsafe { crate::abi::set_fmu_state::<M>(c, state) }
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3FreeFMUState");
-        crate::abi::free_fmu_state::<M>(c, state)
-    }
+    unsafe { crate::abi::free_fmu_state::<M>(c, state) }
 }
 
 pub unsafe fn serialized_fmu_state_size<M: Model>(
@@ -329,10 +316,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi3FMUState,
     size: *mut usize,
 ) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3SerializedFMUStateSize");
-        crate::abi::serialized_fmu_state_size::<M>(c, state, size)
-    }
+    unsafe { crate::abi::serialized_fmu_state_size::<M>(c, state, size) }
 }
 
 pub unsafe fn serialize_fmu_state<M: Model>(
@@ -341,10 +325,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi3Byte,
     size: usize,
 ) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3SerializeFMUState");
-        crate::abi::serialize_fmu_state::<M>(c, state, bytes as *mut _, size)
-    }
+    unsafe { crate::abi::serialize_fmu_state::<M>(c, state, bytes as *mut _, size) }
 }
 
 pub unsafe fn deserialize_fmu_state<M: Model>(
@@ -353,10 +334,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi3FMUState,
 ) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3DeserializeFMUState");
-        crate::abi::deserialize_fmu_state::<M>(c, bytes as *const _, size, state)
-    }
+    unsafe { crate::abi::deserialize_fmu_state::<M>(c, bytes as *const _, size, state) }
 }
 
 /// `fmi3DoStep`. A model that ends the simulation answers `fmi3OK` with

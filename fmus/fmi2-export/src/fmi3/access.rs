@@ -267,6 +267,8 @@ pub unsafe fn get_int32<M: Model>(
 ) -> Status {
     let read = |inst: &mut Instance<M>, vrs: &[u32], out: &mut [i32]| inst.get_integer(vrs, out);
     unsafe {
+        // (its FMI 2.0 worker serves Int32 and Int64 alike: names::SHARED)
+        super::abi::as_fmi3::<M>(c, "fmi3GetInt32");
         get(
             c,
             "fmi3GetInt32",
@@ -289,6 +291,8 @@ pub unsafe fn set_int32<M: Model>(
 ) -> Status {
     let write = |inst: &mut Instance<M>, vrs: &[u32], v: &[i32]| inst.set_integer(vrs, v);
     unsafe {
+        // (its FMI 2.0 worker serves Int32 and Int64 alike: names::SHARED)
+        super::abi::as_fmi3::<M>(c, "fmi3SetInt32");
         set(
             c,
             "fmi3SetInt32",
@@ -321,6 +325,8 @@ pub unsafe fn get_int64<M: Model>(
         s
     };
     unsafe {
+        // (its FMI 2.0 worker serves Int32 and Int64 alike: names::SHARED)
+        super::abi::as_fmi3::<M>(c, "fmi3GetInt64");
         get(
             c,
             "fmi3GetInt64",
@@ -357,7 +363,11 @@ pub unsafe fn set_int64<M: Model>(
         }
         inst.set_integer(vrs, &narrow)
     };
-    unsafe { set(c, F, Kind::Int64, vr, n_vr, values, n_values, write) }
+    unsafe {
+        // (its FMI 2.0 worker serves Int32 and Int64 alike: names::SHARED)
+        super::abi::as_fmi3::<M>(c, F);
+        set(c, F, Kind::Int64, vr, n_vr, values, n_values, write)
+    }
 }
 
 pub unsafe fn get_boolean<M: Model>(

@@ -11,7 +11,7 @@
 
 #![allow(clippy::missing_safety_doc)]
 
-use super::abi::{as_fmi3, reason, with_instance};
+use super::abi::{reason, with_instance};
 use super::ffi::*;
 use crate::abi::me as fmi2_me;
 use crate::model::Model;
@@ -78,10 +78,7 @@ pub unsafe fn update_discrete_states<M: Model>(
 }
 
 pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3EnterContinuousTimeMode");
-        fmi2_me::enter_continuous_time_mode::<M>(c)
-    }
+    unsafe { fmi2_me::enter_continuous_time_mode::<M>(c) }
 }
 
 /// `fmi3CompletedIntegratorStep`: FMI 2.0's, writing C `bool`s. Never an event, the
@@ -93,7 +90,6 @@ pub unsafe fn completed_integrator_step<M: Model>(
     terminate_simulation: *mut fmi3Boolean,
 ) -> Status {
     unsafe {
-        as_fmi3::<M>(c, "fmi3CompletedIntegratorStep");
         fmi2_me::completed_integrator_step::<M, bool>(
             c,
             no_set_fmu_state_prior as _,
@@ -104,10 +100,7 @@ pub unsafe fn completed_integrator_step<M: Model>(
 }
 
 pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: f64) -> Status {
-    unsafe {
-        as_fmi3::<M>(c, "fmi3SetTime");
-        fmi2_me::set_time::<M>(c, time)
-    }
+    unsafe { fmi2_me::set_time::<M>(c, time) }
 }
 
 /// `fmi3GetNumberOfContinuousStates` (`events = false`) / `fmi3GetNumberOfEventIndicators`
@@ -233,10 +226,7 @@ macro_rules! __fmi3_states {
             values: $values,
             n: usize,
         ) -> $crate::fmi3::ffi::Status {
-            unsafe {
-                $crate::fmi3::abi::as_fmi3::<$m>(c, stringify!($name));
-                $crate::abi::me::$f::<$m>(c, values, n)
-            }
+            unsafe { $crate::abi::me::$f::<$m>(c, values, n) }
         }
     };
 }
