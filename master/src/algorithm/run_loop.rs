@@ -327,16 +327,31 @@ fn drive_direct(
     let (ports, ended) = (&mut *ports, &mut *ended);
     Some(if fast.iter().all(|d| matches!(d, Direct::Fmi2(_))) {
         let fast = fast.into_iter().filter_map(Direct::into_fmi2).collect();
-        let mut s = DirectRun { ports, ended, fast };
-        drive(&mut s, sampler, clock, every, t, observers)
+        DirectRun { ports, ended, fast }.drive(sampler, clock, every, t, observers)
     } else if fast.iter().all(|d| matches!(d, Direct::Fmi3(_))) {
         let fast = fast.into_iter().filter_map(Direct::into_fmi3).collect();
-        let mut s = DirectRun { ports, ended, fast };
-        drive(&mut s, sampler, clock, every, t, observers)
+        DirectRun { ports, ended, fast }.drive(sampler, clock, every, t, observers)
     } else {
-        let mut s = DirectRun { ports, ended, fast };
-        drive(&mut s, sampler, clock, every, t, observers)
+        DirectRun { ports, ended, fast }.drive(sampler, clock, every, t, observers)
     })
+}
+
+impl<D: DirectStep> DirectRun<'_, D> {
+    /// [`drive`], then the instances told where the run ended.
+    fn drive(
+        mut self,
+        sampler: &mut Sampler,
+        clock: &Clock,
+        every: usize,
+        t: f64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<End> {
+        let end = drive(&mut self, sampler, clock, every, t, observers)?;
+        for d in &mut self.fast {
+            d.run_ended(end.t);
+        }
+        Ok(end)
+    }
 }
 
 /// The steps of a run from `t` (step 0) to its end, a row every `every` steps: the master's

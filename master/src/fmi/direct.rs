@@ -61,6 +61,9 @@ impl<D: AsInstance> Instances for ByPosition<'_, D> {
 /// [`Instance::step_exchange`], which it equals).
 pub trait DirectStep: AsInstance {
     fn step_exchange(&mut self, x: &Exchange<f64>, t: f64, h: f64, out: &mut [f64]) -> StepOutcome;
+    /// The run's steps are over at `t` (for what the instance keeps of the time; its steps
+    /// need not keep it).
+    fn run_ended(&mut self, _t: f64) {}
 }
 
 /// An in-process Co-Simulation instance of either FMI version, borrowed for a run.
@@ -117,6 +120,13 @@ impl DirectStep for Direct<'_> {
         match self {
             Direct::Fmi2(f) => f.step_exchange(x, t, h, out),
             Direct::Fmi3(f) => f.step_exchange(x, t, h, out),
+        }
+    }
+
+    fn run_ended(&mut self, t: f64) {
+        match self {
+            Direct::Fmi2(f) => f.run_ended(t),
+            Direct::Fmi3(f) => f.run_ended(t),
         }
     }
 }

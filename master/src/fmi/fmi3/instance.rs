@@ -193,7 +193,12 @@ impl Fmi3Instance {
         last: f64,
     ) -> Result<StepResult> {
         self.check("fmi3DoStep", status)?;
-        let end = if last.is_finite() { last } else { t };
+        // (a lastSuccessfulTime outside the step is not believed)
+        let end = if last.is_finite() {
+            last.clamp(t, t + h)
+        } else {
+            t
+        };
         if terminate {
             let said = self.env.take_held();
             if !said.is_empty() {
@@ -268,6 +273,13 @@ pub struct Fmi3Direct<'a> {
     do_step: ffi::DoStep,
     get: ffi::Get<f64>,
     set: ffi::Set<f64>,
+    /// where fmi3DoStep writes eventHandlingNeeded, terminateSimulation and earlyReturn, and
+    /// lastSuccessfulTime: kept for the run, not set before every step, because stores
+    /// before and after the call measurably slowed a lab model's step (QuarterCar's 3 %,
+    /// `scripts/bench_fmi3.py`). A flag stays as the FMU wrote it: a set one leaves the
+    /// fast path, and a lastSuccessfulTime not written is the last step's.
+    flags: [u8; 3],
+    last: f64,
 }
 
 impl Fmi3Instance {
@@ -292,6 +304,8 @@ impl Fmi3Instance {
             do_step,
             get,
             set,
+            flags: [0; 3],
+            last: f64::NAN,
         })
     }
 }
@@ -327,26 +341,17 @@ impl crate::fmi::direct::DirectStep for Fmi3Direct<'_> {
                 inst.check("fmi3SetFloat64", s).map_err(Box::new)?;
             }
         }
-        let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t + h);
         crate::crash::at_time(&inst.sites[calls::DO_STEP], t);
+        let [event, terminate, early] = &mut self.flags;
         // SAFETY: valid instance; the flags are valid places to write.
-        let status = unsafe {
-            (self.do_step)(
-                inst.c,
-                t,
-                h,
-                true,
-                &mut event,
-                &mut terminate,
-                &mut early,
-                &mut last,
-            )
-        };
+        let status =
+            unsafe { (self.do_step)(inst.c, t, h, true, event, terminate, early, &mut self.last) };
+        let [_, terminate, early] = self.flags;
+        // (the instance's time is set when the run ends: `run_ended`)
         let result = if status == OK && terminate == 0 && early == 0 {
-            inst.time = t + h;
             StepResult::Completed
         } else {
-            inst.step_outcome(status, t, h, terminate != 0, early != 0, last)
+            inst.step_outcome(status, t, h, terminate != 0, early != 0, self.last)
                 .map_err(Box::new)?
         };
         if !out_vr.is_empty() {
@@ -366,6 +371,10 @@ impl crate::fmi::direct::DirectStep for Fmi3Direct<'_> {
             }
         }
         Ok(result)
+    }
+
+    fn run_ended(&mut self, t: f64) {
+        self.inst.time = t;
     }
 }
 
