@@ -3,7 +3,7 @@ one `error:` line naming the instance, the FMI 3.0 function it crashed in, the s
 status) and the time, exit code 1, and every row completed before it on disk, whole.
 
 The FMU is real C (tests/hostile_fmus/hostile3.c, built by tests/hostile_fmus.py): y = t + u and,
-once the FMU's time reaches `trigger`, the call `where` names segfaults, aborts or calls exit(3).
+once the FMU's time reaches `trigger`, the call `where` names segfaults, aborts, calls exit(3) or hangs.
 The rows before a crash are far fewer than the CSV writer's buffer (1 MiB) and written in far less
 than its one second: they reach the file only if the crash handler writes the buffered rows, which
 it does only when it sees an FMI call in progress.
@@ -11,7 +11,8 @@ it does only when it sees an FMI call in progress.
 Isolated (`--isolate`, tests/test_cosim_isolate.py for FMI 2.0), the FMU runs in a server process of
 its own: its end is reported by the parent, naming the call in FMI 3.0's terms too (fmi3DoStep, not
 fmi2DoStep), the signal or the exit code, and the time; a batched step (set, step and get in one
-round trip, the server cannot say which of them it was in) is named by its fmi3DoStep.
+round trip, the server cannot say which of them it was in) is named by its fmi3DoStep, and a call
+that hangs is killed after `--call-timeout`, named the same way.
 """
 
 from __future__ import annotations
@@ -164,6 +165,22 @@ def test_an_isolated_crash_in_fmi3_get_float64_names_it(cosim, tmp_path, hostile
     # step's start, as in process (a raised SIGSEGV: one step later, see above)
     assert t == 9.99 or (behaviour == "segfault" and t == pytest.approx(9.99 + STEP)), line
     assert_the_grid_up_to(whole_rows(out), t)
+
+
+@pytest.mark.parametrize("where,started", [("fmi3DoStep", 10.0), ("fmi3GetFloat64", 9.99)])
+def test_an_isolated_fmi3_hang_ends_after_the_call_timeout_naming_the_call(cosim, tmp_path, hostile3, where, started):
+    # the call that never returns is killed with its server after --call-timeout, and named
+    # in FMI 3.0's terms; the time is the step's start (a getter: the step it reads after)
+    proc, out = crash_run(hostile3["cs"], tmp_path, "hang", where, 10.0, "--isolate", "--call-timeout", "2")
+    line = assert_clean_error(proc)
+    assert proc.returncode == 1, describe(proc)
+    prefix = f"error: Hostile3: {where} did not return within 2 s (call timeout) at t = "
+    assert line.startswith(prefix), line
+    assert "the FMU process was killed" in line and "fmi2" not in line, line
+    t = float(line[len(prefix):].split(";")[0])
+    assert t == pytest.approx(started, abs=1e-12), line
+    assert_the_grid_up_to(whole_rows(out), t)
+    assert list((tmp_path / "tmp").iterdir()) == [], "the killed server's unpacked FMU is removed"
 
 
 def test_an_isolated_crash_in_a_batched_step_is_named_by_its_fmi3_do_step(cosim, tmp_path, hostile3):

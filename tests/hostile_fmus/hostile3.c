@@ -4,12 +4,13 @@
  *
  * It behaves: y = t + u (output; in Model Exchange t is the state x, der(x) = 1), until the
  * FMU's time reaches `trigger`; from then on the call `where` names does what `behaviour` says:
- *   behaviour: 0 keep going   1 segfault   2 abort()   3 exit(3)
+ *   behaviour: 0 keep going   1 segfault   2 abort()   3 exit(3)   4 hang (never returns)
  *   where:     0 fmi3DoStep   1 fmi3GetFloat64   2 fmi3GetContinuousStateDerivatives
  */
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "fmi3FunctionTypes.h"
 
@@ -27,6 +28,7 @@ static void misbehave(M *m, int where) {
     case 1: raise(SIGSEGV); break;
     case 2: abort();
     case 3: exit(3);
+    case 4: for (;;) sleep(1000);
     default: break;
     }
 }
