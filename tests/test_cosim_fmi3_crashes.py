@@ -174,10 +174,8 @@ def test_an_isolated_fmi3_hang_ends_after_the_call_timeout_naming_the_call(cosim
     proc, out = crash_run(hostile3["cs"], tmp_path, "hang", where, 10.0, "--isolate", "--call-timeout", "2")
     line = assert_clean_error(proc)
     assert proc.returncode == 1, describe(proc)
-    prefix = f"error: Hostile3: {where} did not return within 2 s (call timeout) at t = "
-    assert line.startswith(prefix), line
-    assert "the FMU process was killed" in line and "fmi2" not in line, line
-    t = float(line[len(prefix):].split(";")[0])
+    t = assert_an_isolated_end(line, out, f"{where} did not return within 2 s (call timeout)")
+    assert "; the FMU process was killed;" in line, line
     assert t == pytest.approx(started, abs=1e-12), line
     assert_the_grid_up_to(whole_rows(out), t)
     assert list((tmp_path / "tmp").iterdir()) == [], "the killed server's unpacked FMU is removed"
